@@ -1,0 +1,657 @@
+"""Quaternions: the numbers ``w + xi + yj + zk`` and the 3D rotations they make.
+
+Conventions used everywhere in the course:
+
+* scalar first: ``Quaternion(w, x, y, z)`` is ``w + xi + yj + zk``;
+* Hamilton's rules: ``i*i = j*j = k*k = -1`` and ``i*j = k``, ``j*k = i``, ``k*i = j``;
+* right-handed axes, active rotations: ``q`` turns the point, ``p' = q p q*``;
+* "first q1, then q2" is the single quaternion ``q2 * q1``;
+* angles in radians, with ``degrees=True`` wherever a student types an angle.
+
+Nothing here ever changes a quaternion after it is made, and nothing is normalised behind
+your back: where a unit quaternion is needed, a non-unit one is refused with a message.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+from numbers import Rational, Real
+from typing import Iterator, Sequence
+
+import numpy as np
+
+#: How far ``|q|`` may be from 1 for ``q`` to count as a unit quaternion (a rotation).
+#: Small enough that the sample question's rounded ``0.707 + 0.707j`` (norm 0.99985) is
+#: refused until you call ``normalized()``, large enough for ordinary float round-off.
+UNIT_TOLERANCE = 1e-6
+
+#: How far ``M.T @ M`` may be from the identity for ``M`` to count as a rotation matrix.
+MATRIX_TOLERANCE = 1e-6
+
+
+def _as_real(value: object, name: str) -> Real:
+    """Return ``value`` as a plain Python real number, or raise a clear TypeError."""
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be a real number, got the boolean {value!r}")
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating):
+        return float(value)
+    if isinstance(value, Real):
+        return value
+    raise TypeError(
+        f"{name} must be a real number (int, float or Fraction), "
+        f"got {value!r} of type {type(value).__name__}"
+    )
+
+
+def _divide(value: Real, divisor: Real) -> Real:
+    """Divide, keeping exact numbers exact: 1 / 2 gives Fraction(1, 2), 4 / 2 gives 2."""
+    if isinstance(value, Rational) and isinstance(divisor, Rational):
+        result = Fraction(value) / Fraction(divisor)
+        return int(result) if result.denominator == 1 else result
+    return value / divisor
+
+
+def _format_number(value: Real) -> str:
+    """A readable form of one coefficient: ints and fractions exact, floats to 6 digits."""
+    if isinstance(value, float):
+        text = f"{value:.6g}"
+        return "0" if text == "-0" else text
+    return str(value)
+
+
+class Quaternion:
+    """The quaternion ``w + xi + yj + zk``, stored scalar first.
+
+    Parameters
+    ----------
+    w, x, y, z : real numbers
+        The scalar part ``w`` and the coefficients of ``i``, ``j`` and ``k``. They are kept
+        as given: ints and ``fractions.Fraction`` stay exact, floats stay floats (numpy
+        scalars become the matching Python number).
+
+    Notes
+    -----
+    A quaternion never changes after it is made, so it can be a dict key or set member.
+
+    Examples
+    --------
+    >>> from quatlesson import Quaternion, i, j, k
+    >>> q = Quaternion(1, 2, 3, 4)
+    >>> print(q)
+    1 + 2i + 3j + 4k
+    >>> q == 1 + 2*i + 3*j + 4*k
+    True
+    >>> print(i * j, j * i)
+    k -k
+    """
+
+    __slots__ = ("w", "x", "y", "z")
+
+    w: Real
+    x: Real
+    y: Real
+    z: Real
+
+    def __init__(self, w: Real = 0, x: Real = 0, y: Real = 0, z: Real = 0) -> None:
+        for name, value in zip("wxyz", (w, x, y, z)):
+            object.__setattr__(self, name, _as_real(value, name))
+
+    @classmethod
+    def _make(cls, w: Real, x: Real, y: Real, z: Real) -> Quaternion:
+        """Build from components already known to be real numbers (skips the checks)."""
+        q = object.__new__(cls)
+        object.__setattr__(q, "w", w)
+        object.__setattr__(q, "x", x)
+        object.__setattr__(q, "y", y)
+        object.__setattr__(q, "z", z)
+        return q
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(
+            "a Quaternion cannot be changed after it is made; build a new one instead, "
+            "e.g. Quaternion(w, x, y, z)"
+        )
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError("a Quaternion cannot be changed after it is made")
+
+    def __reduce__(self) -> tuple:
+        return (Quaternion, (self.w, self.x, self.y, self.z))
+
+    # ----- building from points -------------------------------------------------------
+
+    @classmethod
+    def from_point(cls, point: Sequence[Real]) -> Quaternion:
+        """The pure quaternion ``p_x i + p_y j + p_z k`` of a 3D point.
+
+        Examples
+        --------
+        >>> print(Quaternion.from_point((1, 0, 2)))
+        i + 2k
+        """
+        values = _vector3(point, "point")
+        return cls(0, *values)
+
+    # ----- parts ------------------------------------------------------------------------
+
+    @property
+    def scalar(self) -> Real:
+        """The scalar part ``w``."""
+        return self.w
+
+    @property
+    def vector(self) -> np.ndarray:
+        """The vector part ``(x, y, z)`` as a float array (the point of a pure quaternion).
+
+        Examples
+        --------
+        >>> Quaternion(1, 2, 3, 4).vector
+        array([2., 3., 4.])
+        """
+        return np.array([self.x, self.y, self.z], dtype=float)
+
+    def is_pure(self) -> bool:
+        """True when the scalar part is zero, as for a quaternion that stands for a point."""
+        return self.w == 0
+
+    def __iter__(self) -> Iterator[Real]:
+        """The components in order ``w, x, y, z``, so ``tuple(q)`` works."""
+        return iter((self.w, self.x, self.y, self.z))
+
+    def to_array(self) -> np.ndarray:
+        """The components ``[w, x, y, z]`` as a float array.
+
+        Examples
+        --------
+        >>> Quaternion(1, 2, 3, 4).to_array()
+        array([1., 2., 3., 4.])
+        """
+        return np.array([self.w, self.x, self.y, self.z], dtype=float)
+
+    # ----- arithmetic -------------------------------------------------------------------
+
+    def __add__(self, other: object) -> Quaternion:
+        if isinstance(other, Quaternion):
+            return Quaternion._make(
+                self.w + other.w, self.x + other.x, self.y + other.y, self.z + other.z
+            )
+        if _is_real(other):
+            return Quaternion._make(self.w + _as_real(other, "number"), self.x, self.y, self.z)
+        return NotImplemented
+
+    def __radd__(self, other: object) -> Quaternion:
+        return self.__add__(other)
+
+    def __neg__(self) -> Quaternion:
+        return Quaternion._make(-self.w, -self.x, -self.y, -self.z)
+
+    def __pos__(self) -> Quaternion:
+        return self
+
+    def __sub__(self, other: object) -> Quaternion:
+        if isinstance(other, Quaternion) or _is_real(other):
+            return self + (-other)
+        return NotImplemented
+
+    def __rsub__(self, other: object) -> Quaternion:
+        if _is_real(other):
+            return (-self) + other
+        return NotImplemented
+
+    def __mul__(self, other: object) -> Quaternion:
+        """The Hamilton product, written out from i*i = j*j = k*k = -1 and i*j = k."""
+        if isinstance(other, Quaternion):
+            a, b, c, d = self.w, self.x, self.y, self.z
+            e, f, g, h = other.w, other.x, other.y, other.z
+            return Quaternion._make(
+                a * e - b * f - c * g - d * h,
+                a * f + b * e + c * h - d * g,
+                a * g - b * h + c * e + d * f,
+                a * h + b * g - c * f + d * e,
+            )
+        if _is_real(other):
+            s = _as_real(other, "number")
+            return Quaternion._make(self.w * s, self.x * s, self.y * s, self.z * s)
+        return NotImplemented
+
+    def __rmul__(self, other: object) -> Quaternion:
+        # Only a real number can land here, and real numbers commute with quaternions.
+        if _is_real(other):
+            return self.__mul__(other)
+        return NotImplemented
+
+    def __truediv__(self, other: object) -> Quaternion:
+        if isinstance(other, Quaternion):
+            raise TypeError(
+                "dividing by a quaternion is ambiguous (p * q.inverse() and q.inverse() * p "
+                "differ); write the product you mean with q.inverse()"
+            )
+        if not _is_real(other):
+            return NotImplemented
+        s = _as_real(other, "divisor")
+        if s == 0:
+            raise ZeroDivisionError("cannot divide a quaternion by zero")
+        return Quaternion._make(
+            _divide(self.w, s), _divide(self.x, s), _divide(self.y, s), _divide(self.z, s)
+        )
+
+    def __pow__(self, t: object) -> Quaternion:
+        """``q ** t`` for a unit quaternion: the same axis, ``t`` times the angle.
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+        >>> axis, angle = (q ** 0.5).to_axis_angle(degrees=True)
+        >>> round(angle, 6)
+        45.0
+        """
+        if not _is_real(t):
+            return NotImplemented
+        self._require_unit("q ** t")
+        half_angle = math.atan2(math.sqrt(self.x**2 + self.y**2 + self.z**2), self.w)
+        if half_angle == 0:
+            return Quaternion(1.0, 0.0, 0.0, 0.0)
+        axis = self.vector / math.sin(half_angle)
+        new_half = float(t) * half_angle
+        s = math.sin(new_half)
+        return Quaternion._make(math.cos(new_half), *(float(s * a) for a in axis))
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, Quaternion):
+            return (self.w, self.x, self.y, self.z) == (other.w, other.x, other.y, other.z)
+        if _is_real(other):
+            return self == Quaternion(other)
+        return NotImplemented
+
+    def __hash__(self) -> int:
+        return hash((self.w, self.x, self.y, self.z))
+
+    def conjugate(self) -> Quaternion:
+        """``q* = w - xi - yj - zk``: the vector part negated.
+
+        Examples
+        --------
+        >>> print(Quaternion(1, 2, 3, 4).conjugate())
+        1 - 2i - 3j - 4k
+        """
+        return Quaternion._make(self.w, -self.x, -self.y, -self.z)
+
+    def norm_squared(self) -> Real:
+        """``|q|² = w² + x² + y² + z²``, exact for exact components (it equals ``q q*``)."""
+        return self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z
+
+    def norm(self) -> float:
+        """``|q| = sqrt(w² + x² + y² + z²)``.
+
+        Examples
+        --------
+        >>> Quaternion(0, 3, 4, 0).norm()
+        5.0
+        """
+        return math.sqrt(self.norm_squared())
+
+    def __abs__(self) -> float:
+        return self.norm()
+
+    def normalized(self) -> Quaternion:
+        """A new quaternion ``q / |q|`` of norm 1 (``q`` itself is unchanged).
+
+        Examples
+        --------
+        >>> print(Quaternion(0.707, 0, 0.707, 0).normalized())
+        0.707107 + 0.707107j
+        """
+        n = self.norm()
+        if n == 0:
+            raise ValueError("the zero quaternion has no direction: it cannot be normalized")
+        return Quaternion._make(self.w / n, self.x / n, self.y / n, self.z / n)
+
+    def inverse(self) -> Quaternion:
+        """``q⁻¹ = q* / |q|²``, so that ``q * q.inverse() == 1``.
+
+        Examples
+        --------
+        >>> print(Quaternion(1, 2, 3, 4).inverse())
+        1/30 - (1/15)i - (1/10)j - (2/15)k
+        """
+        n2 = self.norm_squared()
+        if n2 == 0:
+            raise ValueError("the zero quaternion 0 + 0i + 0j + 0k has no inverse")
+        return self.conjugate() / n2
+
+    # ----- printing ---------------------------------------------------------------------
+
+    def _terms(self) -> list[tuple[str, str]]:
+        """Pairs (sign, text) of the non-zero terms, e.g. [('+', '1'), ('-', '2i')]."""
+        scale = max(abs(float(c)) for c in self) or 1.0
+        terms = []
+        for value, unit in zip(self, ("", "i", "j", "k")):
+            if isinstance(value, float) and abs(value) < 1e-12 * scale:
+                value = 0.0  # round-off noise such as 1e-17 is shown as 0
+            if value == 0:
+                continue
+            sign = "-" if value < 0 else "+"
+            number = _format_number(abs(value))
+            if unit and number == "1":
+                number = ""
+            elif unit and isinstance(value, Fraction):
+                number = f"({number})"
+            terms.append((sign, number + unit))
+        return terms
+
+    def __str__(self) -> str:
+        terms = self._terms()
+        if not terms:
+            return "0"
+        first_sign, first = terms[0]
+        text = ("-" if first_sign == "-" else "") + first
+        for sign, term in terms[1:]:
+            text += f" {sign} {term}"
+        return text
+
+    def __repr__(self) -> str:
+        return f"Quaternion({self.w!r}, {self.x!r}, {self.y!r}, {self.z!r})"
+
+    def _repr_pretty_(self, printer, cycle: bool) -> None:
+        """In a notebook, show ``1 + 2i + 3j + 4k`` rather than the constructor call."""
+        printer.text(str(self))
+
+    def _repr_latex_(self) -> str:
+        text = str(self)
+        for fraction in sorted(
+            {str(abs(c)) for c in self if isinstance(c, Fraction)}, key=len, reverse=True
+        ):
+            numerator, denominator = fraction.split("/")
+            text = text.replace(f"({fraction})", rf"\tfrac{{{numerator}}}{{{denominator}}}")
+            text = text.replace(fraction, rf"\tfrac{{{numerator}}}{{{denominator}}}")
+        return f"${text}$"
+
+    # ----- rotations --------------------------------------------------------------------
+
+    @classmethod
+    def from_axis_angle(
+        cls, axis: Sequence[Real], angle: Real, degrees: bool = False
+    ) -> Quaternion:
+        """The unit quaternion of a rotation by ``angle`` about ``axis``.
+
+        ``q = cos(θ/2) + sin(θ/2) (a_x i + a_y j + a_z k)`` with the axis normalised for you.
+
+        Parameters
+        ----------
+        axis : three real numbers
+            The direction to turn about (right-hand rule); any non-zero length.
+        angle : real number
+            The angle θ, in radians unless ``degrees=True``.
+        degrees : bool
+            Read ``angle`` in degrees.
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle((0, 0, 2), 90, degrees=True)
+        >>> print(q)
+        0.707107 + 0.707107k
+        """
+        a = _unit_axis(axis)
+        theta = _as_real(angle, "angle")
+        if not math.isfinite(theta):
+            raise ValueError(f"the angle must be a finite number, got {theta!r}")
+        if degrees:
+            theta = math.radians(theta)
+        half = theta / 2
+        s = math.sin(half)
+        return cls._make(math.cos(half), s * a[0], s * a[1], s * a[2])
+
+    def to_axis_angle(self, degrees: bool = False) -> tuple[np.ndarray, float]:
+        """The axis (a unit vector) and angle in [0, π] of the rotation ``q`` stands for.
+
+        ``q`` and ``-q`` give the same answer, since they are the same rotation. The
+        identity has no axis of its own: it returns the x axis with angle 0. The norm of
+        ``q`` does not matter (``θ = 2 atan2(|v|, w)`` ignores scale), but zero is refused.
+
+        Examples
+        --------
+        >>> axis, angle = Quaternion(0.707, 0, 0.707, 0).to_axis_angle(degrees=True)
+        >>> axis, round(angle, 6)
+        (array([0., 1., 0.]), 90.0)
+        """
+        if self.norm_squared() == 0:
+            raise ValueError("the zero quaternion is not a rotation: it has no axis or angle")
+        q = -self if self.w < 0 else self
+        v = q.vector
+        length = float(np.linalg.norm(v))
+        angle = 2 * math.atan2(length, float(q.w))
+        if length == 0:
+            return np.array([1.0, 0.0, 0.0]), 0.0
+        axis = v / length
+        if q.w == 0:
+            # At exactly 180 degrees, q and -q have opposite axes: pick one by a fixed rule.
+            first = axis[np.nonzero(axis)[0][0]]
+            if first < 0:
+                axis = -axis
+        axis = axis + 0.0  # turn -0.0 into 0.0 so it prints cleanly
+        return axis, math.degrees(angle) if degrees else angle
+
+    def _require_unit(self, action: str) -> None:
+        n = self.norm()
+        if abs(n - 1) > UNIT_TOLERANCE:
+            raise ValueError(
+                f"{action} needs a unit quaternion, but |q| = {n:.6g}. A non-unit q would "
+                f"also scale every point by |q|² = {n * n:.6g}. Call q.normalized() first "
+                f"(the tolerance is |q| within {UNIT_TOLERANCE:g} of 1)."
+            )
+
+    def to_matrix(self) -> np.ndarray:
+        """The 3x3 rotation matrix ``M`` with ``M @ p`` equal to ``q p q*``.
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+        >>> q.to_matrix().round(6) + 0.0
+        array([[ 0., -1.,  0.],
+               [ 1.,  0.,  0.],
+               [ 0.,  0.,  1.]])
+        """
+        self._require_unit("to_matrix")
+        w, x, y, z = (float(c) for c in self)
+        return np.array(
+            [
+                [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+            ]
+        )
+
+    @classmethod
+    def from_matrix(cls, matrix: object) -> Quaternion:
+        """The unit quaternion (with ``w >= 0``) of a 3x3 rotation matrix.
+
+        Uses Shepperd's method: it divides by the largest of ``|w|, |x|, |y|, |z|``, so it
+        stays accurate near 180 degrees, where ``w`` is close to zero.
+
+        Examples
+        --------
+        >>> M = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]
+        >>> print(Quaternion.from_matrix(M))
+        0.707107 + 0.707107k
+        """
+        M = _rotation_matrix(matrix)
+        trace = M[0, 0] + M[1, 1] + M[2, 2]
+        # Four times the square of each component; the largest is the safe one to divide by.
+        squares = [1 + trace, 1 + 2 * M[0, 0] - trace, 1 + 2 * M[1, 1] - trace,
+                   1 + 2 * M[2, 2] - trace]
+        largest = int(np.argmax(squares))
+        s = 2 * math.sqrt(squares[largest])  # s = 4 * (largest component)
+        if largest == 0:
+            q = (s / 4, (M[2, 1] - M[1, 2]) / s, (M[0, 2] - M[2, 0]) / s, (M[1, 0] - M[0, 1]) / s)
+        elif largest == 1:
+            q = ((M[2, 1] - M[1, 2]) / s, s / 4, (M[0, 1] + M[1, 0]) / s, (M[0, 2] + M[2, 0]) / s)
+        elif largest == 2:
+            q = ((M[0, 2] - M[2, 0]) / s, (M[0, 1] + M[1, 0]) / s, s / 4, (M[1, 2] + M[2, 1]) / s)
+        else:
+            q = ((M[1, 0] - M[0, 1]) / s, (M[0, 2] + M[2, 0]) / s, (M[1, 2] + M[2, 1]) / s, s / 4)
+        result = cls(*(float(c) for c in q))
+        return -result if result.w < 0 else result
+
+    def rotate(self, points: object) -> np.ndarray:
+        """Rotate one point, shape (3,), or many, shape (N, 3): ``p' = q p q*``.
+
+        Multiplying ``q p q*`` out gives, for each point, the same linear combination of
+        its coordinates: the matrix ``q.to_matrix()``. So many points are rotated with one
+        matrix product, which is as fast as numpy allows.
+
+        Raises
+        ------
+        ValueError
+            If ``q`` is not a unit quaternion (``|q|`` more than ``UNIT_TOLERANCE`` from 1),
+            or the points do not have shape (3,) or (N, 3).
+
+        Examples
+        --------
+        >>> q = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+        >>> q.rotate((1, 0, 2)).round(6) + 0.0
+        array([0., 1., 2.])
+        """
+        self._require_unit("rotate (q p q*)")
+        p = _points_array(points)
+        return p @ self.to_matrix().T
+
+
+def _is_real(value: object) -> bool:
+    return isinstance(value, (Real, np.integer, np.floating)) and not isinstance(
+        value, (bool, np.bool_)
+    )
+
+
+def _vector3(values: object, name: str) -> tuple[float, float, float]:
+    """Three finite real numbers, or a clear error saying what was expected."""
+    if isinstance(values, Quaternion):
+        raise TypeError(f"{name} must be 3 numbers (x, y, z), not a Quaternion; use q.vector")
+    try:
+        array = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be 3 numbers (x, y, z), got {values!r}") from None
+    if array.shape != (3,):
+        raise ValueError(
+            f"{name} must be 3 numbers (x, y, z), got an array of shape {array.shape}"
+        )
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite numbers, got {values!r}")
+    return float(array[0]), float(array[1]), float(array[2])
+
+
+def _unit_axis(axis: object) -> tuple[float, float, float]:
+    x, y, z = _vector3(axis, "axis")
+    length = math.sqrt(x * x + y * y + z * z)
+    if length == 0:
+        raise ValueError("the axis (0, 0, 0) has no direction: give a non-zero axis")
+    return x / length, y / length, z / length
+
+
+def _points_array(points: object) -> np.ndarray:
+    if isinstance(points, Quaternion):
+        raise TypeError(
+            "rotate takes coordinates, not a Quaternion: pass p.vector, or compute "
+            "q * p * q.conjugate() with quaternions"
+        )
+    try:
+        p = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"points must be numbers: one point (x, y, z) or an (N, 3) array, got {points!r}"
+        ) from None
+    if p.ndim == 0 or p.shape[-1] != 3 or p.ndim > 2:
+        raise ValueError(
+            f"points must have shape (3,) for one point or (N, 3) for N points, "
+            f"got shape {p.shape}"
+        )
+    return p
+
+
+def _rotation_matrix(matrix: object) -> np.ndarray:
+    try:
+        M = np.asarray(matrix, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"a rotation matrix must be 3x3 numbers, got {matrix!r}") from None
+    if M.shape != (3, 3):
+        raise ValueError(f"a rotation matrix must have shape (3, 3), got shape {M.shape}")
+    if not np.all(np.isfinite(M)):
+        raise ValueError("a rotation matrix must contain finite numbers only")
+    error = float(np.abs(M.T @ M - np.eye(3)).max())
+    determinant = float(np.linalg.det(M))
+    if error > MATRIX_TOLERANCE or determinant < 0:
+        raise ValueError(
+            "not a rotation matrix: a rotation has M.T @ M = I and det M = +1, but here "
+            f"M.T @ M differs from I by up to {error:.3g} and det M = {determinant:.6g}"
+        )
+    return M
+
+
+def isclose(p: Quaternion, q: Quaternion, tol: float = 1e-9) -> bool:
+    """True when every component of ``p`` and ``q`` differs by at most ``tol``.
+
+    This compares quaternions, not rotations: ``q`` and ``-q`` are not close, although
+    they rotate the same way (see :func:`same_rotation`).
+
+    Examples
+    --------
+    >>> from quatlesson import Quaternion, isclose
+    >>> isclose(Quaternion(0.1 + 0.2, 0, 0, 0), Quaternion(0.3, 0, 0, 0))
+    True
+    """
+    if not isinstance(p, Quaternion) or not isinstance(q, Quaternion):
+        raise TypeError(
+            f"isclose compares two Quaternions, got {type(p).__name__} and {type(q).__name__}"
+        )
+    return all(abs(a - b) <= tol for a, b in zip(p, q))
+
+
+def same_rotation(p: Quaternion, q: Quaternion, tol: float = 1e-9) -> bool:
+    """True when ``p`` and ``q`` are the same rotation: ``p`` close to ``q`` or to ``-q``.
+
+    Examples
+    --------
+    >>> from quatlesson import Quaternion, same_rotation
+    >>> q = Quaternion.from_axis_angle((1, 0, 0), 1.0)
+    >>> same_rotation(q, -q)
+    True
+    """
+    return isclose(p, q, tol) or isclose(p, -q, tol)
+
+
+def slerp(q0: Quaternion, q1: Quaternion, t: Real) -> Quaternion:
+    """Spherical linear interpolation from ``q0`` (t = 0) to ``q1`` (t = 1).
+
+    It turns at constant angular speed along the shortest path: when ``q0 · q1 < 0`` it
+    heads for ``-q1``, the same orientation as ``q1`` but the shorter way round. It is
+    ``q0 (q0⁻¹ q1)^t``, with the sign of ``q1`` chosen first.
+
+    Examples
+    --------
+    >>> from quatlesson import Quaternion, slerp
+    >>> q0 = Quaternion(1.0, 0.0, 0.0, 0.0)
+    >>> q1 = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+    >>> axis, angle = slerp(q0, q1, 0.5).to_axis_angle(degrees=True)
+    >>> round(angle, 6)
+    45.0
+    """
+    for name, q in (("q0", q0), ("q1", q1)):
+        if not isinstance(q, Quaternion):
+            raise TypeError(f"slerp needs Quaternions, but {name} is {type(q).__name__}")
+        q._require_unit(f"slerp ({name})")
+    t = float(_as_real(t, "t"))
+    dot = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z
+    if dot < 0:
+        q1, dot = -q1, -dot
+    if dot > 0.9995:
+        # Almost the same orientation: a straight line is as good and avoids 0/0.
+        return (q0 + (q1 - q0) * t).normalized()
+    return q0 * (q0.conjugate() * q1) ** t
+
+
+#: The three units, so that ``1 + 2*i + 3*j + 4*k`` is a quaternion.
+i = Quaternion(0, 1, 0, 0)
+j = Quaternion(0, 0, 1, 0)
+k = Quaternion(0, 0, 0, 1)
