@@ -1,0 +1,16 @@
+"""Exercise checkers: ``check(exercise_id, answer)`` returns a ``Feedback``.
+
+Each part of the course registers its exercises in a module of its own here; importing
+this package imports them all.
+
+Examples
+--------
+>>> from quatlesson.exercises import check
+>>> check("no-such-exercise", 42).correct
+False
+"""
+
+from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.registry import Exercise, all_exercises, check, exercise
+
+__all__ = ["Exercise", "Feedback", "all_exercises", "check", "exercise"]
