@@ -10,7 +10,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Strict nbval needs stable output: a fixed hash seed, no outside matplotlib backend.
 RUN := env -u MPLBACKEND PYTHONHASHSEED=0
 
-.PHONY: lab test notebooks student venv clean
+.PHONY: lab test notebooks student slides handout venv clean
 
 venv: $(STAMP)
 
@@ -29,6 +29,18 @@ test: $(STAMP)
 
 notebooks: $(STAMP)
 	$(RUN) $(BIN)/python tools/execute_notebooks.py notebooks/*.ipynb
+
+# The student version of every notebook: solutions removed, in student/.
+student: $(STAMP)
+	$(BIN)/python -m quatlesson.student_version notebooks student
+
+# A static reveal.js deck per notebook, with outputs, in slides/ (works offline).
+slides: $(STAMP)
+	$(RUN) $(BIN)/python tools/build_slides.py notebooks slides
+
+# One archive for students: the student notebooks, the package, the environment files.
+handout: student
+	$(BIN)/python tools/make_handout.py student handout
 
 clean:
 	rm -rf $(VENV) student slides handout
