@@ -1,0 +1,29 @@
+# The conda (Anaconda) and Binder environment of the course.
+# The same packages as pyproject.toml, at the versions pinned in constraints.txt, so
+# conda users see the outputs the notebooks store. repo2docker (Binder, JupyterHub) reads
+# this file and then runs postBuild, which installs the quatlesson package itself.
+#   conda env create -f environment.yml
+#   conda activate quatlesson
+#   pip install --no-deps -e .
+name: quatlesson
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  # the course
+  - numpy=2.4.6
+  - matplotlib=3.11.2
+  - ipywidgets=8.1.9
+  - ipympl=0.10.0
+  - ipykernel=7.4.0
+  - jupyterlab=4.6.7
+  # the tests
+  - pytest=9.2.0
+  - nbval=0.11.0
+  - hypothesis=6.173.2
+  - scipy=1.17.1
+  - pip:
+      # not packaged for conda: installed from PyPI
+      - jupyterlab-rise==0.43.1
+      - playwright==1.66.0
