@@ -1,0 +1,211 @@
+"""Composing rotations: q p q* for many points at once, counting the work, and the
+matrix route to the axis of a rotation (an eigenvector), to set beside the quaternion's.
+
+Used by notebook 04. Three ideas:
+
+* :func:`rotate_with_products` computes ``q p q*`` for N points exactly as the seed page
+  writes it, two Hamilton products per point, with numpy doing all N points at once;
+* :func:`multiplication_count` says how many multiplications of two numbers rotating N
+  points takes, one rotation after another or composed first, and
+  :func:`count_multiplications` checks that count by running the real quaternion code
+  with numbers that count every multiplication they take part in;
+* :func:`axis_from_matrix` finds the axis and angle of a rotation matrix the way linear
+  algebra does (the eigenvector of eigenvalue 1, the angle from the trace), to compare
+  with ``q.to_axis_angle()``, which reads them straight off ``q``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+import numpy as np
+
+from quatlesson.quaternion import Quaternion, _points_array, _rotation_matrix
+
+#: Multiplications of two numbers in one Hamilton product: 4 components times 4.
+PRODUCT_MULTIPLICATIONS = 16
+
+#: Multiplications to rotate one point by ``q p q*``: two Hamilton products.
+ROTATION_MULTIPLICATIONS = 2 * PRODUCT_MULTIPLICATIONS
+
+
+def hamilton_products(left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """The Hamilton products of quaternions stored as rows ``[w, x, y, z]``.
+
+    Each array has shape (4,) or (N, 4); a single quaternion is used with every row of
+    the other. The formula is the one ``Quaternion.__mul__`` writes out.
+
+    Examples
+    --------
+    >>> i, j = np.array([0, 1, 0, 0]), np.array([0, 0, 1, 0])
+    >>> hamilton_products(i, j)  # i j = k
+    array([0, 0, 0, 1])
+    """
+    a, b, c, d = np.moveaxis(np.asarray(left), -1, 0)
+    e, f, g, h = np.moveaxis(np.asarray(right), -1, 0)
+    return np.stack(
+        [
+            a * e - b * f - c * g - d * h,
+            a * f + b * e + c * h - d * g,
+            a * g - b * h + c * e + d * f,
+            a * h + b * g - c * f + d * e,
+        ],
+        axis=-1,
+    )
+
+
+def rotate_with_products(q: Quaternion, points: object) -> np.ndarray:
+    """Rotate points by computing ``q p q*`` literally: two Hamilton products per point.
+
+    ``Quaternion.rotate`` gives the same result through the rotation matrix; this
+    function keeps to the seed page's formula, so that its cost can be counted (see
+    :func:`multiplication_count`). Nothing is normalised: a non-unit ``q`` also scales
+    every point by ``|q|²``, exactly as the formula says.
+
+    Parameters
+    ----------
+    q : Quaternion
+        The rotation.
+    points : array-like, shape (3,) or (N, 3)
+        One point or N points.
+
+    Returns
+    -------
+    numpy.ndarray
+        The rotated points, the same shape as ``points``.
+
+    Examples
+    --------
+    >>> q = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
+    >>> rotate_with_products(q, (1, 0, 2)).round(6) + 0.0
+    array([ 2.,  0., -1.])
+    """
+    if not isinstance(q, Quaternion):
+        raise TypeError(f"q must be a Quaternion, got {type(q).__name__}")
+    p = _points_array(points)
+    pure = np.concatenate([np.zeros(p.shape[:-1] + (1,)), p], axis=-1)
+    rotated = hamilton_products(hamilton_products(q.to_array(), pure), q.conjugate().to_array())
+    return rotated[..., 1:]
+
+
+def multiplication_count(n_points: int, n_rotations: int = 2, compose_first: bool = False) -> int:
+    """Multiplications of two numbers needed to rotate ``n_points`` points by several
+    rotations, one after another, with ``q p q*`` as two Hamilton products per point.
+
+    * One after another: every point goes through every rotation,
+      ``n_rotations × n_points × 32``.
+    * Composed first: ``n_rotations - 1`` products make the single quaternion
+      ``q = q_n … q_2 q_1`` (16 each), then each point is rotated once:
+      ``(n_rotations - 1) × 16 + n_points × 32``.
+
+    Examples
+    --------
+    >>> multiplication_count(10, 2), multiplication_count(10, 2, compose_first=True)
+    (640, 336)
+    """
+    for name, value in (("n_points", n_points), ("n_rotations", n_rotations)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
+            raise ValueError(f"{name} must be a whole number >= 0, got {value!r}")
+    if n_rotations == 0:
+        return 0
+    if compose_first:
+        composing = (n_rotations - 1) * PRODUCT_MULTIPLICATIONS
+        return composing + n_points * ROTATION_MULTIPLICATIONS
+    return n_rotations * n_points * ROTATION_MULTIPLICATIONS
+
+
+def count_multiplications(
+    rotations: Sequence[Quaternion], points: object, compose_first: bool = False
+) -> int:
+    """Rotate ``points`` by ``rotations`` (first ``rotations[0]``, then the next, …) with
+    the ``Quaternion`` class itself, and count every multiplication of two numbers.
+
+    The components are wrapped in a counting number, so this measures what the code
+    really does; it agrees with :func:`multiplication_count`. It is slow (plain Python):
+    use it for a few thousand points at most.
+
+    Examples
+    --------
+    >>> qx = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
+    >>> qy = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
+    >>> count_multiplications([qx, qy], [(1, 0, 2)] * 10)
+    640
+    """
+    tally = [0]
+    counted = [_counting_quaternion(q, tally) for q in rotations]
+    p = _points_array(points).reshape(-1, 3)
+    if compose_first and counted:
+        single = counted[0]
+        for q in counted[1:]:
+            single = q * single  # first single, then q
+        counted = [single]
+    for point in p:
+        rotated = _counting_quaternion(Quaternion(0, *point), tally)
+        for q in counted:
+            rotated = q * rotated * q.conjugate()
+    return tally[0]
+
+
+def _counting_quaternion(q: Quaternion, tally: list[int]) -> Quaternion:
+    """``q`` with components that add 1 to ``tally[0]`` at every multiplication."""
+
+    class Counted(float):
+        def __mul__(self, other: object) -> Counted:
+            tally[0] += 1
+            return Counted(float(self) * float(other))
+
+        __rmul__ = __mul__
+
+        def __add__(self, other: object) -> Counted:
+            return Counted(float(self) + float(other))
+
+        __radd__ = __add__
+
+        def __sub__(self, other: object) -> Counted:
+            return Counted(float(self) - float(other))
+
+        def __rsub__(self, other: object) -> Counted:
+            return Counted(float(other) - float(self))
+
+        def __neg__(self) -> Counted:
+            return Counted(-float(self))
+
+    return Quaternion(*(Counted(c) for c in q))
+
+
+def axis_from_matrix(matrix: object, degrees: bool = False) -> tuple[np.ndarray, float]:
+    """The axis and angle of a rotation matrix, found the linear-algebra way.
+
+    The axis is the direction the rotation leaves fixed, ``M a = a``: an eigenvector of
+    eigenvalue 1 (``numpy.linalg.eig``). The angle comes from the trace,
+    ``tr M = 1 + 2 cos θ``. The eigenvector's sign is free, so it is chosen to make the
+    turn about it positive (right-hand rule), using ``M - Mᵀ = 2 sin θ [a]×``. The answer
+    follows ``Quaternion.to_axis_angle``: angle in [0, π], the x axis for the identity,
+    and at 180° the axis whose first non-zero component is positive.
+
+    Examples
+    --------
+    >>> M = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]  # 90 degrees about z
+    >>> axis, angle = axis_from_matrix(M, degrees=True)
+    >>> axis.round(6) + 0.0, round(angle, 6)
+    (array([0., 0., 1.]), 90.0)
+    """
+    M = _rotation_matrix(matrix)
+    values, vectors = np.linalg.eig(M)
+    fixed = int(np.argmin(np.abs(values - 1)))
+    axis = np.real(vectors[:, fixed])
+    axis = axis / np.linalg.norm(axis)
+    cos_angle = min(max((np.trace(M) - 1) / 2, -1.0), 1.0)
+    angle = math.acos(cos_angle)
+    if angle < 1e-12:
+        return np.array([1.0, 0.0, 0.0]), 0.0
+    twice_sine_axis = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
+    if abs(math.pi - angle) < 1e-9:
+        first = axis[np.argmax(np.abs(axis) > 1e-9)]
+        if first < 0:
+            axis = -axis
+    elif float(twice_sine_axis @ axis) < 0:
+        axis = -axis
+    axis = axis + 0.0  # turn -0.0 into 0.0 so it prints cleanly
+    return axis, math.degrees(angle) if degrees else angle
