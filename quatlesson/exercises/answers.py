@@ -1,0 +1,549 @@
+"""Reading a student's answer: the helpers every exercise module uses.
+
+A student may type anything: a ``Quaternion``, a tuple, list or numpy array, a complex
+number, a string such as ``'-k'``, ``None``, NaN... Each reader here takes that answer and
+returns either the value in one standard form, or a ``Feedback`` saying what kind of answer
+is expected. A judge then stays short::
+
+    @exercise("my-id", task="...", accepts="...", mistakes="...")
+    def judge_my_id(answer):
+        q = read_quaternion(answer)
+        if isinstance(q, Feedback):
+            return q  # the answer was not a quaternion: the message says why
+        if same_up_to_sign(q, EXPECTED):
+            return Feedback(True, "...")
+        if same_up_to_sign(q, SOME_MISTAKE):
+            return mistake("the full angle", "q uses half the angle, because ...")
+        return Feedback(False, "...")
+
+Numbers are compared with an absolute tolerance, ``TOLERANCE``, loose enough for the
+rounded ``0.707`` of the lecture (``√2/2 = 0.70711``) and tight enough to tell mistakes apart.
+
+Examples
+--------
+>>> from quatlesson import Quaternion
+>>> print(read_quaternion("1 + 2i - k"))
+1 + 2i - k
+>>> print(read_quaternion("abc"))
+✗ Not yet. Expected a quaternion, e.g. Quaternion(1, 2, 3, 4), (1, 2, 3, 4) or '1 + 2i + 3j + 4k'; got the text 'abc', which does not read as a quaternion.
+>>> same_up_to_sign(Quaternion(0.707, 0, 0, 0.707), -Quaternion.from_axis_angle((0, 0, 1), 1.5708))
+True
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from numbers import Real
+
+import numpy as np
+
+from quatlesson.exercises.feedback import Feedback
+from quatlesson.quaternion import Quaternion
+
+#: Largest difference between two numbers that still counts as equal in a checker.
+TOLERANCE = 1e-3
+
+_EXAMPLE_QUATERNION = "Quaternion(1, 2, 3, 4), (1, 2, 3, 4) or '1 + 2i + 3j + 4k'"
+
+
+# ----- describing what the student gave ----------------------------------------------------
+
+
+def describe(answer: object) -> str:
+    """A short phrase naming what ``answer`` is, for use in a message.
+
+    Examples
+    --------
+    >>> describe(None)
+    'nothing (None)'
+    >>> describe([1, 2, 3])
+    'a list of 3 numbers'
+    >>> describe([[1, 2], [3, 4]])
+    'a list of lists'
+    >>> describe(float("nan"))
+    'NaN (not a number)'
+    """
+    if answer is None:
+        return "nothing (None)"
+    if isinstance(answer, (bool, np.bool_)):
+        return f"the boolean {bool(answer)}"
+    if isinstance(answer, str):
+        return "an empty string" if not answer.strip() else f"the text {_shorten(answer)!r}"
+    if isinstance(answer, Quaternion):
+        return f"the quaternion {answer}"
+    if isinstance(answer, (complex, np.complexfloating)):
+        return f"the complex number {complex(answer)}"
+    if _is_real(answer):
+        return "NaN (not a number)" if math.isnan(answer) else f"the number {answer}"
+    if isinstance(answer, dict):
+        return f"a dict with keys {sorted(map(str, answer))}" if answer else "an empty dict"
+    if isinstance(answer, np.ndarray):
+        return f"a numpy array of shape {answer.shape}"
+    if isinstance(answer, (list, tuple)):
+        return _describe_sequence(answer)
+    return f"an object of type {type(answer).__name__}"
+
+
+def _describe_sequence(items: list | tuple) -> str:
+    kind = type(items).__name__
+    if not items:
+        return f"an empty {kind}"
+    if all(isinstance(item, (list, tuple, np.ndarray)) for item in items):
+        return f"a {kind} of {kind}s" if kind == "list" else f"a {kind} of sequences"
+    if all(_is_real(item) for item in items):
+        count = len(items)
+        return f"a {kind} of {count} number{'s' if count != 1 else ''}"
+    return f"a {kind} of {len(items)} items"
+
+
+def _shorten(text: str, limit: int = 40) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _is_real(value: object) -> bool:
+    return isinstance(value, (Real, np.integer, np.floating)) and not isinstance(
+        value, (bool, np.bool_)
+    )
+
+
+def expected(what: str, example: str, answer: object, why: str = "") -> Feedback:
+    """The ``Feedback`` for an answer of the wrong kind: what was expected, what was given.
+
+    Examples
+    --------
+    >>> print(expected("a point (x, y, z)", "(1, 0, 2)", "abc"))
+    ✗ Not yet. Expected a point (x, y, z), e.g. (1, 0, 2); got the text 'abc'.
+    """
+    reason = f", {why}" if why else ""
+    return Feedback(False, f"Expected {what}, e.g. {example}; got {describe(answer)}{reason}.")
+
+
+def mistake(looks_like: str, how_to_think: str) -> Feedback:
+    """The ``Feedback`` for a recognised mistake: name it, then say how to think about it.
+
+    Say what the mistake *is*, never what the right answer is.
+
+    Examples
+    --------
+    >>> print(mistake("the full angle", "q = cos(θ/2) + sin(θ/2)(axis): half the angle."))
+    ✗ Not yet. This looks like the full angle. q = cos(θ/2) + sin(θ/2)(axis): half the angle.
+    """
+    return Feedback(False, f"This looks like {looks_like}. {how_to_think}")
+
+
+# ----- numbers ------------------------------------------------------------------------------
+
+
+def read_numbers(answer: object, count: int, what: str, example: str) -> np.ndarray | Feedback:
+    """Read exactly ``count`` finite real numbers from a tuple, list or numpy array.
+
+    Parameters
+    ----------
+    answer : object
+        What the student gave.
+    count : int
+        How many numbers are expected.
+    what, example : str
+        How to name the expected answer in a message, e.g. ``"a point (x, y, z)"`` and
+        ``"(1, 0, 2)"``.
+
+    Returns
+    -------
+    numpy.ndarray or Feedback
+        The numbers as a float array of shape ``(count,)``, or why they could not be read.
+
+    Examples
+    --------
+    >>> read_numbers((1, 2), 2, "a point (x, y)", "(1, 2)")
+    array([1., 2.])
+    >>> print(read_numbers([1, 2, 3], 2, "a point (x, y)", "(1, 2)"))
+    ✗ Not yet. Expected a point (x, y), e.g. (1, 2); got a list of 3 numbers, not 2 numbers.
+    """
+    if isinstance(answer, np.ndarray) and answer.dtype.kind in "iuf" and answer.ndim == 1:
+        values = [float(v) for v in answer]
+    elif isinstance(answer, (list, tuple)) or (isinstance(answer, np.ndarray) and answer.ndim):
+        values = [item for item in answer]
+        if not all(_is_real(item) for item in values):
+            return expected(what, example, answer, _why_not_numbers(values))
+        values = [float(v) for v in values]
+    else:
+        return expected(what, example, answer)
+    if len(values) != count:
+        return expected(what, example, answer, f"not {count} numbers")
+    if not all(math.isfinite(v) for v in values):
+        return expected(what, example, answer, "which contains NaN or infinity")
+    return np.array(values, dtype=float)
+
+
+def _why_not_numbers(items: list) -> str:
+    if any(isinstance(item, (list, tuple, np.ndarray)) for item in items):
+        return "which is nested: give one flat sequence of numbers"
+    if any(isinstance(item, Quaternion) for item in items):
+        return "which contains quaternions: give the numbers themselves"
+    if any(isinstance(item, (complex, np.complexfloating)) for item in items):
+        return "which contains complex numbers: give real numbers"
+    if any(isinstance(item, str) for item in items):
+        return "which contains text: write the numbers without quotes"
+    return "which is not all real numbers"
+
+
+def read_number(answer: object, what: str = "a number", example: str = "1.5") -> float | Feedback:
+    """Read one finite real number.
+
+    Examples
+    --------
+    >>> read_number(3)
+    3.0
+    >>> print(read_number(float("nan")))
+    ✗ Not yet. Expected a number, e.g. 1.5; got NaN (not a number).
+    """
+    if _is_real(answer) and math.isfinite(answer):
+        return float(answer)
+    return expected(what, example, answer)
+
+
+# ----- quaternions -------------------------------------------------------------------------
+
+_NUMBER = r"(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?"
+_TERM = re.compile(
+    rf"\s*(?P<sign>[+-]?)\s*(?P<number>\(\s*{_NUMBER}\s*(?:/\s*{_NUMBER}\s*)?\)|"
+    rf"{_NUMBER}(?:\s*/\s*{_NUMBER})?)?\s*\*?\s*(?P<unit>[ijk]?)\s*"
+)
+
+
+def parse_quaternion(text: str) -> Quaternion | None:
+    """Read text such as ``'1 + 2i - 3j + 4k'``, ``'-k'`` or ``'0.707 + 0.707*j'``.
+
+    Terms may repeat (``'2i + 3i'`` is ``5i``), numbers may be fractions (``'(1/2)i'``),
+    and ``*`` between a number and its unit is optional. Returns ``None`` if the text does
+    not read as a quaternion.
+
+    Examples
+    --------
+    >>> print(parse_quaternion("-k"))
+    -k
+    >>> print(parse_quaternion("2i + 3i"))
+    5i
+    >>> parse_quaternion("i j") is None
+    True
+    """
+    text = text.replace("−", "-").strip()
+    parts = {"": 0.0, "i": 0.0, "j": 0.0, "k": 0.0}
+    position, first = 0, True
+    while position < len(text):
+        match = _TERM.match(text, position)
+        if not match or match.end() == position or not (match["number"] or match["unit"]):
+            return None
+        if not first and not match["sign"]:
+            return None
+        number = _read_fraction(match["number"]) if match["number"] else 1.0
+        parts[match["unit"]] += -number if match["sign"] == "-" else number
+        position, first = match.end(), False
+    if first:
+        return None
+    return Quaternion(parts[""], parts["i"], parts["j"], parts["k"])
+
+
+def _read_fraction(text: str) -> float:
+    numerator, _, denominator = text.strip("() ").partition("/")
+    return float(numerator) / float(denominator) if denominator else float(numerator)
+
+
+def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | Feedback:
+    """Read a quaternion from a ``Quaternion``, 4 numbers ``(w, x, y, z)``, a real number,
+    or text such as ``'-k'`` or ``'1 + 2i'``.
+
+    A Python complex number is refused with an explanation: Python's ``j`` is the complex
+    unit, not the quaternion ``j``.
+
+    Returns
+    -------
+    Quaternion or Feedback
+        The quaternion (components as floats), or why the answer is not one.
+
+    Examples
+    --------
+    >>> print(read_quaternion((0, 0, 0, -1)))
+    -k
+    >>> print(read_quaternion(0.707 + 0.707j))  # doctest: +ELLIPSIS
+    ✗ Not yet. Expected a quaternion, ... Python's j is the complex unit, ...
+    """
+    if isinstance(answer, Quaternion):
+        values = read_numbers(list(answer), 4, what, _EXAMPLE_QUATERNION)
+        if isinstance(values, Feedback):
+            return expected(what, _EXAMPLE_QUATERNION, answer, "whose parts are not all finite")
+        return Quaternion(*values)
+    if isinstance(answer, str):
+        parsed = parse_quaternion(answer)
+        if parsed is None:
+            return expected(what, _EXAMPLE_QUATERNION, answer, "which does not read as a quaternion")
+        return parsed
+    if isinstance(answer, (complex, np.complexfloating)):
+        return expected(
+            what,
+            _EXAMPLE_QUATERNION,
+            answer,
+            "and Python's j is the complex unit, not the quaternion j: "
+            "use `from quatlesson import i, j, k` or Quaternion(w, x, y, z)",
+        )
+    if _is_real(answer):
+        number = read_number(answer, what, _EXAMPLE_QUATERNION)
+        return number if isinstance(number, Feedback) else Quaternion(number)
+    values = read_numbers(answer, 4, what + " (w, x, y, z)", _EXAMPLE_QUATERNION)
+    return values if isinstance(values, Feedback) else Quaternion(*values)
+
+
+def same_up_to_sign(p: Quaternion, q: Quaternion, tol: float = TOLERANCE) -> bool:
+    """True when ``p`` is close to ``q`` or to ``-q``: the same rotation.
+
+    Examples
+    --------
+    >>> same_up_to_sign(Quaternion(0, 0, 0, -1), Quaternion(0, 0, 0, 1))
+    True
+    """
+    return close(p, q, tol) or close(p, -q, tol)
+
+
+def close(a: object, b: object, tol: float = TOLERANCE) -> bool:
+    """True when two quaternions, arrays, complex or real numbers agree within ``tol``
+    in every component.
+
+    Examples
+    --------
+    >>> close((0.707, 0.707), (math.sqrt(0.5), math.sqrt(0.5)))
+    True
+    >>> close(-2 + 1j, complex(-2, 1.01))
+    False
+    """
+    return bool(np.all(np.abs(_components(a) - _components(b)) <= tol))
+
+
+def _components(value: object) -> np.ndarray:
+    if isinstance(value, Quaternion):
+        return value.to_array()
+    if isinstance(value, (complex, np.complexfloating)):
+        return np.array([value.real, value.imag])
+    return np.asarray(value, dtype=float)
+
+
+# ----- points and vectors ------------------------------------------------------------------
+
+
+def read_vector3(
+    answer: object, what: str = "a point (x, y, z)", example: str = "(1, 0, 2)"
+) -> np.ndarray | Feedback:
+    """Read 3 numbers ``(x, y, z)``; a pure quaternion ``xi + yj + zk`` counts as its point.
+
+    Use :func:`pure_quaternion_note` to tell the student, on a correct answer, that the
+    point was read from the quaternion's vector part.
+
+    Examples
+    --------
+    >>> from quatlesson import i, k
+    >>> read_vector3(i + 2 * k)
+    array([1., 0., 2.])
+    >>> print(read_vector3(Quaternion(1, 1, 0, 2)))  # doctest: +ELLIPSIS
+    ✗ Not yet. Expected a point (x, y, z), ... its scalar part is 1, not 0: ...
+    """
+    if isinstance(answer, Quaternion):
+        if answer.w != 0 and not (_is_real(answer.w) and abs(answer.w) <= TOLERANCE):
+            return expected(
+                what,
+                example,
+                answer,
+                f"but its scalar part is {answer.w:g}, not 0: a point is a pure quaternion "
+                "xi + yj + zk",
+            )
+        return read_numbers(list(answer)[1:], 3, what, example)
+    return read_numbers(answer, 3, what, example)
+
+
+def pure_quaternion_note(answer: object) -> str:
+    """A note for an answer given as a pure quaternion: the point is its vector part.
+
+    Returns an empty string for any other answer, so it can always be appended.
+
+    Examples
+    --------
+    >>> from quatlesson import j, k
+    >>> pure_quaternion_note(j + 2 * k)
+    ' (You gave the pure quaternion j + 2k: the point is its vector part, (0, 1, 2).)'
+    >>> pure_quaternion_note((0, 1, 2))
+    ''
+    """
+    if not isinstance(answer, Quaternion):
+        return ""
+    x, y, z = (_tidy(v) for v in (answer.x, answer.y, answer.z))
+    return f" (You gave the pure quaternion {answer}: the point is its vector part, ({x}, {y}, {z}).)"
+
+
+def _tidy(value: float) -> str:
+    text = f"{float(value):.4g}"
+    return "0" if text == "-0" else text
+
+
+def is_unit(vector: np.ndarray, tol: float = TOLERANCE) -> bool:
+    """True when a vector (or quaternion) has length 1 within ``tol``.
+
+    Examples
+    --------
+    >>> is_unit(np.array([0, 0.707, 0.707]))
+    True
+    >>> is_unit(np.array([0, 0.707, 0]))
+    False
+    """
+    return abs(float(np.linalg.norm(_components(vector))) - 1) <= tol
+
+
+def read_point2d(answer: object) -> complex | Feedback:
+    """Read a point of the plane: a complex number ``x + yj`` or two numbers ``(x, y)``.
+
+    Text such as ``'-2+1j'`` or ``'-2 + i'`` is read too; a real number ``x`` is the
+    point ``(x, 0)``.
+
+    Examples
+    --------
+    >>> read_point2d((-2, 1))
+    (-2+1j)
+    >>> read_point2d("-2 + i")
+    (-2+1j)
+    """
+    what, example = "a point of the plane", "(-1, 3) or the complex number -1 + 3j"
+    if isinstance(answer, (complex, np.complexfloating)):
+        z = complex(answer)
+        if math.isfinite(z.real) and math.isfinite(z.imag):
+            return z
+        return expected(what, example, answer, "which contains NaN or infinity")
+    if _is_real(answer):
+        number = read_number(answer, what, example)
+        return number if isinstance(number, Feedback) else complex(number, 0)
+    if isinstance(answer, str):
+        return _parse_complex(answer, what, example)
+    if isinstance(answer, Quaternion):
+        return expected(what, example, answer, "but a point of the plane has 2 coordinates")
+    values = read_numbers(answer, 2, what + " (x, y)", example)
+    return values if isinstance(values, Feedback) else complex(values[0], values[1])
+
+
+def _parse_complex(text: str, what: str, example: str) -> complex | Feedback:
+    cleaned = text.replace(" ", "").replace("−", "-").replace("*", "").replace("i", "j")
+    cleaned = re.sub(r"(^|[+-])j", r"\g<1>1j", cleaned)
+    try:
+        return complex(cleaned)
+    except ValueError:
+        return expected(what, example, text, "which does not read as a complex number")
+
+
+# ----- angles and axis-angle pairs ---------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Angle:
+    """An angle as the student gave it: a number, and its unit if the student said it.
+
+    ``unit`` is ``"degrees"`` or ``"radians"`` when the answer said so (``'90°'``,
+    ``'pi/2'``, ``'1.57 rad'``), ``None`` for a bare number, which may mean either.
+
+    Examples
+    --------
+    >>> Angle(90.0, None).means(math.pi / 2)
+    True
+    >>> Angle(1.5708, None).means(math.pi / 2)
+    True
+    >>> Angle(90.0, "radians").means(math.pi / 2)
+    False
+    """
+
+    value: float
+    unit: str | None
+
+    def candidates(self) -> list[float]:
+        """The angle in radians, under each reading its unit allows."""
+        if self.unit == "degrees":
+            return [math.radians(self.value)]
+        if self.unit == "radians":
+            return [self.value]
+        return [self.value, math.radians(self.value)]
+
+    def means(self, radians: float, tol: float = TOLERANCE) -> bool:
+        """True when some reading of this angle is ``radians`` within ``tol`` (in radians)."""
+        return any(abs(candidate - radians) <= tol for candidate in self.candidates())
+
+
+_ANGLE_TEXT = re.compile(
+    r"^\s*(?P<sign>[+-]?)\s*(?P<number>(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)?\s*\*?\s*"
+    r"(?P<pi>pi|π)?\s*(?:/\s*(?P<divisor>\d+(?:\.\d*)?))?\s*"
+    r"(?P<unit>°|deg|degrees?|rad|radians?)?\s*$",
+    re.IGNORECASE,
+)
+
+
+def read_angle(answer: object) -> Angle | Feedback:
+    """Read an angle: a number (degrees or radians), or text such as ``'90°'``,
+    ``'90 degrees'``, ``'pi/2'``, ``'π/2'`` or ``'1.57 rad'``.
+
+    Examples
+    --------
+    >>> read_angle("pi/2")
+    Angle(value=1.5707963267948966, unit='radians')
+    >>> read_angle(90)
+    Angle(value=90.0, unit=None)
+    """
+    what, example = "an angle", "90 (degrees), 1.5708 (radians) or 'pi/2'"
+    if isinstance(answer, str):
+        return _parse_angle(answer, what, example)
+    number = read_number(answer, what, example)
+    return number if isinstance(number, Feedback) else Angle(number, None)
+
+
+def _parse_angle(text: str, what: str, example: str) -> Angle | Feedback:
+    match = _ANGLE_TEXT.match(text)
+    if not match or not (match["number"] or match["pi"]):
+        return expected(what, example, text, "which does not read as an angle")
+    number = float(match["number"]) if match["number"] else 1.0
+    number = -number if match["sign"] == "-" else number
+    value = number * (math.pi if match["pi"] else 1.0) / float(match["divisor"] or 1)
+    unit_text = (match["unit"] or "").lower()
+    if match["pi"] or unit_text.startswith("rad"):
+        return Angle(value, "radians")
+    return Angle(value, "degrees" if unit_text else None)
+
+
+def read_axis_angle(answer: object) -> tuple[np.ndarray, Angle] | Feedback:
+    """Read a rotation given as ``(axis, angle)``: 3 numbers, then an angle.
+
+    A dict ``{"axis": ..., "angle": ...}`` works too. The axis is *not* normalised here:
+    whether it must be is the judge's business (see :func:`is_unit`). An axis of 4 numbers
+    is refused with a message: that is a quaternion's ``(w, x, y, z)``, not a direction.
+
+    Examples
+    --------
+    >>> axis, angle = read_axis_angle(((0, 0, 1), 45))
+    >>> axis, angle
+    (array([0., 0., 1.]), Angle(value=45.0, unit=None))
+    >>> print(read_axis_angle(((0, 0, 0, 1), 45)))  # doctest: +ELLIPSIS
+    ✗ Not yet. This looks like an axis given as 4 numbers. ...
+    """
+    what, example = "a rotation as (axis, angle)", "((1, 0, 0), 30)"
+    if isinstance(answer, dict) and set(answer) == {"axis", "angle"}:
+        answer = (answer["axis"], answer["angle"])
+    if not isinstance(answer, (list, tuple)) or len(answer) != 2:
+        return expected(what, example, answer)
+    axis_answer, angle_answer = answer
+    if _is_real(axis_answer) and isinstance(angle_answer, (list, tuple, np.ndarray)):
+        return expected(what, example, answer, "in the other order: the axis comes first")
+    if isinstance(axis_answer, (list, tuple, np.ndarray)) and len(axis_answer) == 4:
+        return mistake(
+            "an axis given as 4 numbers",
+            "An axis is a direction in 3D: 3 numbers (x, y, z). Four numbers (w, x, y, z) "
+            "are a quaternion; the axis is the direction of its vector part.",
+        )
+    axis = read_numbers(axis_answer, 3, "an axis (x, y, z) first", example)
+    if isinstance(axis, Feedback):
+        return axis
+    if not np.any(axis):
+        return expected(what, example, answer, "but the axis (0, 0, 0) has no direction")
+    angle = read_angle(angle_answer)
+    return angle if isinstance(angle, Feedback) else (axis, angle)
