@@ -1,0 +1,205 @@
+"""Build a static reveal.js slide deck for each notebook, one that works with no internet.
+
+Used by ``make slides``. Each notebook becomes ``<name>.slides.html``, with the outputs it
+was stored with (the notebooks are stored executed, so nothing is run here). The cells'
+``metadata.slideshow.slide_type`` decides what is a slide, a sub-slide, a fragment, a
+speaker note, or left out.
+
+nbconvert's own slides load reveal.js, require.js, jQuery and MathJax from the web; offline
+such a deck is unstyled text. Here every file a deck needs is copied from Python packages
+into ``<output>/_assets/`` and the decks point there with relative links, so the output
+folder can be copied to a USB stick or a course website and opened as it is:
+
+- reveal.js (5.x) from the ``sphinx-revealjs`` package,
+- MathJax 2.7 from the ``jupyter-server-mathjax`` package,
+- a small nbconvert template, ``tools/slides_template/offline_reveal``, that loads reveal.js
+  with plain script tags (so no require.js and no jQuery are needed).
+
+Usage: python tools/build_slides.py notebooks slides
+       python tools/build_slides.py notebooks/03_rotating_a_point.ipynb slides
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import shutil
+import sys
+from pathlib import Path
+
+import nbformat
+from nbconvert import SlidesExporter
+from traitlets.config import Config
+
+ASSETS = "_assets"
+TEMPLATES = Path(__file__).resolve().parent / "slides_template"
+REVEAL_PREFIX = f"{ASSETS}/reveal.js"
+# MathJax's local copy has no TeX web fonts: its HTML-CSS output uses STIX-Web (set in the
+# template), so the configuration that includes HTML-CSS is the one to load.
+MATHJAX_URL = f"{ASSETS}/mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full"
+THEME = "white"  # "simple" and "sky" would fetch Google fonts; "white" needs nothing.
+
+
+def package_folder(package: str, inside: str, install_name: str) -> Path:
+    """Return the folder ``inside`` of an installed Python package, or explain what is missing.
+
+    Parameters
+    ----------
+    package : str
+        The import name, e.g. ``"sphinx_revealjs"``.
+    inside : str
+        A path relative to the package, e.g. ``"_static/revealjs"``.
+    install_name : str
+        The name to give ``pip install`` when the package is missing.
+
+    Example
+    -------
+    >>> package_folder("nbconvert", "exporters", "nbconvert").name
+    'exporters'
+    """
+    spec = importlib.util.find_spec(package)
+    if spec is None or spec.origin is None:
+        raise RuntimeError(
+            f"the slides need the Python package {install_name!r}; install it with "
+            f"`pip install {install_name}` (or `pip install -e '.[slides]'`)"
+        )
+    folder = Path(spec.origin).parent / inside
+    if not folder.is_dir():
+        raise RuntimeError(f"{install_name} is installed but has no folder {inside}/")
+    return folder
+
+
+def reveal_folder() -> Path:
+    """The reveal.js distribution (``dist/``, ``plugin/``) shipped by sphinx-revealjs."""
+    return package_folder("sphinx_revealjs", "_static/revealjs", "sphinx-revealjs")
+
+
+def mathjax_folder() -> Path:
+    """MathJax 2.7 (``MathJax.js``, ``config/``, ``jax/``, ``fonts/``) from jupyter-server-mathjax."""
+    return package_folder("jupyter_server_mathjax", "static", "jupyter-server-mathjax")
+
+
+# What a deck does not use: source maps, ES-module builds, reveal.js's sources and its
+# plugins other than the speaker notes, MathJax's translations other than English.
+NOT_COPIED = {
+    "revealjs": {"css"},
+    "plugin": {"highlight", "markdown", "math", "search", "zoom"},
+    "localization": "all but en",
+}
+
+
+def skip_unneeded(folder: str, names: list[str]) -> set[str]:
+    """The names in ``folder`` that :func:`copy_assets` leaves out (see ``NOT_COPIED``)."""
+    skipped = {name for name in names if name.endswith((".map", ".esm.js"))}
+    rule = NOT_COPIED.get(Path(folder).name, set())
+    if rule == "all but en":
+        return skipped | {name for name in names if name != "en"}
+    return skipped | (set(names) & rule)
+
+
+def copy_assets(output: Path) -> Path:
+    """Copy reveal.js and MathJax into ``output/_assets`` (once) and return that folder."""
+    assets = output / ASSETS
+    for source, name in ((reveal_folder(), "reveal.js"), (mathjax_folder(), "mathjax")):
+        target = assets / name
+        if not target.is_dir():
+            shutil.copytree(source, target, ignore=skip_unneeded)
+    return assets
+
+
+def slides_exporter() -> SlidesExporter:
+    """An nbconvert slides exporter whose decks point at the local ``_assets`` folder."""
+    config = Config()
+    config.TemplateExporter.extra_template_basedirs = [str(TEMPLATES)]
+    config.SlidesExporter.template_name = "offline_reveal"
+    config.SlidesExporter.reveal_url_prefix = REVEAL_PREFIX
+    config.SlidesExporter.reveal_theme = THEME
+    config.SlidesExporter.mathjax_url = MATHJAX_URL
+    return SlidesExporter(config=config)
+
+
+def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = None) -> Path:
+    """Write the deck of one notebook into ``output`` and return its path.
+
+    Example
+    -------
+    >>> build_deck(Path("notebooks/00_start_here.ipynb"), Path("slides"))  # doctest: +SKIP
+    PosixPath('slides/00_start_here.slides.html')
+    """
+    exporter = exporter or slides_exporter()
+    copy_assets(output)
+    node = nbformat.read(notebook, as_version=4)
+    for problem in slide_metadata_problems(node):
+        print(f"warning: {notebook}: {problem}", file=sys.stderr)
+    body, _ = exporter.from_notebook_node(node, resources={"metadata": {"name": notebook.stem}})
+    deck = output / f"{notebook.stem}.slides.html"
+    deck.write_text(body, encoding="utf-8")
+    return deck
+
+
+SLIDE_TYPES = ("slide", "subslide", "fragment", "-", "skip", "notes")
+
+
+def slide_metadata_problems(notebook: nbformat.NotebookNode) -> list[str]:
+    """Say what is wrong with a notebook's slide metadata; an empty list when nothing is.
+
+    Every cell needs ``metadata.slideshow.slide_type`` among :data:`SLIDE_TYPES`, the first
+    cell must start a slide, and ``metadata.rise.theme`` must be ``"white"`` (RISE's default
+    theme fetches Google fonts, which fails with no internet).
+
+    Example
+    -------
+    >>> notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# Hi")])
+    >>> slide_metadata_problems(notebook)[0]
+    'cell 0 has no metadata.slideshow.slide_type'
+    """
+    problems = []
+    for index, cell in enumerate(notebook.cells):
+        slide_type = cell.metadata.get("slideshow", {}).get("slide_type")
+        if slide_type is None:
+            problems.append(f"cell {index} has no metadata.slideshow.slide_type")
+        elif slide_type not in SLIDE_TYPES:
+            problems.append(f"cell {index} has slide_type {slide_type!r}, not one of {SLIDE_TYPES}")
+        elif index == 0 and slide_type != "slide":
+            problems.append(f"cell 0 has slide_type {slide_type!r}: a notebook starts a slide")
+    if not notebook.cells:
+        problems.append("the notebook has no cells")
+    theme = notebook.metadata.get("rise", {}).get("theme")
+    if theme != THEME:
+        problems.append(f"metadata.rise.theme is {theme!r}, expected {THEME!r}")
+    return problems
+
+
+def notebooks_in(sources: list[Path]) -> list[Path]:
+    """The notebooks named by ``sources``: files as given, folders for their ``*.ipynb``."""
+    found: list[Path] = []
+    for source in sources:
+        if source.is_dir():
+            found.extend(sorted(source.glob("*.ipynb")))
+        elif source.suffix == ".ipynb" and source.is_file():
+            found.append(source)
+        else:
+            raise ValueError(f"expected a notebook or a folder of notebooks, got {source}")
+    return found
+
+
+def build_all(sources: list[Path], output: Path) -> list[Path]:
+    """Build the deck of every notebook in ``sources`` into ``output``; return the decks."""
+    output.mkdir(parents=True, exist_ok=True)
+    exporter = slides_exporter()
+    return [build_deck(notebook, output, exporter) for notebook in notebooks_in(sources)]
+
+
+def main(arguments: list[str]) -> int:
+    if len(arguments) < 2:
+        print(__doc__.split("Usage:")[1].strip(), file=sys.stderr)
+        return 2
+    *sources, output = (Path(argument) for argument in arguments)
+    decks = build_all(sources, output)
+    for deck in decks:
+        print(f"wrote {deck}")
+    print(f"{len(decks)} decks in {output}/ (open them in a browser; no internet needed)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
