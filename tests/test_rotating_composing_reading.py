@@ -17,6 +17,10 @@ from quatlesson.composition import (
     multiplication_count,
     rotate_with_products,
 )
+from quatlesson.exercises import all_exercises, check
+from quatlesson.exercises.composing import QUARTER_X, QUARTER_Y, QUARTER_Z
+from quatlesson.exercises.reading import QUIZ, quiz_ids
+from quatlesson.exercises.rotating import CYCLIC
 
 RNG_SEED = 0
 
@@ -148,3 +152,189 @@ def test_axis_from_matrix_refuses_a_non_rotation():
         axis_from_matrix(np.diag([1.0, 1.0, -1.0]))
     with pytest.raises(ValueError, match="shape"):
         axis_from_matrix(np.eye(2))
+
+
+# ----- the extra exercises of notebooks 03-05 ---------------------------------------------
+
+S = 1 / math.sqrt(3)
+OWN_EXERCISES = [
+    "half-turn-x",
+    "other-quaternion",
+    "rotate-diagonal",
+    "composed-axis-angle",
+    "undo-composition",
+    *quiz_ids(),
+]
+ODD_ANSWERS = [
+    None,
+    "",
+    "not an answer",
+    float("nan"),
+    math.inf,
+    1j,
+    True,
+    [],
+    [[1, 2], [3, 4]],
+    (1, 2),
+    np.zeros((2, 2)),
+    {"a": 1},
+    object(),
+]
+
+
+def test_own_exercises_are_registered_with_their_descriptions():
+    registered = {e.id: e for e in all_exercises()}
+    for exercise_id in OWN_EXERCISES:
+        found = registered[exercise_id]
+        assert found.task and found.accepts and found.mistakes
+
+
+@pytest.mark.parametrize("exercise_id", OWN_EXERCISES)
+@pytest.mark.parametrize("answer", ODD_ANSWERS, ids=repr)
+def test_odd_answers_get_a_not_yet_that_says_what_is_expected(exercise_id, answer):
+    feedback = check(exercise_id, answer)
+    assert not feedback.correct
+    assert "could not read" not in feedback.message  # the judge handled it itself
+    assert "Expected" in feedback.message or "This looks like" in feedback.message
+
+
+def verdict(exercise_id, answer):
+    feedback = check(exercise_id, answer)
+    return feedback.correct, feedback.message
+
+
+@pytest.mark.parametrize("answer", [i, -i, (0, 1, 0, 0), "i", "-i", Quaternion(0.0, 1.0, 0, 0)])
+def test_half_turn_x_accepts_i_and_minus_i(answer):
+    assert check("half-turn-x", answer).correct
+
+
+@pytest.mark.parametrize(
+    "answer, named",
+    [
+        (-1, "full angle"),
+        (Quaternion(math.cos(90), math.sin(90), 0, 0), "degrees given to cos and sin"),
+        (j, "about y"),
+        (-k, "about z"),
+    ],
+)
+def test_half_turn_x_names_the_mistakes(answer, named):
+    correct, message = verdict("half-turn-x", answer)
+    assert not correct and named in message
+
+
+def test_half_turn_x_says_the_norm_of_a_non_unit_answer():
+    correct, message = verdict("half-turn-x", 2 * i)
+    assert not correct and "norm is 2" in message
+
+
+def test_other_quaternion_accepts_only_minus_q():
+    assert check("other-quaternion", -CYCLIC).correct
+    assert check("other-quaternion", (-0.5, -0.5, -0.5, -0.5)).correct
+    assert "q itself" in verdict("other-quaternion", CYCLIC)[1]
+    assert "conjugate" in verdict("other-quaternion", CYCLIC.conjugate())[1]
+    assert "multiple of q" in verdict("other-quaternion", 2 * CYCLIC)[1]
+    assert not check("other-quaternion", i).correct
+
+
+def test_rotate_diagonal_answer_is_the_cyclic_permutation():
+    assert check("rotate-diagonal", (3, 1, 2)).correct
+    feedback = check("rotate-diagonal", 3 * i + j + 2 * k)
+    assert feedback.correct and "pure quaternion" in feedback.message
+
+
+def test_rotate_diagonal_names_the_mistakes():
+    q_unit = Quaternion.from_axis_angle((1, 1, 1), 120, degrees=True)
+    p = Quaternion.from_point((1, 2, 3))
+    inverse = (q_unit.conjugate() * p * q_unit).vector
+    assert "other way" in verdict("rotate-diagonal", inverse)[1]
+    full = Quaternion.from_axis_angle((1, 1, 1), 240, degrees=True).rotate((1, 2, 3))
+    assert "other way" in verdict("rotate-diagonal", full)[1]
+    half = math.radians(60)
+    q_raw = Quaternion(math.cos(half), math.sin(half), math.sin(half), math.sin(half))
+    assert "not normalised" in verdict("rotate-diagonal", (q_raw * p * q_raw.conjugate()).vector)[1]
+    q_deg = Quaternion(math.cos(60), *(math.sin(60) * S for _ in range(3)))
+    assert "degrees" in verdict("rotate-diagonal", (q_deg * p * q_deg.conjugate()).vector)[1]
+    assert "not rotated" in verdict("rotate-diagonal", (1, 2, 3))[1]
+    assert "keeps lengths" in verdict("rotate-diagonal", (6, 2, 4))[1]
+    assert "wrong direction" in verdict("rotate-diagonal", (3, 2, 1))[1]
+    assert "scalar part" in verdict("rotate-diagonal", Quaternion(1, 3, 1, 2))[1]
+
+
+@pytest.mark.parametrize(
+    "answer",
+    [((S, -S, S), 120), ((-S, S, -S), 240), ((S, -S, S), "2*pi/3"), ((S, -S, S), 2.0944),
+     ((-S, S, -S), -120), {"axis": (S, -S, S), "angle": 120}],
+)
+def test_composed_axis_angle_accepts_every_way_of_saying_it(answer):
+    assert check("composed-axis-angle", answer).correct
+
+
+def test_composed_axis_angle_agrees_with_the_quaternion():
+    axis, angle = (QUARTER_X * QUARTER_Z).to_axis_angle(degrees=True)
+    assert check("composed-axis-angle", (tuple(axis), angle)).correct
+    assert np.allclose(axis, (S, -S, S)) and math.isclose(angle, 120)
+
+
+@pytest.mark.parametrize(
+    "answer, named",
+    [
+        (((S, S, S), 120), "order reversed"),
+        (((S, -S, S), 60), "factor 2 forgotten"),
+        (((1, -1, 1), 120), "not normalised"),
+        (((0, 0, 0, 1), 120), "4 numbers"),
+    ],
+)
+def test_composed_axis_angle_names_the_mistakes(answer, named):
+    correct, message = verdict("composed-axis-angle", answer)
+    assert not correct and named in message
+
+
+def test_undo_composition():
+    undo = QUARTER_X.conjugate() * QUARTER_Y.conjugate()
+    assert check("undo-composition", undo).correct
+    assert check("undo-composition", -undo).correct
+    # it really undoes: first q1, then q2, then the answer gives every point back
+    p = np.array([0.3, -1.2, 2.0])
+    assert np.allclose(undo.rotate(QUARTER_Y.rotate(QUARTER_X.rotate(p))), p)
+    wrong = QUARTER_Y.conjugate() * QUARTER_X.conjugate()
+    assert "q2* q1*" in verdict("undo-composition", wrong)[1]
+    assert "itself" in verdict("undo-composition", QUARTER_Y * QUARTER_X)[1]
+    assert "q1 q2" in verdict("undo-composition", QUARTER_X * QUARTER_Y)[1]
+
+
+@pytest.mark.parametrize(
+    "exercise_id, answers",
+    [
+        ("read-half-turn", [((0, 0, 1), 180), ((0, 0, -1), 180), ((0, 0, 1), "pi")]),
+        ("read-minus-q", [((1, 0, 0), 90), ((-1, 0, 0), 270), ((1, 0, 0), "90°")]),
+        ("read-third-turn", [((S, S, S), 120), ((-S, -S, -S), 240)]),
+        ("read-not-unit", [((0, 0, 1), 90), ((0, 0, 1), math.pi / 2)]),
+        ("read-identity", [(None, 0), ((0, 0, 0), 0), ((1, 0, 0), 0), ((0, 1, 0), 360)]),
+    ],
+)
+def test_reading_quiz_accepts_equivalent_answers(exercise_id, answers):
+    for answer in answers:
+        assert check(exercise_id, answer).correct, answer
+
+
+def test_reading_quiz_answers_match_to_axis_angle():
+    for exercise_id, (q, _) in QUIZ.items():
+        axis, angle = q.to_axis_angle(degrees=True)
+        assert check(exercise_id, (tuple(axis), angle)).correct, exercise_id
+
+
+@pytest.mark.parametrize(
+    "exercise_id, answer, named",
+    [
+        ("read-half-turn", ((0, 0, 1), 90), "factor 2 forgotten"),
+        ("read-third-turn", ((S, S, S), 60), "factor 2 forgotten"),
+        ("read-third-turn", ((1, 1, 1), 120), "not normalised"),
+        ("read-third-turn", ((-S, -S, -S), 120), "other way"),
+        ("read-minus-q", ((-1, 0, 0), 90), "other way"),
+        ("read-not-unit", ((0, 0, 1), 0), "not normalised"),
+        ("read-identity", ((0, 0, 1), 90), "a turn by something"),
+    ],
+)
+def test_reading_quiz_names_the_mistakes(exercise_id, answer, named):
+    correct, message = verdict(exercise_id, answer)
+    assert not correct and named in message

@@ -12,5 +12,7 @@ False
 
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import Exercise, all_exercises, check, exercise
+from quatlesson.exercises import basics  # noqa: F401 (the lecture page's own exercises)
+from quatlesson.exercises import composing, reading, rotating  # noqa: F401 (notebooks 03-05)
 
 __all__ = ["Exercise", "Feedback", "all_exercises", "check", "exercise"]

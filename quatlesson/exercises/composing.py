@@ -1,0 +1,156 @@
+"""Exercises of notebook 04 (composing rotations), beyond ``compose``: the axis and angle
+of a combination, read off its quaternion, and the quaternion that undoes a combination.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+from quatlesson.exercises.answers import (
+    Angle,
+    is_unit,
+    mistake,
+    read_axis_angle,
+    same_up_to_sign,
+)
+from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.registry import exercise
+from quatlesson.exercises.rotating import Mistake, judge_quaternion
+from quatlesson.quaternion import Quaternion
+
+QUARTER_X = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
+QUARTER_Y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
+QUARTER_Z = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+
+
+def rotation_of(axis: object, angle: Angle) -> list[Quaternion]:
+    """The rotations an ``(axis, angle)`` answer may mean: the angle read in radians and,
+    when its unit was not said, in degrees too. The axis is normalised here.
+
+    Examples
+    --------
+    >>> [str(q) for q in rotation_of((0, 0, 2), Angle(180.0, "degrees"))]
+    ['k']
+    """
+    return [Quaternion.from_axis_angle(axis, radians) for radians in angle.candidates()]
+
+
+def judge_axis_angle(
+    answer: object, right: Quaternion, praise: str, mistakes: Sequence[Mistake]
+) -> Feedback:
+    """Judge an ``(axis, angle)`` answer against the rotation ``right`` (any equivalent
+    pair counts: ``(-axis, -angle)``, or the angle plus a whole turn), naming the
+    rotations that classic mistakes give. The axis must be a unit vector.
+
+    Examples
+    --------
+    >>> judge_axis_angle(((0, 0, 1), 90), QUARTER_Z, "Right.", []).correct
+    True
+    >>> judge_axis_angle(((0, 0, 1), -270), QUARTER_Z, "Right.", []).correct
+    True
+    """
+    read = read_axis_angle(answer)
+    if isinstance(read, Feedback):
+        return read
+    axis, angle = read
+    meanings = rotation_of(axis, angle)
+    if any(same_up_to_sign(q, right) for q in meanings):
+        if not is_unit(axis):
+            return mistake(
+                "the axis not normalised",
+                "The direction and angle are right, but give the axis as a unit vector: "
+                "divide it by its length.",
+            )
+        return Feedback(True, praise)
+    for value, looks_like, how_to_think in mistakes:
+        if any(same_up_to_sign(q, value) for q in meanings):
+            return mistake(looks_like, how_to_think)
+    return Feedback(
+        False,
+        "That is a different rotation. Read the axis and angle off q: "
+        "θ = 2·atan2(|v|, w) and axis = v / |v|, where v is q's vector part.",
+    )
+
+
+# ----- the axis and angle of a combination -----------------------------------------------
+
+#: First 90° about z, then 90° about x: the single quaternion q_x q_z.
+Z_THEN_X = QUARTER_X * QUARTER_Z
+
+
+@exercise(
+    "composed-axis-angle",
+    task="Turn 90° about z, then 90° about x. As one rotation, what are its axis "
+    "(a unit vector) and its angle? Answer (axis, angle in degrees).",
+    accepts="(axis, angle): 3 numbers then an angle, e.g. ((1, 0, 0), 30); the angle in "
+    "degrees, or text such as '2*pi/3'",
+    mistakes="the order reversed (q_z q_x); half the angle (the factor 2 forgotten); "
+    "the axis not normalised",
+)
+def judge_composed_axis_angle(answer: object) -> Feedback:
+    """Judge the axis and angle of "first 90° about z, then 90° about x": 120° about
+    (1, -1, 1)/√3.
+
+    Examples
+    --------
+    >>> import math
+    >>> s = 1 / math.sqrt(3)
+    >>> judge_composed_axis_angle(((s, -s, s), 120)).correct
+    True
+    """
+    half = Quaternion.from_axis_angle(Z_THEN_X.vector, 60, degrees=True)
+    return judge_axis_angle(
+        answer,
+        Z_THEN_X,
+        "q = q_x q_z = 0.5 + 0.5i - 0.5j + 0.5k: w = 0.5 = cos 60°, so θ = 120°, and the "
+        "axis is the direction of (0.5, -0.5, 0.5). Two quarter turns make a third of a turn.",
+        [
+            (QUARTER_Z * QUARTER_X, "the order reversed",
+             "q_z q_x is first x, then z. 'First q1, then q2' is q2 q1: the first rotation "
+             "stands next to p."),
+            (half, "half the angle (the factor 2 forgotten)",
+             "w = cos(θ/2): the angle is twice the one whose cosine is w."),
+        ],
+    )
+
+
+# ----- undoing a combination -------------------------------------------------------------
+
+#: First 90° about x, then 90° about y: q_y q_x; its inverse is q_x* q_y*.
+X_THEN_Y = QUARTER_Y * QUARTER_X
+
+
+@exercise(
+    "undo-composition",
+    task="q1 = 90° about x, q2 = 90° about y. Give the single unit quaternion that "
+    "undoes 'first q1, then q2', i.e. brings every point back.",
+    accepts="a Quaternion, 4 numbers (w, x, y, z), or text such as '1 + 2i'",
+    mistakes="q2* q1* (the undoing done in the wrong order); q2 q1 itself (no conjugate); "
+    "q1 q2",
+)
+def judge_undo_composition(answer: object) -> Feedback:
+    """Judge the inverse of "first q1, then q2": ``(q2 q1)* = q1* q2*``.
+
+    Examples
+    --------
+    >>> judge_undo_composition(QUARTER_X.conjugate() * QUARTER_Y.conjugate()).correct
+    True
+    >>> judge_undo_composition(QUARTER_Y.conjugate() * QUARTER_X.conjugate()).correct
+    False
+    """
+    return judge_quaternion(
+        answer,
+        X_THEN_Y.conjugate(),
+        "(q2 q1)* = q1* q2*: to undo, turn back q2 first, then q1, like taking off shoes "
+        "after socks. It is 0.5 - 0.5i - 0.5j + 0.5k.",
+        [
+            (QUARTER_Y.conjugate() * QUARTER_X.conjugate(), "q2* q1*",
+             "That undoes q1 first, but q2 was done last, so it must be undone first: "
+             "the conjugate of a product reverses the order, (q2 q1)* = q1* q2*."),
+            (X_THEN_Y, "q2 q1 itself", "That does the combination again. Undo it: conjugate."),
+            (QUARTER_X * QUARTER_Y, "q1 q2",
+             "That is first q2, then q1, forwards. To undo q2 q1, conjugate it."),
+            (Quaternion(1, 0, 0, 0), "the identity", "The identity does nothing; it undoes "
+             "nothing. Conjugate q2 q1."),
+        ],
+    )
