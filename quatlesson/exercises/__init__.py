@@ -10,6 +10,8 @@ Examples
 False
 """
 
+# Importing each part's module registers its exercises.
+from quatlesson.exercises import basics  # noqa: F401
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import Exercise, all_exercises, check, exercise
 from quatlesson.exercises import basics  # noqa: F401 (the lecture page's own exercises)

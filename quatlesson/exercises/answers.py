@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from numbers import Real
 
@@ -131,6 +132,46 @@ def mistake(looks_like: str, how_to_think: str) -> Feedback:
     ✗ Not yet. This looks like the full angle. q = cos(θ/2) + sin(θ/2)(axis): half the angle.
     """
     return Feedback(False, f"This looks like {looks_like}. {how_to_think}")
+
+
+def find_mistake(
+    value: object,
+    known_mistakes: list[tuple[object, Feedback]],
+    same: Callable[[object, object], bool] | None = None,
+    otherwise: Feedback | None = None,
+) -> Feedback | None:
+    """The ``Feedback`` of the first known mistake whose wrong value matches ``value``.
+
+    Returns ``otherwise`` (``None`` by default) when no known mistake matches. Pass the
+    general "not yet" message there rather than writing ``find_mistake(...) or feedback``:
+    a ``Feedback`` that is not correct is falsy, so ``or`` would skip the mistake found.
+
+    Parameters
+    ----------
+    value : object
+        The student's answer, already read (a Quaternion, an array, a complex number...).
+    known_mistakes : list of (wrong value, Feedback) pairs
+        What each classic mistake produces, computed the way the student would compute it.
+    same : callable, optional
+        How to compare, ``close`` by default (``same_up_to_sign`` for rotations).
+    otherwise : Feedback, optional
+        What to return when the answer matches no known mistake.
+
+    Examples
+    --------
+    >>> wrong_way = mistake("a turn the wrong way", "Check the sign of the angle.")
+    >>> print(find_mistake(2 - 1j, [(2 - 1j, wrong_way)]))
+    ✗ Not yet. This looks like a turn the wrong way. Check the sign of the angle.
+    >>> find_mistake(5j, [(2 - 1j, wrong_way)]) is None
+    True
+    >>> print(find_mistake(5j, [(2 - 1j, wrong_way)], otherwise=Feedback(False, "Try again.")))
+    ✗ Not yet. Try again.
+    """
+    same = close if same is None else same
+    for wrong_value, feedback in known_mistakes:
+        if same(value, wrong_value):
+            return feedback
+    return otherwise
 
 
 # ----- numbers ------------------------------------------------------------------------------
@@ -278,7 +319,9 @@ def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | 
     if isinstance(answer, str):
         parsed = parse_quaternion(answer)
         if parsed is None:
-            return expected(what, _EXAMPLE_QUATERNION, answer, "which does not read as a quaternion")
+            return expected(
+                what, _EXAMPLE_QUATERNION, answer, "which does not read as a quaternion"
+            )
         return parsed
     if isinstance(answer, (complex, np.complexfloating)):
         return expected(
@@ -293,6 +336,24 @@ def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | 
         return number if isinstance(number, Feedback) else Quaternion(number)
     values = read_numbers(answer, 4, what + " (w, x, y, z)", _EXAMPLE_QUATERNION)
     return values if isinstance(values, Feedback) else Quaternion(*values)
+
+
+def looks_like_quaternion(answer: object) -> bool:
+    """True for a ``Quaternion`` or a flat tuple, list or array of 4 real numbers.
+
+    Useful where the expected answer is something else (a point, an axis and angle) but a
+    student may well give a quaternion, so that the judge can say so.
+
+    Examples
+    --------
+    >>> looks_like_quaternion((0, 0, 1, 2)), looks_like_quaternion(((0, 1, 0), 90))
+    (True, False)
+    """
+    if isinstance(answer, Quaternion):
+        return True
+    if isinstance(answer, (list, tuple, np.ndarray)) and len(answer) == 4:
+        return all(_is_real(item) for item in answer)
+    return False
 
 
 def same_up_to_sign(p: Quaternion, q: Quaternion, tol: float = TOLERANCE) -> bool:
@@ -376,7 +437,9 @@ def pure_quaternion_note(answer: object) -> str:
     if not isinstance(answer, Quaternion):
         return ""
     x, y, z = (_tidy(v) for v in (answer.x, answer.y, answer.z))
-    return f" (You gave the pure quaternion {answer}: the point is its vector part, ({x}, {y}, {z}).)"
+    return (
+        f" (You gave the pure quaternion {answer}: the point is its vector part, ({x}, {y}, {z}).)"
+    )
 
 
 def _tidy(value: float) -> str:
