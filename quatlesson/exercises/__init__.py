@@ -11,10 +11,8 @@ False
 """
 
 # Importing each part's module registers its exercises.
-from quatlesson.exercises import basics  # noqa: F401
+from quatlesson.exercises import basics, composing, reading, rotating  # noqa: F401
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import Exercise, all_exercises, check, exercise
-from quatlesson.exercises import basics  # noqa: F401 (the lecture page's own exercises)
-from quatlesson.exercises import composing, reading, rotating  # noqa: F401 (notebooks 03-05)
 
 __all__ = ["Exercise", "Feedback", "all_exercises", "check", "exercise"]
