@@ -277,7 +277,7 @@ class Quaternion:
         No norm check: callers check first. A quaternion with no vector part (1 or -1)
         has no axis of its own; the x axis is used, as in :meth:`to_axis_angle`.
         """
-        length = math.sqrt(self.x**2 + self.y**2 + self.z**2)
+        length = math.hypot(self.x, self.y, self.z)
         half_angle = math.atan2(length, self.w)
         if length == 0:
             axis = (1.0, 0.0, 0.0)
@@ -454,7 +454,7 @@ class Quaternion:
             raise ValueError("the zero quaternion is not a rotation: it has no axis or angle")
         q = -self if self.w < 0 else self
         v = q.vector
-        length = float(np.linalg.norm(v))
+        length = math.hypot(*v)  # hypot: no underflow for tiny vector parts
         angle = 2 * math.atan2(length, float(q.w))
         if length == 0:
             return np.array([1.0, 0.0, 0.0]), 0.0
@@ -585,7 +585,7 @@ def _vector3(values: object, name: str) -> tuple[float, float, float]:
 
 def _unit_axis(axis: object) -> tuple[float, float, float]:
     x, y, z = _vector3(axis, "axis")
-    length = math.sqrt(x * x + y * y + z * z)
+    length = math.hypot(x, y, z)
     if length == 0:
         raise ValueError("the axis (0, 0, 0) has no direction: give a non-zero axis")
     return x / length, y / length, z / length

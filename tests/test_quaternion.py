@@ -513,6 +513,18 @@ def test_to_axis_angle_ignores_the_norm():
     assert math.isclose(angle, math.pi / 2)
 
 
+def test_to_axis_angle_of_a_tiny_vector_part_gives_a_unit_axis():
+    # 1e-162 squared underflows: the length must be found without squaring.
+    axis, angle = Quaternion(1.0, 1e-162, 0.0, 0.0).to_axis_angle()
+    np.testing.assert_array_equal(axis, [1.0, 0.0, 0.0])
+    assert angle == 2e-162
+
+
+def test_from_axis_angle_with_a_tiny_axis_still_has_its_direction():
+    q = Quaternion.from_axis_angle((0, 0, 1e-200), math.pi / 2)
+    assert isclose(q, Z90, 1e-15)
+
+
 def test_to_axis_angle_of_zero_is_refused():
     with pytest.raises(ValueError, match="zero quaternion is not a rotation"):
         Quaternion(0, 0, 0, 0).to_axis_angle()
