@@ -1,0 +1,74 @@
+"""How long one frame of each widget view takes: the update plus a full redraw to PNG.
+
+A slider feels immediate when a frame takes well under 100 ms for a 2D view and under
+150 ms for a 3D one. For each view this script moves it through a series of values and
+times, per frame, ``view.update(**values)`` followed by a complete Agg render to PNG at
+the widgets' resolution (exactly what an inline widget does on each slider step). It
+prints the median and the best frame time; the best is what the code costs, the median
+includes whatever else the machine is doing.
+
+Usage: python benchmarks/bench_frames.py
+
+To add a view, append one line to VIEWS: a name, "2D" or "3D", a function making the
+view (anything with ``.figure`` and ``.update(**values)``), and the values to step through.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+from quatlesson import Quaternion  # noqa: E402
+from quatlesson.plotting import figure_png, plot_rotation  # noqa: E402
+from quatlesson.widgets import PICTURE_DPI, plane_frame, products_frame  # noqa: E402
+
+TARGET_MS = {"2D": 100.0, "3D": 150.0}
+
+ANGLES = range(0, 360, 10)
+
+VIEWS = [
+    ("01 plane (angle slider)", "2D",
+     lambda: plane_frame(0, degrees=True),
+     [{"angle": a} for a in ANGLES]),
+    ("02 products (8 sliders)", "2D",
+     lambda: products_frame((1, 2, 0, 0), (3, 0, 4, 0)),
+     [{"p": (1, n % 5, 0, 0), "q": (3, 0, 4, n % 3)} for n in range(36)]),
+    ("plotting.plot_rotation (3D F + axis)", "3D",
+     lambda: plot_rotation(Quaternion(1, 0, 0, 0)),
+     [{"q": Quaternion.from_axis_angle((1, 1, 0), a, degrees=True)} for a in ANGLES]),
+]
+
+
+def time_view(make, steps: list[dict]) -> tuple[float, float, float]:
+    """(first frame, median frame, best frame) in milliseconds."""
+    start = time.perf_counter()
+    view = make()
+    figure_png(view.figure, dpi=PICTURE_DPI)
+    first = (time.perf_counter() - start) * 1000
+    times = []
+    for values in steps:
+        start = time.perf_counter()
+        view.update(**values)
+        figure_png(view.figure, dpi=PICTURE_DPI)
+        times.append((time.perf_counter() - start) * 1000)
+    plt.close(view.figure)
+    return first, statistics.median(times), min(times)
+
+
+def main() -> None:
+    print(f"{'view':40} {'kind':4} {'first':>8} {'median':>8} {'best':>8}  target")
+    for name, kind, make, steps in VIEWS:
+        first, median, best = time_view(make, steps)
+        verdict = "ok" if median < TARGET_MS[kind] else "SLOW"
+        print(f"{name:40} {kind:4} {first:7.1f}ms {median:7.1f}ms {best:7.1f}ms"
+              f"  < {TARGET_MS[kind]:.0f} ms: {verdict}")
+
+
+if __name__ == "__main__":
+    main()

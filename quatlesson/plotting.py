@@ -1,0 +1,863 @@
+"""Drawing the course's pictures: the plane, 3D axes, points, arrows and a solid "F".
+
+Every figure of the course is drawn with these functions, so they all look the same:
+x is red, y is green, z is blue, every axis is labelled, the aspect is equal and each
+figure has a title. Importing this module imports matplotlib (importing ``quatlesson``
+does not).
+
+The pieces, from small to large:
+
+* 2D: :func:`plane_axes` (a labelled complex plane), :func:`draw_points_2d`,
+  :func:`draw_arrow_2d`, :func:`draw_polygon_2d`, :func:`plot_plane` (all of it at once),
+  :func:`letter_f_outline` (the asymmetric shape the course turns).
+* 3D: :func:`space_axes` (labelled 3D axes), :func:`draw_coordinate_axes`,
+  :func:`draw_points_3d`, :func:`draw_vector_3d` (an :class:`Arrow3D`),
+  :func:`draw_rotation_axis` (a :class:`RotationAxisArrow`), :func:`letter_f_solid`
+  (a :class:`Solid` with coloured faces), :func:`draw_solid` (a :class:`SolidArtist`).
+* One call for "the object turned by q, with q's axis": :func:`plot_rotation`, which
+  returns a :class:`RotationScene`; ``scene.update(q)`` moves its artists in place, which
+  is what makes a slider feel immediate.
+* :func:`figure_png`: a figure as PNG bytes (what the widgets and the benchmarks use).
+
+Artists are updated in place rather than redrawn: each ``draw_*`` function returns the
+artist it made, and each artist class has a ``set_*`` method that moves it.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+# pyplot is used only to create figures, so that whichever backend the notebook chose
+# (inline or ipympl's widget) gives them their canvas.
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.collections import PathCollection
+from matplotlib.figure import Figure
+from matplotlib.patches import FancyArrow, Polygon
+from mpl_toolkits.mplot3d import Axes3D
+from mpl_toolkits.mplot3d.art3d import Line3D, Line3DCollection, Poly3DCollection
+
+from quatlesson.quaternion import Quaternion
+
+#: The colour of each coordinate axis, the same in every figure of the course.
+AXIS_COLOURS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
+
+#: The colour of things before a rotation (drawn faint) and after it.
+ORIGINAL_COLOUR = "#7f7f7f"
+ROTATED_COLOUR = "#ff7f0e"
+
+#: The colour of a rotation axis: purple, so it is never mistaken for x, y or z.
+ROTATION_AXIS_COLOUR = "#9467bd"
+
+#: The colours of the solid F's faces: its front (the side you read the F from), its back,
+#: and its edges. Front and back differ, so a half turn that shows the back is visible.
+FRONT_COLOUR = "#ff7f0e"
+BACK_COLOUR = "#8c564b"
+SIDE_COLOUR = "#dddddd"
+
+
+# ----- small shared pieces ---------------------------------------------------------------
+
+
+def new_figure(figsize: tuple[float, float] = (5.0, 5.0)) -> Figure:
+    """A new, empty figure that is not shown until you display it.
+
+    It is made through pyplot with interactive mode off, so under ``%matplotlib widget``
+    it gets ipympl's canvas (a widget you can display where you want) and under
+    ``%matplotlib inline`` it is not printed a second time at the end of the cell.
+
+    Examples
+    --------
+    >>> fig = new_figure((4, 3))
+    >>> fig.get_size_inches().tolist()
+    [4.0, 3.0]
+    >>> plt.close(fig)
+    """
+    with plt.ioff():
+        return plt.figure(figsize=figsize)
+
+
+def figure_png(figure: Figure, dpi: float = 80) -> bytes:
+    """Draw ``figure`` completely with the Agg renderer and return it as PNG bytes.
+
+    Examples
+    --------
+    >>> fig = new_figure((2, 2))
+    >>> figure_png(fig)[:4]
+    b'\\x89PNG'
+    >>> plt.close(fig)
+    """
+    buffer = io.BytesIO()
+    # Light compression: the picture is made on every slider step, and zlib's default
+    # level costs more time than it saves in bytes.
+    figure.savefig(buffer, format="png", dpi=dpi, pil_kwargs={"compress_level": 1})
+    return buffer.getvalue()
+
+
+def as_points_2d(points: object) -> np.ndarray:
+    """Points in the plane as an (N, 2) float array.
+
+    Accepts complex numbers (``1 + 2j`` is the point (1, 2)), one pair ``(x, y)``, or a
+    list/array of pairs.
+
+    Examples
+    --------
+    >>> as_points_2d([1 + 2j, -2 + 1j]).tolist()
+    [[1.0, 2.0], [-2.0, 1.0]]
+    >>> as_points_2d((1, 2)).tolist()
+    [[1.0, 2.0]]
+    """
+    array = np.asarray(points)
+    if np.iscomplexobj(array):
+        array = array.reshape(-1)
+        return np.column_stack([array.real, array.imag]).astype(float)
+    try:
+        array = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"points must be complex numbers or (x, y) pairs, got {points!r}") from None
+    if array.shape == (2,):
+        array = array.reshape(1, 2)
+    if array.ndim != 2 or array.shape[1] != 2:
+        raise ValueError(
+            f"points must be complex numbers or (x, y) pairs, got an array of shape "
+            f"{array.shape}"
+        )
+    return array
+
+
+def as_points_3d(points: object) -> np.ndarray:
+    """Points in space as an (N, 3) float array (one point ``(x, y, z)`` or many).
+
+    Examples
+    --------
+    >>> as_points_3d((1, 0, 2)).tolist()
+    [[1.0, 0.0, 2.0]]
+    """
+    try:
+        array = np.asarray(points, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"points must be (x, y, z) triples, got {points!r}") from None
+    if array.shape == (3,):
+        array = array.reshape(1, 3)
+    if array.ndim != 2 or array.shape[1] != 3:
+        raise ValueError(f"points must be (x, y, z) triples, got an array of shape {array.shape}")
+    return array
+
+
+def _label_points(ax: Axes, points: np.ndarray, labels: Sequence[str] | None, color: str) -> list:
+    """Write each label just above and right of its point; return the Text artists."""
+    if labels is None:
+        return []
+    if len(labels) != len(points):
+        raise ValueError(f"got {len(labels)} labels for {len(points)} points")
+    return [
+        ax.annotate(text, point[:2], xytext=(5, 5), textcoords="offset points", color=color)
+        if points.shape[1] == 2
+        else ax.text(*point, f" {text}", color=color)
+        for point, text in zip(points, labels)
+    ]
+
+
+# ----- the plane -------------------------------------------------------------------------
+
+
+def plane_axes(
+    limit: float = 3.0,
+    title: str = "The complex plane",
+    ax: Axes | None = None,
+    figsize: tuple[float, float] = (5.0, 5.0),
+) -> Axes:
+    """Axes for the plane: x (real part) in red, y (imaginary part) in green, equal aspect.
+
+    Parameters
+    ----------
+    limit : float
+        Both axes run from ``-limit`` to ``limit``.
+    title : str
+        The figure's title.
+    ax : matplotlib Axes, optional
+        Draw into these axes; by default a new figure is made (see :func:`new_figure`).
+    figsize : (width, height) in inches
+        Size of the new figure.
+
+    Examples
+    --------
+    >>> ax = plane_axes(limit=2, title="Points")
+    >>> ax.get_xlabel(), ax.get_ylabel()
+    ('x (real part)', 'y (imaginary part)')
+    >>> plt.close(ax.figure)
+    """
+    if ax is None:
+        ax = new_figure(figsize).add_subplot()
+    ax.set_xlim(-limit, limit)
+    ax.set_ylim(-limit, limit)
+    ax.set_aspect("equal")
+    ax.axhline(0, color=AXIS_COLOURS["x"], linewidth=1)
+    ax.axvline(0, color=AXIS_COLOURS["y"], linewidth=1)
+    ax.set_xlabel("x (real part)", color=AXIS_COLOURS["x"])
+    ax.set_ylabel("y (imaginary part)", color=AXIS_COLOURS["y"])
+    ax.grid(True, alpha=0.3)
+    ax.set_title(title)
+    return ax
+
+
+def draw_points_2d(
+    ax: Axes,
+    points: object,
+    labels: Sequence[str] | None = None,
+    color: str = ROTATED_COLOUR,
+    size: float = 40,
+) -> PathCollection:
+    """Mark points (complex numbers or (x, y) pairs) as dots, with optional labels.
+
+    Move them later with ``artist.set_offsets(as_points_2d(new_points))``.
+
+    Examples
+    --------
+    >>> ax = plane_axes()
+    >>> dots = draw_points_2d(ax, [1 + 2j], labels=["1 + 2i"])
+    >>> dots.get_offsets().tolist()
+    [[1.0, 2.0]]
+    >>> plt.close(ax.figure)
+    """
+    xy = as_points_2d(points)
+    artist = ax.scatter(xy[:, 0], xy[:, 1], s=size, color=color, zorder=3)
+    _label_points(ax, xy, labels, color)
+    return artist
+
+
+def draw_arrow_2d(
+    ax: Axes,
+    end: object,
+    start: object = (0.0, 0.0),
+    color: str = ROTATED_COLOUR,
+    label: str | None = None,
+) -> FancyArrow:
+    """An arrow from ``start`` (default the origin) to ``end``, in the plane.
+
+    Move it later with :func:`set_arrow_2d`.
+
+    Examples
+    --------
+    >>> ax = plane_axes()
+    >>> arrow = draw_arrow_2d(ax, -2 + 1j)
+    >>> arrow_end_2d(arrow).tolist()
+    [-2.0, 1.0]
+    >>> plt.close(ax.figure)
+    """
+    (x0, y0), (x1, y1) = as_points_2d(start)[0], as_points_2d(end)[0]
+    arrow = FancyArrow(
+        x0, y0, x1 - x0, y1 - y0, width=0.02, head_width=0.15, head_length=0.2,
+        length_includes_head=True, color=color, label=label, zorder=3,
+    )
+    ax.add_patch(arrow)
+    arrow.quatlesson_end = np.array([x1, y1])  # remembered for tests and readouts
+    return arrow
+
+
+def set_arrow_2d(arrow: FancyArrow, end: object, start: object = (0.0, 0.0)) -> None:
+    """Move an arrow made by :func:`draw_arrow_2d` so it runs from ``start`` to ``end``."""
+    (x0, y0), (x1, y1) = as_points_2d(start)[0], as_points_2d(end)[0]
+    arrow.set_data(x=x0, y=y0, dx=x1 - x0, dy=y1 - y0)
+    arrow.quatlesson_end = np.array([x1, y1])
+
+
+def arrow_end_2d(arrow: FancyArrow) -> np.ndarray:
+    """Where an arrow made by :func:`draw_arrow_2d` points to, as ``[x, y]``."""
+    return arrow.quatlesson_end.copy()
+
+
+def draw_polygon_2d(
+    ax: Axes,
+    vertices: object,
+    color: str = ROTATED_COLOUR,
+    label: str | None = None,
+    alpha: float = 0.6,
+    linestyle: str = "-",
+) -> Polygon:
+    """A filled polygon through ``vertices`` (complex numbers or (x, y) pairs).
+
+    Move it later with ``polygon.set_xy(as_points_2d(new_vertices))``.
+
+    Examples
+    --------
+    >>> ax = plane_axes()
+    >>> shape = draw_polygon_2d(ax, [0, 1, 1j])
+    >>> shape.get_xy()[:3].tolist()
+    [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
+    >>> plt.close(ax.figure)
+    """
+    polygon = Polygon(
+        as_points_2d(vertices), closed=True, facecolor=color, edgecolor=color,
+        alpha=alpha, label=label, linestyle=linestyle, linewidth=1.5, zorder=2,
+    )
+    ax.add_patch(polygon)
+    return polygon
+
+
+def plot_plane(
+    points: object = (),
+    arrows: object = (),
+    polygons: Sequence[object] = (),
+    labels: Sequence[str] | None = None,
+    title: str = "The complex plane",
+    limit: float = 3.0,
+) -> Figure:
+    """One call for a plane figure: points (labelled), arrows from the origin, polygons.
+
+    Parameters
+    ----------
+    points : complex numbers or (x, y) pairs
+        Dots to mark, with ``labels`` beside them if given.
+    arrows : complex numbers or (x, y) pairs
+        Each gets an arrow from the origin.
+    polygons : list of vertex lists
+        Each is drawn filled, the first in grey, the rest in orange.
+
+    Examples
+    --------
+    >>> fig = plot_plane(points=[1 + 2j, -2 + 1j], labels=["1 + 2i", "-2 + i"],
+    ...                  arrows=[1 + 2j, -2 + 1j], title="Turned by 90 degrees")
+    >>> fig.axes[0].get_title()
+    'Turned by 90 degrees'
+    >>> plt.close(fig)
+    """
+    ax = plane_axes(limit=limit, title=title)
+    for number, vertices in enumerate(polygons):
+        draw_polygon_2d(ax, vertices, color=ORIGINAL_COLOUR if number == 0 else ROTATED_COLOUR)
+    if len(np.asarray(arrows)):
+        for end in as_points_2d(arrows):
+            draw_arrow_2d(ax, end)
+    if len(np.asarray(points)):
+        draw_points_2d(ax, points, labels=labels)
+    return ax.figure
+
+
+def letter_f_outline() -> np.ndarray:
+    """The outline of a letter F in the plane, as 10 complex numbers (corners, in order).
+
+    The F has no symmetry at all, so any turn or mirror image of it shows. Its stem runs
+    up the y axis and its arms point to +x; it fits inside the unit disc.
+
+    Examples
+    --------
+    >>> f = letter_f_outline()
+    >>> len(f), bool(np.all(abs(f) < 1))
+    (10, True)
+    """
+    corners = [
+        (0.0, 0.0), (0.3, 0.0), (0.3, 0.6), (0.75, 0.6), (0.75, 0.9),
+        (0.3, 0.9), (0.3, 1.2), (1.0, 1.2), (1.0, 1.5), (0.0, 1.5),
+    ]
+    # Centre it on the origin and make it a little smaller than the unit disc.
+    return np.array([complex(x - 0.4, y - 0.75) * 0.9 for x, y in corners])
+
+
+# ----- 3D axes, points and vectors -------------------------------------------------------
+
+
+def space_axes(
+    limit: float = 1.5,
+    title: str = "3D space",
+    ax: Axes3D | None = None,
+    figsize: tuple[float, float] = (5.0, 5.0),
+) -> Axes3D:
+    """3D axes with x, y, z labelled in red, green, blue, equal aspect, from -limit to limit.
+
+    Examples
+    --------
+    >>> ax = space_axes(limit=2, title="A point")
+    >>> [float(v) for v in ax.get_zlim()], ax.get_zlabel()
+    ([-2.0, 2.0], 'z')
+    >>> plt.close(ax.figure)
+    """
+    if ax is None:
+        ax = new_figure(figsize).add_subplot(projection="3d")
+    # Whole-number ticks only: fewer labels to draw keeps a 3D frame fast.
+    ticks = np.arange(-math.floor(limit), math.floor(limit) + 1)
+    for name in "xyz":
+        getattr(ax, f"set_{name}lim")(-limit, limit)
+        getattr(ax, f"set_{name}ticks")(ticks)
+        getattr(ax, f"set_{name}label")(name, color=AXIS_COLOURS[name])
+        getattr(ax, f"{name}axis").label.set_fontweight("bold")
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_title(title)
+    return ax
+
+
+def _arrow_segments(start: np.ndarray, end: np.ndarray, head: float = 0.12) -> np.ndarray:
+    """The three segments of a 3D arrow: the shaft and two strokes of its head."""
+    direction = end - start
+    length = float(np.linalg.norm(direction))
+    if length == 0:
+        return np.array([[start, end]] * 3)
+    unit = direction / length
+    # Any direction perpendicular to the arrow will do for the head's strokes.
+    helper = np.array([0.0, 0.0, 1.0]) if abs(unit[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    side = np.cross(unit, helper)
+    side /= np.linalg.norm(side)
+    size = min(head, 0.4 * length)
+    back = end - size * unit
+    return np.array([[start, end], [end, back + 0.5 * size * side], [end, back - 0.5 * size * side]])
+
+
+class Arrow3D:
+    """An arrow in 3D space (a shaft and a head), with an optional label at its tip.
+
+    Made by :func:`draw_vector_3d`; :meth:`set_vector` moves it in place.
+
+    Attributes
+    ----------
+    lines : Line3DCollection
+        The matplotlib artist of the shaft and head.
+    text : Text3D or None
+        The label at the tip.
+    start, end : ndarray
+        Where the arrow runs from and to.
+    segments : ndarray, shape (3, 2, 3)
+        The shaft and the two strokes of the head, as drawn.
+    """
+
+    def __init__(
+        self,
+        ax: Axes3D,
+        vector: object,
+        origin: object = (0.0, 0.0, 0.0),
+        color: str = ROTATED_COLOUR,
+        label: str | None = None,
+        linestyle: str = "-",
+        linewidth: float = 2.0,
+    ) -> None:
+        self.start = as_points_3d(origin)[0]
+        self.end = self.start + as_points_3d(vector)[0]
+        self.segments = _arrow_segments(self.start, self.end)
+        self.lines = Line3DCollection(
+            self.segments, colors=color, linestyles=linestyle,
+            linewidths=linewidth,
+        )
+        ax.add_collection3d(self.lines)
+        self.text = ax.text(*self.end, f" {label}", color=color) if label else None
+
+    def set_vector(self, vector: object, origin: object = (0.0, 0.0, 0.0)) -> None:
+        """Move the arrow so it runs from ``origin`` to ``origin + vector``."""
+        self.start = as_points_3d(origin)[0]
+        self.end = self.start + as_points_3d(vector)[0]
+        self.segments = _arrow_segments(self.start, self.end)
+        self.lines.set_segments(self.segments)
+        if self.text is not None:
+            self.text.set_position_3d(self.end)
+
+    def set_visible(self, visible: bool) -> None:
+        """Show or hide the arrow and its label."""
+        self.lines.set_visible(visible)
+        if self.text is not None:
+            self.text.set_visible(visible)
+
+
+def draw_vector_3d(
+    ax: Axes3D,
+    vector: object,
+    origin: object = (0.0, 0.0, 0.0),
+    color: str = ROTATED_COLOUR,
+    label: str | None = None,
+    linestyle: str = "-",
+) -> Arrow3D:
+    """Draw ``vector`` as an arrow from ``origin`` (default the origin of space).
+
+    Examples
+    --------
+    >>> ax = space_axes()
+    >>> arrow = draw_vector_3d(ax, (1, 0, 2), label="p")
+    >>> arrow.end.tolist()
+    [1.0, 0.0, 2.0]
+    >>> arrow.set_vector((0, 1, 2))
+    >>> arrow.end.tolist()
+    [0.0, 1.0, 2.0]
+    >>> plt.close(ax.figure)
+    """
+    return Arrow3D(ax, vector, origin=origin, color=color, label=label, linestyle=linestyle)
+
+
+def draw_coordinate_axes(ax: Axes3D, length: float = 1.0) -> list[Arrow3D]:
+    """The x, y and z axes as red, green and blue arrows of ``length``, labelled at the tip.
+
+    Examples
+    --------
+    >>> ax = space_axes()
+    >>> [arrow.end.tolist() for arrow in draw_coordinate_axes(ax, length=1)]
+    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    >>> plt.close(ax.figure)
+    """
+    return [
+        draw_vector_3d(ax, length * direction, color=AXIS_COLOURS[name], label=name)
+        for name, direction in zip("xyz", np.eye(3))
+    ]
+
+
+def draw_points_3d(
+    ax: Axes3D,
+    points: object,
+    labels: Sequence[str] | None = None,
+    color: str = ROTATED_COLOUR,
+    size: float = 7,
+) -> Line3D:
+    """Mark 3D points as dots, with optional labels.
+
+    Move them later with :func:`set_points_3d`.
+
+    Examples
+    --------
+    >>> ax = space_axes()
+    >>> dots = draw_points_3d(ax, [(1, 0, 2)], labels=["p"])
+    >>> np.array(dots.get_data_3d()).T.tolist()
+    [[1.0, 0.0, 2.0]]
+    >>> plt.close(ax.figure)
+    """
+    xyz = as_points_3d(points)
+    (line,) = ax.plot(xyz[:, 0], xyz[:, 1], xyz[:, 2], "o", color=color, markersize=size)
+    _label_points(ax, xyz, labels, color)
+    return line
+
+
+def set_points_3d(dots: Line3D, points: object) -> None:
+    """Move dots made by :func:`draw_points_3d` to new ``points``."""
+    xyz = as_points_3d(points)
+    dots.set_data_3d(xyz[:, 0], xyz[:, 1], xyz[:, 2])
+
+
+class RotationAxisArrow:
+    """The axis of a rotation q, drawn as a purple arrow with the angle written at its tip.
+
+    A dashed line continues it through the origin, since an axis is a whole line. The
+    identity has no axis: then the arrow is hidden. Made by :func:`draw_rotation_axis`;
+    :meth:`set_rotation` moves it in place.
+    """
+
+    def __init__(self, ax: Axes3D, q: Quaternion, length: float = 1.3) -> None:
+        self.length = length
+        self.arrow = Arrow3D(ax, (0, 0, length), color=ROTATION_AXIS_COLOUR, label="axis")
+        (self.line,) = ax.plot([0, 0], [0, 0], [0, 0], "--", color=ROTATION_AXIS_COLOUR)
+        self.set_rotation(q)
+
+    def set_rotation(self, q: Quaternion) -> None:
+        """Point the arrow along ``q``'s axis and write its angle in degrees."""
+        axis, angle = _axis_angle_or_none(q)
+        visible = axis is not None
+        self.arrow.set_visible(visible)
+        self.line.set_visible(visible)
+        self.axis = axis
+        self.angle_degrees = 0.0 if angle is None else angle
+        if not visible:
+            return
+        tip = self.length * axis
+        self.arrow.set_vector(tip)
+        self.line.set_data_3d(*np.column_stack([-tip, np.zeros(3)]))
+        self.arrow.text.set_text(f" axis, {self.angle_degrees:.0f}°")
+
+
+def _axis_angle_or_none(q: Quaternion) -> tuple[np.ndarray | None, float | None]:
+    """``q``'s axis and angle in degrees, or (None, None) for a turn of (nearly) nothing."""
+    if not isinstance(q, Quaternion):
+        raise TypeError(f"expected a Quaternion, got {q!r} of type {type(q).__name__}")
+    axis, angle = q.to_axis_angle(degrees=True)
+    if angle < 1e-9:
+        return None, None
+    return axis, angle
+
+
+def draw_rotation_axis(ax: Axes3D, q: Quaternion, length: float = 1.3) -> RotationAxisArrow:
+    """Draw the axis of the rotation ``q`` (hidden if ``q`` turns by nothing).
+
+    Examples
+    --------
+    >>> from quatlesson import Quaternion
+    >>> ax = space_axes()
+    >>> q = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+    >>> axis_arrow = draw_rotation_axis(ax, q)
+    >>> axis_arrow.axis.tolist(), round(axis_arrow.angle_degrees, 6)
+    ([0.0, 0.0, 1.0], 90.0)
+    >>> plt.close(ax.figure)
+    """
+    return RotationAxisArrow(ax, q, length=length)
+
+
+# ----- the solid F -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Solid:
+    """A solid made of flat faces: corner points and, for each face, its corners' indices.
+
+    Attributes
+    ----------
+    vertices : ndarray, shape (N, 3)
+        The corners.
+    faces : tuple of tuples of int
+        Each face lists the indices of its corners, in order around it.
+    face_colours : tuple of str
+        One colour per face.
+    """
+
+    vertices: np.ndarray
+    faces: tuple[tuple[int, ...], ...]
+    face_colours: tuple[str, ...]
+
+    def rotated(self, q: Quaternion) -> Solid:
+        """The same solid turned by the unit quaternion ``q`` (all corners at once).
+
+        Examples
+        --------
+        >>> from quatlesson import Quaternion
+        >>> q = Quaternion.from_axis_angle((0, 0, 1), 180, degrees=True)
+        >>> f = letter_f_solid()
+        >>> bool(np.allclose(f.rotated(q).vertices[:, :2], -f.vertices[:, :2]))
+        True
+        """
+        return Solid(q.rotate(self.vertices), self.faces, self.face_colours)
+
+    def polygons(self) -> list[np.ndarray]:
+        """The corners of each face, one (n, 3) array per face (what matplotlib draws)."""
+        return [self.vertices[list(face)] for face in self.faces]
+
+
+def letter_f_solid(thickness: float = 0.3) -> Solid:
+    """A letter F cut from a thick board, standing upright: the course's 3D object.
+
+    The F of :func:`letter_f_outline` stands in the x-z plane (stem along z, arms
+    pointing to +x) and is ``thickness`` thick along y. You read it from the front, at
+    ``y = -thickness/2`` (orange); the back is brown and the edges are light grey. An F has
+    no symmetry, so every rotation of it looks different.
+
+    Examples
+    --------
+    >>> f = letter_f_solid()
+    >>> f.vertices.shape, len(f.faces)
+    ((20, 3), 12)
+    >>> f.face_colours[:2] == (FRONT_COLOUR, BACK_COLOUR)
+    True
+    """
+    outline = letter_f_outline()
+    n = len(outline)
+    half = thickness / 2
+    front = np.column_stack([outline.real, np.full(n, -half), outline.imag])
+    back = np.column_stack([outline.real, np.full(n, half), outline.imag])
+    vertices = np.vstack([front, back])
+    faces = [tuple(range(n)), tuple(range(2 * n - 1, n - 1, -1))]
+    faces += [(a, (a + 1) % n, (a + 1) % n + n, a + n) for a in range(n)]
+    colours = (FRONT_COLOUR, BACK_COLOUR) + (SIDE_COLOUR,) * n
+    return Solid(vertices, tuple(faces), colours)
+
+
+class SolidArtist:
+    """A :class:`Solid` drawn in 3D axes, turned by a rotation ``q`` that can change.
+
+    Made by :func:`draw_solid`; :meth:`set_rotation` turns it in place.
+
+    Attributes
+    ----------
+    solid : Solid
+        The object before turning.
+    q : Quaternion or None
+        The rotation shown (None: not turned).
+    vertices : ndarray, shape (N, 3)
+        The corners as drawn, i.e. turned by ``q``.
+    collection : Poly3DCollection
+        The matplotlib artist.
+    """
+
+    def __init__(
+        self, ax: Axes3D, solid: Solid, q: Quaternion | None = None, alpha: float = 1.0
+    ) -> None:
+        self.solid = solid
+        self.collection = Poly3DCollection(
+            [], facecolors=list(solid.face_colours), edgecolors="#333333", linewidths=0.6,
+            alpha=alpha,
+        )
+        ax.add_collection3d(self.collection)
+        self.set_rotation(q)
+
+    def set_rotation(self, q: Quaternion | None) -> None:
+        """Show the solid turned by the unit quaternion ``q`` (None: not turned)."""
+        shown = self.solid if q is None else self.solid.rotated(q)
+        self.q = q
+        self.vertices = shown.vertices
+        self.collection.set_verts(shown.polygons())
+
+
+def draw_solid(
+    ax: Axes3D, solid: Solid, q: Quaternion | None = None, alpha: float = 1.0
+) -> SolidArtist:
+    """Draw ``solid``, turned by ``q`` if given, with its faces coloured.
+
+    Examples
+    --------
+    >>> from quatlesson import Quaternion
+    >>> ax = space_axes()
+    >>> f = draw_solid(ax, letter_f_solid())
+    >>> f.vertices[0].round(3).tolist()
+    [-0.36, -0.15, -0.675]
+    >>> f.set_rotation(Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True))
+    >>> f.vertices[0].round(3).tolist()
+    [0.15, -0.36, -0.675]
+    >>> plt.close(ax.figure)
+    """
+    return SolidArtist(ax, solid, q, alpha=alpha)
+
+
+class RotationScene:
+    """A 3D figure of the solid F turned by ``q``, with ``q``'s axis and the x, y, z axes.
+
+    Made by :func:`plot_rotation`. :meth:`update` turns it to a new ``q`` by moving the
+    artists in place (no new figure), which is fast enough for a slider.
+
+    Attributes
+    ----------
+    figure, ax
+        The matplotlib figure and its 3D axes.
+    solid : Solid
+        The object before turning.
+    q : Quaternion
+        The rotation shown.
+    solid_artist : SolidArtist
+        The turned object (its ``vertices`` are the corners as drawn).
+    axis_arrow : RotationAxisArrow or None
+        The rotation axis (None when made with ``show_axis=False``).
+    original_artist : SolidArtist or None
+        A faint copy of the unturned object (when made with ``show_original=True``).
+    """
+
+    def __init__(
+        self,
+        q: Quaternion,
+        solid: Solid | None = None,
+        show_axis: bool = True,
+        show_original: bool = False,
+        title: str | None = None,
+        ax: Axes3D | None = None,
+        limit: float = 1.3,
+    ) -> None:
+        self.solid = letter_f_solid() if solid is None else solid
+        self.fixed_title = title
+        self.ax = space_axes(limit=limit, title="", ax=ax)
+        self.figure = self.ax.figure
+        draw_coordinate_axes(self.ax, length=limit)
+        self.original_artist = (
+            draw_solid(self.ax, self.solid, alpha=0.15) if show_original else None
+        )
+        self.solid_artist = draw_solid(self.ax, self.solid, q)
+        self.axis_arrow = draw_rotation_axis(self.ax, q, length=limit) if show_axis else None
+        self.q = q
+        self._set_title()
+
+    def update(self, q: Quaternion) -> None:
+        """Turn the picture to the rotation ``q``, moving the artists in place."""
+        self.solid_artist.set_rotation(q)
+        if self.axis_arrow is not None:
+            self.axis_arrow.set_rotation(q)
+        self.q = q
+        self._set_title()
+
+    @property
+    def rotated_vertices(self) -> np.ndarray:
+        """The corners of the turned object, shape (N, 3), as drawn."""
+        return self.solid_artist.vertices
+
+    def _set_title(self) -> None:
+        if self.fixed_title is not None:
+            self.ax.set_title(self.fixed_title)
+            return
+        axis, angle = _axis_angle_or_none(self.q)
+        if axis is None:
+            self.ax.set_title("No rotation (q = 1)")
+        else:
+            self.ax.set_title(
+                f"{angle:.0f}° about ({axis[0]:.2f}, {axis[1]:.2f}, {axis[2]:.2f})"
+            )
+
+
+def plot_rotation(
+    q: Quaternion,
+    solid: Solid | None = None,
+    show_axis: bool = True,
+    show_original: bool = False,
+    title: str | None = None,
+    ax: Axes3D | None = None,
+) -> RotationScene:
+    """One call: the solid F turned by the unit quaternion ``q``, with ``q``'s axis drawn.
+
+    Parameters
+    ----------
+    q : Quaternion
+        A unit quaternion (the rotation).
+    solid : Solid, optional
+        The object to turn; by default :func:`letter_f_solid`.
+    show_axis : bool
+        Draw the rotation axis (purple) with the angle at its tip.
+    show_original : bool
+        Also draw the unturned object, faint, to compare.
+    title : str, optional
+        A fixed title; by default the title states the angle and axis.
+    ax : 3D Axes, optional
+        Draw into these axes (e.g. one of two side by side); by default a new figure.
+
+    Returns
+    -------
+    RotationScene
+        Call ``scene.update(new_q)`` to turn it in place; ``scene.figure`` to show it.
+
+    Examples
+    --------
+    >>> from quatlesson import Quaternion
+    >>> q = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+    >>> scene = plot_rotation(q)
+    >>> scene.ax.get_title()
+    '90° about (0.00, 0.00, 1.00)'
+    >>> scene.update(Quaternion(1, 0, 0, 0))
+    >>> scene.ax.get_title()
+    'No rotation (q = 1)'
+    >>> plt.close(scene.figure)
+    """
+    return RotationScene(
+        q, solid=solid, show_axis=show_axis, show_original=show_original, title=title, ax=ax
+    )
+
+
+__all__ = [
+    "AXIS_COLOURS",
+    "BACK_COLOUR",
+    "FRONT_COLOUR",
+    "ORIGINAL_COLOUR",
+    "ROTATED_COLOUR",
+    "ROTATION_AXIS_COLOUR",
+    "SIDE_COLOUR",
+    "Arrow3D",
+    "RotationAxisArrow",
+    "RotationScene",
+    "Solid",
+    "SolidArtist",
+    "arrow_end_2d",
+    "as_points_2d",
+    "as_points_3d",
+    "draw_arrow_2d",
+    "draw_coordinate_axes",
+    "draw_points_2d",
+    "draw_points_3d",
+    "draw_polygon_2d",
+    "draw_rotation_axis",
+    "draw_solid",
+    "draw_vector_3d",
+    "figure_png",
+    "letter_f_outline",
+    "letter_f_solid",
+    "new_figure",
+    "plane_axes",
+    "plot_plane",
+    "plot_rotation",
+    "set_arrow_2d",
+    "set_points_3d",
+    "space_axes",
+]

@@ -1,0 +1,233 @@
+"""The machinery every widget view shares: a view that redraws in place, and its wrapper.
+
+A *view* (a subclass of :class:`FrameView`) owns one matplotlib figure, drawn once when
+the view is made. ``view.update(**values)`` moves the figure's artists to show new values
+(no new figure: that is what keeps a slider fast), and ``view.readout()`` returns, as
+text, the numbers the frame shows. Views are plain Python objects, so tests build them
+without a browser and look at their artists.
+
+:func:`interactive_view` puts a view behind ipywidgets controls: each time a control
+changes, it calls ``view.update`` with every control's value, then refreshes the picture
+and the readout. The picture is
+
+* under ``%matplotlib inline``: an ``ipywidgets.Image`` holding the figure as a PNG,
+  re-rendered with Agg on each change (works everywhere, including under nbval);
+* under ``%matplotlib widget`` (ipympl): the figure's own canvas, a widget that redraws
+  itself and that you can turn with the mouse (3D views).
+"""
+
+from __future__ import annotations
+
+import html
+from typing import Callable, Mapping
+
+import ipywidgets as widgets
+import matplotlib.pyplot as plt
+from IPython.display import display
+from matplotlib.figure import Figure
+
+from quatlesson.plotting import figure_png
+
+#: The resolution (dots per inch) of the PNG pictures of inline views.
+PICTURE_DPI = 80
+
+
+class FrameView:
+    """The base class of a widget view: a figure drawn once, redrawn in place.
+
+    Subclasses set ``self.figure`` in ``__init__`` (or leave it None for a view that is
+    only a readout) and implement :meth:`update` and :meth:`readout`.
+
+    Examples
+    --------
+    >>> class Counter(FrameView):
+    ...     def __init__(self, n):
+    ...         self.update(n)
+    ...     def update(self, n):
+    ...         self.n = n
+    ...     def readout(self):
+    ...         return f"n = {self.n}"
+    >>> view = Counter(1)
+    >>> view.update(n=2)
+    >>> print(view.readout())
+    n = 2
+    """
+
+    figure: Figure | None = None
+
+    def update(self, **values: object) -> None:
+        """Show the frame for ``values`` (keyword arguments named like the controls)."""
+        raise NotImplementedError
+
+    def readout(self) -> str:
+        """The numbers this frame shows, as text (printed under the picture)."""
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Forget the figure (frees its memory; the view cannot be shown after this)."""
+        if self.figure is not None:
+            plt.close(self.figure)
+
+
+def uses_widget_canvas(figure: Figure) -> bool:
+    """True when ``figure`` has ipympl's canvas (``%matplotlib widget``), itself a widget."""
+    return isinstance(figure.canvas, widgets.DOMWidget)
+
+
+def picture_widget(figure: Figure) -> widgets.Widget:
+    """The widget that shows ``figure``: ipympl's canvas, or an Image of its PNG."""
+    if uses_widget_canvas(figure):
+        figure.canvas.header_visible = False
+        figure.canvas.resizable = False
+        return figure.canvas
+    return widgets.Image(value=figure_png(figure, dpi=PICTURE_DPI), format="png")
+
+
+def refresh_picture(picture: widgets.Widget, figure: Figure) -> None:
+    """Show ``figure``'s current state in ``picture`` (made by :func:`picture_widget`)."""
+    if uses_widget_canvas(figure):
+        figure.canvas.draw_idle()
+    else:
+        picture.value = figure_png(figure, dpi=PICTURE_DPI)
+
+
+def readout_html(text: str) -> str:
+    """A readout's text as HTML: monospaced, line breaks kept."""
+    return f"<pre style='margin: 0'>{html.escape(text)}</pre>"
+
+
+def interactive_view(
+    view: FrameView,
+    controls: Mapping[str, widgets.ValueWidget],
+    convert: Callable[..., dict] | None = None,
+    layout: widgets.Widget | None = None,
+) -> widgets.VBox:
+    """The view behind its controls: controls, then the picture, then the readout.
+
+    Parameters
+    ----------
+    view : FrameView
+        The view, already drawn for the controls' starting values.
+    controls : dict of name -> widget
+        Each widget's ``value`` is passed to ``view.update`` under its name.
+    convert : function, optional
+        Turns the controls' values (as keyword arguments) into ``view.update``'s keyword
+        arguments, e.g. eight sliders into two quaternions.
+    layout : widget, optional
+        A box holding the controls arranged as you like (e.g. rows of an HBox); by
+        default they are stacked one under another.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        Display it (as a cell's last expression). ``box.view`` is the view.
+
+    Notes
+    -----
+    A ValueError or TypeError raised while updating (a value the view refuses, e.g. a
+    zero axis) is shown in red in the readout instead of vanishing into the browser's
+    console; the previous picture stays.
+
+    Examples
+    --------
+    >>> from quatlesson.widgets.plane import PlaneRotationView
+    >>> slider = angle_slider("angle", 30)
+    >>> box = interactive_view(PlaneRotationView(30, degrees=True), {"angle": slider})
+    >>> slider.value = 90
+    >>> box.view.angle_degrees
+    90.0
+    >>> box.view.close()
+    """
+    readout = widgets.HTML(value=readout_html(view.readout()))
+    children = [layout if layout is not None else widgets.VBox(list(controls.values()))]
+    picture = None
+    if view.figure is not None:
+        picture = picture_widget(view.figure)
+        children.append(picture)
+    children.append(readout)
+
+    def refresh(change: object = None) -> None:
+        values = {name: control.value for name, control in controls.items()}
+        try:
+            view.update(**(convert(**values) if convert else values))
+        except (ValueError, TypeError) as error:
+            readout.value = (
+                f"<pre style='margin: 0; color: #cf222e'>{html.escape(str(error))}</pre>"
+            )
+            return
+        if picture is not None:
+            refresh_picture(picture, view.figure)
+        readout.value = readout_html(view.readout())
+
+    for control in controls.values():
+        control.observe(refresh, names="value")
+    box = widgets.VBox(children)
+    box.view = view
+    return box
+
+
+def show_figure(figure: Figure) -> None:
+    """Display ``figure`` in the notebook, whichever backend is on (inline or widget).
+
+    Use it in the plain cell beside a widget, to show the frame its numbers describe.
+    """
+    display(figure.canvas if uses_widget_canvas(figure) else figure)
+
+
+def angle_slider(
+    description: str = "angle (°)",
+    value: float = 0.0,
+    minimum: float = -180.0,
+    maximum: float = 180.0,
+    step: float = 5.0,
+) -> widgets.FloatSlider:
+    """A slider for an angle in degrees, the same look in every notebook.
+
+    Examples
+    --------
+    >>> angle_slider("θ (°)", 90).value
+    90.0
+    """
+    return widgets.FloatSlider(
+        value=value, min=minimum, max=maximum, step=step, description=description,
+        continuous_update=True, readout_format=".0f",
+        style={"description_width": "initial"}, layout=widgets.Layout(width="420px"),
+    )
+
+
+def number_slider(
+    description: str,
+    value: float = 0.0,
+    minimum: float = -1.0,
+    maximum: float = 1.0,
+    step: float = 0.05,
+) -> widgets.FloatSlider:
+    """A slider for a real number (an axis component, a step t), the same look everywhere.
+
+    Examples
+    --------
+    >>> number_slider("a_x", 1.0).value
+    1.0
+    """
+    return widgets.FloatSlider(
+        value=value, min=minimum, max=maximum, step=step, description=description,
+        continuous_update=True, readout_format=".2f",
+        style={"description_width": "initial"}, layout=widgets.Layout(width="420px"),
+    )
+
+
+def integer_slider(
+    description: str, value: int = 0, minimum: int = -3, maximum: int = 3
+) -> widgets.IntSlider:
+    """A slider for a whole number (a coefficient kept exact).
+
+    Examples
+    --------
+    >>> integer_slider("w", 2).value
+    2
+    """
+    return widgets.IntSlider(
+        value=value, min=minimum, max=maximum, step=1, description=description,
+        continuous_update=True, style={"description_width": "initial"},
+        layout=widgets.Layout(width="220px"),
+    )
