@@ -146,7 +146,9 @@ def euler_path(
 def _three_angles(values: object, name: str) -> np.ndarray:
     angles = np.asarray(values, dtype=float)
     if angles.shape != (3,):
-        raise ValueError(f"{name} must be three angles (yaw, pitch, roll), got shape {angles.shape}")
+        raise ValueError(
+            f"{name} must be three angles (yaw, pitch, roll), got shape {angles.shape}"
+        )
     return angles
 
 

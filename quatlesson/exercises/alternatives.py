@@ -1,0 +1,153 @@
+"""Exercises of notebook 06 (animation and the alternatives): Euler angles to a
+quaternion, the constant speed of slerp, and repairing a drifted quaternion.
+"""
+
+from __future__ import annotations
+
+import math
+
+from quatlesson.alternatives import from_euler
+from quatlesson.exercises.answers import Angle, close, find_mistake, read_angle, read_quaternion
+from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.problem_set import QUATERNION_ACCEPTS, judge_rotation, named_mistakes
+from quatlesson.exercises.registry import exercise
+from quatlesson.exercises.rotating import Mistake
+from quatlesson.quaternion import Quaternion
+
+QUARTER_X = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
+QUARTER_Z = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+
+# ----- Euler angles to a quaternion -------------------------------------------------------
+
+EULER_ANSWER = from_euler(90, 0, 90, degrees=True)
+EULER_MISTAKES: list[Mistake] = [
+    (QUARTER_X * QUARTER_Z, "q_x q_z, the order reversed",
+     "Intrinsic z-y'-x'' turns about z first and then about the object's new x; in fixed "
+     "axes that is first x, then z, which is q_z q_y q_x."),
+    ((QUARTER_X + QUARTER_Z).normalized(), "adding the quaternions",
+     "Rotations combine by multiplying: q = q_z q_y q_x."),
+    (Quaternion(0, 0, 0, 1) * Quaternion(0, 1, 0, 0), "the full angle in each quaternion",
+     "A 90° turn is cos 45° + sin 45° (axis): half the angle."),
+]
+
+
+@exercise(
+    "alt-euler-to-quaternion",
+    task="Give the unit quaternion of yaw = 90°, pitch = 0, roll = 90° (intrinsic z-y'-x'').",
+    accepts=QUATERNION_ACCEPTS,
+    mistakes="the order reversed (q_x q_z); adding the quaternions; the full angle",
+)
+def judge_euler_to_quaternion(answer: object) -> Feedback:
+    """Judge ``q_z(90°) q_y(0) q_x(90°) = 0.5 + 0.5i + 0.5j + 0.5k``.
+
+    Examples
+    --------
+    >>> judge_euler_to_quaternion((0.5, 0.5, 0.5, 0.5)).correct
+    True
+    >>> judge_euler_to_quaternion(QUARTER_X * QUARTER_Z).correct
+    False
+    """
+    return judge_rotation(
+        answer,
+        EULER_ANSWER,
+        "q = q_z(90°) q_y(0°) q_x(90°) = (0.707 + 0.707k)(0.707 + 0.707i) = "
+        "0.5 + 0.5i + 0.5j + 0.5k: 120° about (1, 1, 1)/√3.",
+        EULER_MISTAKES,
+    )
+
+
+# ----- the constant speed of slerp --------------------------------------------------------
+
+SLERP_TOTAL_DEGREES = 120.0
+SLERP_FRAMES = 31  # t = 0, 1/30, ..., 1
+SPEED_ANSWER_DEGREES = SLERP_TOTAL_DEGREES / (SLERP_FRAMES - 1)
+SPEED_MISTAKES: list[Mistake] = [
+    (SLERP_TOTAL_DEGREES / SLERP_FRAMES, "120° divided by the 31 frames",
+     "31 frames have 30 gaps between them: the object turns 30 times."),
+    (SPEED_ANSWER_DEGREES / 2, "half the angle",
+     "The quaternion of each step holds half its angle, but the object turns the whole of it."),
+]
+
+
+@exercise(
+    "alt-constant-speed",
+    task="An animation slerps between two orientations 120° apart, with frames at "
+    "t = 0, 1/30, 2/30, ..., 1. By what angle does the object turn from one frame to the "
+    "next?",
+    accepts="an angle: a number (degrees or radians) or text such as '4°'",
+    mistakes="dividing by the number of frames (31) instead of the gaps (30); half the angle",
+)
+def judge_constant_speed(answer: object) -> Feedback:
+    """Judge the angle per frame: 120° / 30 = 4°, the same for every frame.
+
+    Examples
+    --------
+    >>> judge_constant_speed(4).correct
+    True
+    >>> judge_constant_speed("4 degrees").correct
+    True
+    >>> judge_constant_speed(120 / 31).correct
+    False
+    """
+    angle = read_angle(answer)
+    if isinstance(angle, Feedback):
+        return angle
+    if _means_degrees(angle, SPEED_ANSWER_DEGREES):
+        return Feedback(
+            True,
+            "Slerp turns at constant angular speed: 120° over 30 equal steps of t is 4° per "
+            "frame, every frame (notebook 06 prints the angles to check).",
+        )
+    named = find_mistake(angle, named_mistakes(SPEED_MISTAKES), _means_degrees)
+    if named is not None:
+        return named
+    return Feedback(False, "Not that. The total is 120°; how many steps are there?")
+
+
+def _means_degrees(angle: Angle, degrees: float) -> bool:
+    return angle.means(math.radians(degrees), tol=1e-4)
+
+
+# ----- repairing a drifted quaternion -----------------------------------------------------
+
+DRIFTED = Quaternion(0.606, 0.0, 0.0, 0.808)  # 0.6 + 0.8k after a 1% drift in length
+REPAIRED = DRIFTED.normalized()
+REPAIR_MISTAKES: list[Mistake] = [
+    (DRIFTED / DRIFTED.norm_squared(), "dividing by |q|² instead of |q|",
+     "q / |q|² has norm 1/|q|; to get norm 1, divide by |q| itself."),
+    (DRIFTED.conjugate() / DRIFTED.norm(), "the conjugate",
+     "The conjugate turns the other way. Keep the direction of q: divide it by |q|."),
+]
+
+
+@exercise(
+    "alt-repair-quaternion",
+    task="After many products in 32-bit floats, q = 0.606 + 0.808k has drifted. Give the "
+    "rotation it stands for as a unit quaternion.",
+    accepts=QUATERNION_ACCEPTS,
+    mistakes="q / |q|²; the conjugate; q itself (not of norm 1)",
+)
+def judge_repair_quaternion(answer: object) -> Feedback:
+    """Judge ``q / |q| = 0.6 + 0.8k``.
+
+    Examples
+    --------
+    >>> judge_repair_quaternion((0.6, 0, 0, 0.8)).correct
+    True
+    >>> judge_repair_quaternion(DRIFTED).correct
+    False
+    """
+    q = read_quaternion(answer)
+    if not isinstance(q, Feedback) and close(q, DRIFTED):
+        return Feedback(
+            False,
+            f"That is q as it is: |q| = {DRIFTED.norm():.4g}, not 1. Divide by the norm.",
+        )
+    return judge_rotation(
+        answer,
+        REPAIRED,
+        f"|q| = {DRIFTED.norm():.4g}, so q / |q| = 0.6 + 0.8k. Any non-zero quaternion "
+        "divided by its norm is a rotation: four numbers, one repair. A drifted matrix needs "
+        "an SVD.",
+        REPAIR_MISTAKES,
+    )
