@@ -99,6 +99,11 @@ def _describe_sequence(items: list | tuple) -> str:
     return f"a {kind} of {len(items)} items"
 
 
+def _is_sequence(value: object) -> bool:
+    """A tuple, list or numpy array with a length (not a 0-d array)."""
+    return isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim > 0)
+
+
 def _shorten(text: str, limit: int = 40) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
@@ -174,6 +179,44 @@ def find_mistake(
     return otherwise
 
 
+def verdict(
+    value: object,
+    right: object,
+    praise: str,
+    known_mistakes: list[tuple[object, Feedback]],
+    hint: str,
+    same: Callable[[object, object], bool] | None = None,
+) -> Feedback:
+    """The usual end of a judge: correct, a named mistake, or a hint.
+
+    Parameters
+    ----------
+    value : object
+        The student's answer, already read.
+    right : object
+        The expected value.
+    praise : str
+        The message when ``value`` is right (it may show the answer).
+    known_mistakes : list of (wrong value, Feedback) pairs
+        As for :func:`find_mistake`.
+    hint : str
+        The message for any other wrong value: how to think, never the answer.
+    same : callable, optional
+        How to compare, ``close`` by default.
+
+    Examples
+    --------
+    >>> print(verdict(4, 4, "2 + 2 = 4.", [], "Add again."))
+    ✓ Correct. 2 + 2 = 4.
+    >>> print(verdict(5, 4, "2 + 2 = 4.", [], "Add again."))
+    ✗ Not yet. Add again.
+    """
+    same = close if same is None else same
+    if same(value, right):
+        return Feedback(True, praise)
+    return find_mistake(value, known_mistakes, same, otherwise=Feedback(False, hint))
+
+
 # ----- numbers ------------------------------------------------------------------------------
 
 
@@ -204,7 +247,7 @@ def read_numbers(answer: object, count: int, what: str, example: str) -> np.ndar
     """
     if isinstance(answer, np.ndarray) and answer.dtype.kind in "iuf" and answer.ndim == 1:
         values = [float(v) for v in answer]
-    elif isinstance(answer, (list, tuple)) or (isinstance(answer, np.ndarray) and answer.ndim):
+    elif _is_sequence(answer):
         values = [item for item in answer]
         if not all(_is_real(item) for item in values):
             return expected(what, example, answer, _why_not_numbers(values))
@@ -351,8 +394,8 @@ def looks_like_quaternion(answer: object) -> bool:
     """
     if isinstance(answer, Quaternion):
         return True
-    if isinstance(answer, (list, tuple, np.ndarray)) and len(answer) == 4:
-        return all(_is_real(item) for item in answer)
+    if _is_sequence(answer):
+        return len(answer) == 4 and all(_is_real(item) for item in answer)
     return False
 
 
@@ -595,9 +638,9 @@ def read_axis_angle(answer: object) -> tuple[np.ndarray, Angle] | Feedback:
     if not isinstance(answer, (list, tuple)) or len(answer) != 2:
         return expected(what, example, answer)
     axis_answer, angle_answer = answer
-    if _is_real(axis_answer) and isinstance(angle_answer, (list, tuple, np.ndarray)):
+    if _is_real(axis_answer) and _is_sequence(angle_answer):
         return expected(what, example, answer, "in the other order: the axis comes first")
-    if isinstance(axis_answer, (list, tuple, np.ndarray)) and len(axis_answer) == 4:
+    if _is_sequence(axis_answer) and len(axis_answer) == 4:
         return mistake(
             "an axis given as 4 numbers",
             "An axis is a direction in 3D: 3 numbers (x, y, z). Four numbers (w, x, y, z) "

@@ -33,6 +33,7 @@ from quatlesson.exercises.answers import (
     read_quaternion,
     read_vector3,
     same_up_to_sign,
+    verdict,
 )
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import exercise
@@ -89,20 +90,14 @@ def judge_rotate_2d(answer: object) -> Feedback:
     z = read_point2d(answer)
     if isinstance(z, Feedback):
         return z
-    if close(z, ROTATED_2D):
-        return Feedback(
-            True,
-            "(1 + 2i)·e^(iπ/2) = (1 + 2i)·i = -2 + i: the point (-2, 1), "
-            "a quarter turn counterclockwise.",
-        )
-    return find_mistake(
+    return verdict(
         z,
+        ROTATED_2D,
+        "(1 + 2i)·e^(iπ/2) = (1 + 2i)·i = -2 + i: the point (-2, 1), a quarter turn "
+        "counterclockwise.",
         MISTAKES_2D,
-        otherwise=Feedback(
-            False,
-            "Not the rotated point. Write (1, 2) as 1 + 2i, multiply by e^(iθ) with θ = 90° in "
-            "radians, and read the point off as (real part, imaginary part).",
-        ),
+        "Not the rotated point. Write (1, 2) as 1 + 2i, multiply by e^(iθ) with θ = 90° in "
+        "radians, and read the point off as (real part, imaginary part).",
     )
 
 
@@ -142,18 +137,13 @@ def judge_q1_plus_q2(answer: object) -> Feedback:
     q = read_quaternion(answer)
     if isinstance(q, Feedback):
         return q
-    if close(q, Q1 + Q2):
-        return Feedback(
-            True,
-            "Part by part: (1 + 3) + (2 + 0)i + (0 + 4)j + (0 + 0)k = 4 + 2i + 4j. "
-            "(The lecture page prints (4, 0, 4, 0): a slip.)",
-        )
-    return find_mistake(
+    return verdict(
         q,
+        Q1 + Q2,
+        "Part by part: (1 + 3) + (2 + 0)i + (0 + 4)j + (0 + 0)k = 4 + 2i + 4j. "
+        "(The lecture page prints (4, 0, 4, 0): a slip.)",
         MISTAKES_SUM,
-        otherwise=Feedback(
-            False, "Not the sum. Add the four parts separately: w to w, x to x, y to y, z to z."
-        ),
+        "Not the sum. Add the four parts separately: w to w, x to x, y to y, z to z.",
     )
 
 
@@ -168,8 +158,8 @@ REVERSED = {"ji": "ij", "kj": "jk", "ik": "ki"}
     task="Compute the products ij, ji, jk, kj, ki, ik: a dict with those keys, or a list in "
     "that order.",
     accepts="k, -k, i, -i, j, -j; each a Quaternion, 4 numbers or text such as '-k'",
-    mistakes="ij = ji assumed (a reversed product with the same sign); every sign reversed; "
-    "names the products that are wrong",
+    mistakes="ij = ji assumed (a reversed product with the same sign); the signs of a pair "
+    "reversed; names the products that are wrong",
 )
 def judge_ij_products(answer: object) -> Feedback:
     """Judge the six products of two different units."""
@@ -192,12 +182,17 @@ def judge_ij_products(answer: object) -> Feedback:
             "Quaternion units do not commute, just as 3D rotations do not. Look at the rule for "
             "a product of two different units, and at what happens when the order is swapped.",
         )
-    if len(wrong) == len(UNIT_PRODUCTS) and all(
-        close(products[n], -UNIT_PRODUCTS[n]) for n in UNIT_PRODUCTS
-    ):
+    flipped = [
+        f"{first} and {name}"
+        for name, first in REVERSED.items()
+        if all(close(products[n], -UNIT_PRODUCTS[n]) for n in (first, name))
+    ]
+    if flipped:
+        which = "every product" if len(flipped) == len(REVERSED) else ", ".join(flipped)
         return mistake(
-            "every sign reversed",
-            "The cycle i → j → k → i gives the positive products: check which way round it goes.",
+            f"the signs reversed for {which}",
+            "The cycle i → j → k → i gives the positive products, the other way round the "
+            "negative ones: check which way round each product goes.",
         )
     return Feedback(
         False,
@@ -357,8 +352,8 @@ MISTAKES_ROTATE_POINT = [
 )
 def judge_rotate_point(answer: object) -> Feedback:
     """Judge the rotated 3D point."""
-    if looks_like_quaternion(answer):
-        q = read_quaternion(answer)
+    if looks_like_quaternion(answer) or isinstance(answer, str):
+        q = read_quaternion(answer, "the rotated point, as (x, y, z) or a pure quaternion")
         if isinstance(q, Feedback):
             return q
         if any(close(q, wrong) for wrong in ONE_SIDED):
@@ -367,20 +362,14 @@ def judge_rotate_point(answer: object) -> Feedback:
     point = read_vector3(answer, "the rotated point (x, y, z)", "(1, 0, 2) or i + 2k")
     if isinstance(point, Feedback):
         return point
-    if close(point, ROTATED_POINT):
-        return Feedback(
-            True,
-            "The point turns a quarter turn about z: x goes to y, and z stays."
-            + pure_quaternion_note(answer),
-        )
-    return find_mistake(
+    return verdict(
         point,
+        ROTATED_POINT,
+        "The point turns a quarter turn about z: x goes to y, and z stays."
+        + pure_quaternion_note(answer),
         MISTAKES_ROTATE_POINT,
-        otherwise=Feedback(
-            False,
-            "Not the rotated point. Build q for 90° about z (half angle, unit axis), write the point "
-            "as the pure quaternion p = p_x i + p_y j + p_z k, and compute q p q*.",
-        ),
+        "Not the rotated point. Build q for 90° about z (half angle, unit axis), write the point "
+        "as the pure quaternion p = p_x i + p_y j + p_z k, and compute q p q*.",
     )
 
 
@@ -420,20 +409,15 @@ def judge_compose(answer: object) -> Feedback:
     q = read_quaternion(answer)
     if isinstance(q, Feedback):
         return q
-    if same_up_to_sign(q, Q_Y90 * Q_X90):
-        sign_note = " (You gave -q: the same rotation.)" if close(q, -(Q_Y90 * Q_X90)) else ""
-        return Feedback(
-            True, "First q_x, then q_y: the product q_y q_x, applied as q p q*." + sign_note
-        )
-    return find_mistake(
+    sign_note = " (You gave -q: the same rotation.)" if close(q, -(Q_Y90 * Q_X90)) else ""
+    return verdict(
         q,
+        Q_Y90 * Q_X90,
+        "First q_x, then q_y: the product q_y q_x, applied as q p q*." + sign_note,
         MISTAKES_COMPOSE,
+        "Not this rotation. Build the two quaternions (90° about x, 90° about y, half angles) "
+        "and multiply them, in the order that makes the x rotation act first in q p q*.",
         same_up_to_sign,
-        otherwise=Feedback(
-            False,
-            "Not this rotation. Build the two quaternions (90° about x, 90° about y, half angles) "
-            "and multiply them, in the order that makes the x rotation act first in q p q*.",
-        ),
     )
 
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from quatlesson.exercises.feedback import Feedback
 
@@ -36,6 +36,7 @@ def exercise(id: str, *, task: str, accepts: str, mistakes: str) -> Callable[[Ju
     ...     return Feedback(answer == 2, "Two it is." if answer == 2 else "Not two.")
     >>> check("demo-two", 2).correct
     True
+    >>> _ = _EXERCISES.pop("demo-two")  # tidy up: this one was only an example
     """
 
     def register(judge: Judge) -> Judge:
@@ -66,9 +67,49 @@ def check(exercise_id: str, answer: object) -> Feedback:
         return Feedback(False, f"There is no exercise {exercise_id!r}. Known ids: {known}.")
     try:
         return found.judge(answer)
-    except Exception as error:  # a checker must never crash on a student's answer
+    except Exception as error:  # noqa: BLE001 (a checker must never crash on an answer)
         return Feedback(
             False,
             f"The checker could not read this answer ({type(error).__name__}: {error}). "
             f"Expected: {found.accepts}.",
         )
+
+
+TABLE_COMMAND = "python -m quatlesson.exercises > docs/exercises.md"
+
+
+def exercise_table() -> str:
+    """The table of every registered exercise, in Markdown, as kept in docs/exercises.md.
+
+    Regenerate the file with ``python -m quatlesson.exercises > docs/exercises.md``.
+
+    Examples
+    --------
+    >>> import quatlesson.exercises
+    >>> print(exercise_table().splitlines()[0])
+    # Exercises and their checkers
+    """
+    lines = [
+        "# Exercises and their checkers",
+        "",
+        (
+            "Every exercise of the course, with what its checker accepts and the mistakes it "
+            "recognises and names. In a notebook: `from quatlesson.exercises import check`, "
+            "then `check(exercise_id, answer)`."
+        ),
+        "",
+        f"Generated from the registry: `{TABLE_COMMAND}` (do not edit by hand).",
+        "",
+        "| id | module | task | accepts | mistakes it names |",
+        "|---|---|---|---|---|",
+    ]
+    for found in all_exercises():
+        module = found.judge.__module__.rsplit(".", 1)[-1]
+        cells = [f"`{found.id}`", module, found.task, found.accepts, found.mistakes]
+        lines.append("| " + " | ".join(_table_cell(cell) for cell in cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _table_cell(text: str) -> str:
+    """One Markdown table cell: a pipe would end the cell, a newline the row."""
+    return " ".join(text.split()).replace("|", "\\|")
