@@ -27,6 +27,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from quatlesson import Quaternion  # noqa: E402
 from quatlesson.plotting import figure_png, plot_rotation  # noqa: E402
 from quatlesson.widgets import PICTURE_DPI, plane_frame, products_frame  # noqa: E402
+from quatlesson.widgets.composition import composition_frame  # noqa: E402
+from quatlesson.widgets.rotation import rotation_frame  # noqa: E402
 
 TARGET_MS = {"2D": 100.0, "3D": 150.0}
 
@@ -42,6 +44,8 @@ VIEWS = [
     ("plotting.plot_rotation (3D F + axis)", "3D",
      lambda: plot_rotation(Quaternion(1, 0, 0, 0)),
      [{"q": Quaternion.from_axis_angle((1, 1, 0), a, degrees=True)} for a in ANGLES]),
+    ("03 axis-angle (F, point, arc)", "3D", lambda: rotation_frame(30, 20, 0), [{"azimuth": 30, "elevation": 20, "angle": a} for a in ANGLES]),  # noqa: E501
+    ("04 composition (two panels)", "3D", lambda: composition_frame("x", 90, "y", 0), [{"axis1": "x", "angle1": 90, "axis2": "y", "angle2": a} for a in ANGLES]),  # noqa: E501
 ]
 
 

@@ -5,24 +5,50 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-import pytest
-from scipy.spatial.transform import Rotation
+import ipywidgets as widgets
+import matplotlib
 
-from quatlesson import Quaternion, i, j, k
-from quatlesson.composition import (
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from scipy.spatial.transform import Rotation  # noqa: E402
+
+from quatlesson import Quaternion, i, j, k  # noqa: E402
+from quatlesson.composition import (  # noqa: E402
     axis_from_matrix,
     count_multiplications,
     hamilton_products,
     multiplication_count,
     rotate_with_products,
 )
-from quatlesson.exercises import all_exercises, check
-from quatlesson.exercises.composing import QUARTER_X, QUARTER_Y, QUARTER_Z
-from quatlesson.exercises.reading import QUIZ, quiz_ids
-from quatlesson.exercises.rotating import CYCLIC
+from quatlesson.exercises import all_exercises, check  # noqa: E402
+from quatlesson.exercises.composing import QUARTER_X, QUARTER_Y, QUARTER_Z  # noqa: E402
+from quatlesson.exercises.reading import QUIZ, quiz_ids  # noqa: E402
+from quatlesson.exercises.rotating import CYCLIC  # noqa: E402
+from quatlesson.plotting import letter_f_solid  # noqa: E402
+from quatlesson.widgets.composition import (  # noqa: E402
+    axis_and_angle_text,
+    composition_frame,
+    composition_widget,
+    plot_both_orders,
+)
+from quatlesson.widgets.rotation import (  # noqa: E402
+    axis_from_angles,
+    format_point,
+    large_f_solid,
+    rotation_frame,
+    rotation_widget,
+)
 
 RNG_SEED = 0
+
+
+@pytest.fixture(autouse=True)
+def close_figures():
+    yield
+    plt.close("all")
 
 
 def random_unit_quaternions(count: int) -> list[Quaternion]:
@@ -338,3 +364,143 @@ def test_reading_quiz_answers_match_to_axis_angle():
 def test_reading_quiz_names_the_mistakes(exercise_id, answer, named):
     correct, message = verdict(exercise_id, answer)
     assert not correct and named in message
+
+
+# ----- the axis-angle view (notebook 03) --------------------------------------------------
+
+
+def test_axis_from_angles_points_along_x_y_z():
+    assert np.allclose(axis_from_angles(0, 0), (1, 0, 0))
+    assert np.allclose(axis_from_angles(90, 0), (0, 1, 0))
+    assert np.allclose(axis_from_angles(123, 90), (0, 0, 1))
+    assert np.allclose(axis_from_angles(45, 0), (math.sqrt(0.5), math.sqrt(0.5), 0))
+    assert math.isclose(np.linalg.norm(axis_from_angles(37, -61)), 1.0)
+
+
+@pytest.mark.parametrize("bad", ["90", None, True, math.nan])
+def test_axis_from_angles_refuses_non_numbers(bad):
+    with pytest.raises((TypeError, ValueError), match="azimuth"):
+        axis_from_angles(bad, 0)
+
+
+def test_rotation_frame_draws_the_seed_point_turned_about_y():
+    view = rotation_frame(90, 0, 90)
+    assert np.allclose(view.point_arrow.end, (1, 0, 2))
+    assert np.allclose(view.rotated_arrow.end, (2, 0, -1))
+    assert np.allclose(view.scene.axis_arrow.axis, (0, 1, 0))
+    assert math.isclose(view.scene.axis_arrow.angle_degrees, 90)
+    drawn = view.scene.rotated_vertices
+    assert np.allclose(drawn, view.q.rotate(large_f_solid().vertices))
+    assert view.ax.get_title() == "θ = 90° about a = (0.00, 1.00, 0.00)"
+    xs, ys, zs = view.path_line.get_data_3d()
+    assert np.allclose((xs[0], ys[0], zs[0]), (1, 0, 2))
+    assert np.allclose((xs[-1], ys[-1], zs[-1]), (2, 0, -1))
+
+
+def test_the_drawn_path_is_an_arc_about_the_axis():
+    view = rotation_frame(30, 40, 250)
+    path = view.path
+    along = path @ view.axis  # every point of the arc is as far along the axis
+    assert np.allclose(along, along[0])
+    across = np.linalg.norm(path - np.outer(along, view.axis), axis=1)
+    assert np.allclose(across, across[0])  # and as far from it: a circle
+
+
+def test_rotation_frame_updates_in_place():
+    view = rotation_frame(0, 0, 0)
+    figure, collections = view.figure, len(view.ax.collections)
+    view.update(azimuth=0, elevation=90, angle=90)
+    assert view.figure is figure and len(view.ax.collections) == collections
+    assert np.allclose(view.rotated_arrow.end, (0, 1, 2))  # 90° about z
+    assert np.allclose(view.axis, (0, 0, 1))
+
+
+def test_rotation_frame_readout_states_what_is_drawn():
+    text = rotation_frame(90, 0, 90).readout()
+    assert "axis a = (0.000, 1.000, 0.000)" in text
+    assert "p' = q p q* = (2.000, 0.000, -1.000)" in text
+    assert "|p| = 2.236   |p'| = 2.236" in text
+    assert "= 0.707107 + 0.707107j" in text
+
+
+def test_rotation_frame_refuses_a_non_number_angle():
+    view = rotation_frame(0, 0, 0)
+    with pytest.raises(TypeError, match="angle"):
+        view.update(0, 0, "90")
+
+
+def test_rotation_widget_follows_its_sliders():
+    box = rotation_widget()
+    controls = box.children[0].children
+    assert [c.description for c in controls] == [
+        "axis azimuth (°)", "axis elevation (°)", "angle θ (°)"]
+    picture, readout = box.children[1], box.children[2]
+    first = picture.value
+    controls[1].value = 90  # elevation 90: the z axis
+    assert np.allclose(box.view.axis, (0, 0, 1))
+    assert np.allclose(box.view.rotated_point, (0, 1, 2))
+    assert picture.value != first and "(0.000, 1.000, 2.000)" in readout.value
+
+
+def test_format_point_never_writes_minus_zero():
+    assert format_point((-1e-17, 2, -3.14159), 2) == "(0.00, 2.00, -3.14)"
+
+
+# ----- the composition views (notebook 04) ------------------------------------------------
+
+
+def test_composition_frame_draws_q1_then_both():
+    view = composition_frame("x", 90, "y", 90)
+    f = letter_f_solid().vertices
+    assert np.allclose(view.first.rotated_vertices, QUARTER_X.rotate(f))
+    assert np.allclose(view.both.rotated_vertices, QUARTER_Y.rotate(QUARTER_X.rotate(f)))
+    assert same_q(view.q, QUARTER_Y * QUARTER_X)
+    assert np.allclose(view.both.axis_arrow.axis, np.array([1, 1, -1]) / math.sqrt(3))
+    assert math.isclose(view.both.axis_arrow.angle_degrees, 120)
+    assert view.first.ax.get_title() == "first q1: 90° about x"
+    assert "120.0° about (0.577, 0.577, -0.577)" in view.both.ax.get_title()
+
+
+def same_q(p, q):
+    return np.allclose(p.to_array(), q.to_array())
+
+
+def test_composition_readout_has_both_orders_and_the_test_point():
+    text = composition_frame("x", 90, "y", 90).readout()
+    assert "q2 q1 = 0.5 + 0.5i + 0.5j - 0.5k, 120.0° about (0.577, 0.577, -0.577)" in text
+    assert "q1 q2 = 0.5 + 0.5i + 0.5j + 0.5k, 120.0° about (0.577, 0.577, 0.577)" in text
+    assert "→ (0.000, -2.000, -1.000)" in text and "→ (2.000, 1.000, 0.000)" in text
+
+
+def test_composition_frame_updates_in_place_and_accepts_directions():
+    view = composition_frame("z", 0, "z", 0)
+    figure = view.figure
+    view.update((0, 0, 1), 90, "z", 90)
+    assert view.figure is figure
+    assert same_q(view.q, Quaternion.from_axis_angle((0, 0, 1), 180, degrees=True))
+    assert axis_and_angle_text(view.q) == "180.0° about (0.000, 0.000, 1.000)"
+    with pytest.raises(ValueError, match="unknown axis"):
+        view.update("w", 90, "z", 90)
+
+
+def test_composition_widget_follows_its_menus_and_sliders():
+    box = composition_widget()
+    rows = box.children[0].children
+    (menu1, slider1), (menu2, slider2) = (row.children for row in rows)
+    assert isinstance(menu1, widgets.Dropdown) and menu1.value == "x"
+    menu2.value = "x"
+    assert same_q(box.view.q, Quaternion.from_axis_angle((1, 0, 0), 180, degrees=True))
+    slider2.value = -90
+    assert axis_and_angle_text(box.view.q) == "no turn (0°)"
+    assert "no turn (0°)" in box.children[2].value
+
+
+def test_plot_both_orders_draws_both_products():
+    orders = plot_both_orders(QUARTER_X, QUARTER_Y, "x", "y")
+    f = letter_f_solid().vertices
+    assert np.allclose(orders.left.rotated_vertices, QUARTER_Y.rotate(QUARTER_X.rotate(f)))
+    assert np.allclose(orders.right.rotated_vertices, QUARTER_X.rotate(QUARTER_Y.rotate(f)))
+    assert not np.allclose(orders.left.rotated_vertices, orders.right.rotated_vertices)
+    assert orders.right.ax.get_title() == (
+        "first y, then x:\n120.0° about (0.577, 0.577, 0.577)")
+    assert len(orders.figure.axes) == 2

@@ -1,0 +1,249 @@
+"""The view of notebook 03: a point and a solid F turned by ``q = cos(θ/2) + sin(θ/2) a``.
+
+The axis ``a`` is set by two angles, as on a globe: its *azimuth* (the angle from the x
+axis, turning towards y, in the x-y plane) and its *elevation* (the angle up from the x-y
+plane towards z). ``rotation_frame(azimuth, elevation, angle)`` draws one frame (testable,
+printable); ``rotation_widget()`` puts it behind three sliders.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+import ipywidgets as widgets
+import numpy as np
+
+from quatlesson.plotting import (
+    ORIGINAL_COLOUR,
+    ROTATED_COLOUR,
+    RotationScene,
+    Solid,
+    draw_vector_3d,
+    letter_f_solid,
+)
+from quatlesson.quaternion import Quaternion
+from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view
+
+#: The point the view follows: the seed page's (1, 0, 2).
+SEED_POINT = (1.0, 0.0, 2.0)
+
+#: How far the axes of the 3D views reach: far enough for the point (1, 0, 2), |p| = 2.24.
+VIEW_LIMIT = 2.4
+
+#: How many corners the drawn path of the point has (it is a circular arc about the axis).
+PATH_STEPS = 24
+
+
+def sparse_ticks(ax: object, limit: float = VIEW_LIMIT) -> None:
+    """Label only -2, 0 and 2 on each axis of a 3D view: tick labels are most of the time
+    a 3D frame takes to draw, and three per axis are enough to read positions.
+
+    Examples
+    --------
+    >>> from quatlesson.plotting import space_axes
+    >>> ax = space_axes(limit=2.4)
+    >>> sparse_ticks(ax)
+    >>> [float(t) for t in ax.get_zticks()]
+    [-2.0, 0.0, 2.0]
+    """
+    ticks = [-2.0, 0.0, 2.0] if limit >= 2 else [-1.0, 0.0, 1.0]
+    for name in "xyz":
+        getattr(ax, f"set_{name}ticks")(ticks)
+
+
+def axis_from_angles(azimuth: float, elevation: float) -> np.ndarray:
+    """The unit axis with the given azimuth and elevation, both in degrees.
+
+    ``a = (cos e cos z, cos e sin z, sin e)`` for azimuth ``z`` and elevation ``e``: azimuth
+    0 is the x axis, azimuth 90 the y axis, elevation 90 the z axis.
+
+    Examples
+    --------
+    >>> axis_from_angles(90, 0).round(6) + 0.0
+    array([0., 1., 0.])
+    >>> axis_from_angles(45, 0).round(4) + 0.0
+    array([0.7071, 0.7071, 0.    ])
+    """
+    for name, value in (("azimuth", azimuth), ("elevation", elevation)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise TypeError(f"the {name} must be a number of degrees, got {value!r}")
+        if not math.isfinite(value):
+            raise ValueError(f"the {name} must be a finite number, got {value!r}")
+    z, e = math.radians(azimuth), math.radians(elevation)
+    return np.array([math.cos(e) * math.cos(z), math.cos(e) * math.sin(z), math.sin(e)])
+
+
+def format_point(point: Sequence[float], digits: int = 3) -> str:
+    """A point written ``(x, y, z)`` with ``digits`` decimals (never ``-0.000``).
+
+    Examples
+    --------
+    >>> format_point((2, 1e-17, -1))
+    '(2.000, 0.000, -1.000)'
+    """
+    return "(" + ", ".join(f"{round(float(c), digits) + 0.0:.{digits}f}" for c in point) + ")"
+
+
+def large_f_solid(scale: float = 1.5) -> Solid:
+    """The course's solid F, made ``scale`` times larger, to fill the wider 3D views.
+
+    Examples
+    --------
+    >>> bool(np.allclose(large_f_solid(2).vertices, 2 * letter_f_solid().vertices))
+    True
+    """
+    f = letter_f_solid()
+    return Solid(scale * f.vertices, f.faces, f.face_colours)
+
+
+def path_of_point(axis: np.ndarray, angle_degrees: float, point: Sequence[float]) -> np.ndarray:
+    """The arc the point travels as the angle grows from 0 to ``angle_degrees``.
+
+    Returns ``PATH_STEPS + 1`` points, from ``point`` to its image.
+
+    Examples
+    --------
+    >>> path = path_of_point(np.array([0, 0, 1.0]), 90, (1, 0, 0))
+    >>> path.shape, path[-1].round(6) + 0.0
+    ((25, 3), array([0., 1., 0.]))
+    """
+    steps = np.linspace(0.0, angle_degrees, PATH_STEPS + 1)
+    return np.array(
+        [Quaternion.from_axis_angle(axis, step, degrees=True).rotate(point) for step in steps]
+    )
+
+
+class AxisAngleView(FrameView):
+    """The solid F and the point p turned about an axis set by azimuth and elevation.
+
+    The unturned F is drawn faint, the turned one in colour, with the axis in purple;
+    the point is a grey dashed arrow ``p`` before and an orange arrow ``p'`` after, with
+    the arc it travels (a circle about the axis) dotted.
+
+    Parameters
+    ----------
+    azimuth, elevation : float
+        The axis direction, in degrees (see :func:`axis_from_angles`).
+    angle : float
+        The angle θ in degrees (positive: counterclockwise seen from the axis tip).
+    point : three numbers
+        The point to follow (the seed's (1, 0, 2) by default).
+
+    Attributes
+    ----------
+    axis : ndarray
+        The unit axis a.
+    q : Quaternion
+        ``cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k)``.
+    point, rotated_point : ndarray
+        p and p' = q p q*.
+    path : ndarray, shape (PATH_STEPS + 1, 3)
+        The drawn arc from p to p'.
+    scene : RotationScene
+        The F, its axis and the coordinate axes.
+    point_arrow, rotated_arrow : Arrow3D
+        The arrows to p and p'.
+
+    Examples
+    --------
+    >>> view = AxisAngleView(90, 0, 90)
+    >>> view.rotated_point.round(6) + 0.0
+    array([ 2.,  0., -1.])
+    >>> view.close()
+    """
+
+    def __init__(
+        self,
+        azimuth: float = 90.0,
+        elevation: float = 0.0,
+        angle: float = 90.0,
+        point: Sequence[float] = SEED_POINT,
+    ) -> None:
+        self.point = np.asarray(point, dtype=float)
+        self.scene = RotationScene(
+            Quaternion(1.0, 0.0, 0.0, 0.0), solid=large_f_solid(), show_original=True,
+            limit=VIEW_LIMIT,
+        )
+        self.ax = self.scene.ax
+        self.figure = self.scene.figure
+        sparse_ticks(self.ax)
+        self.point_arrow = draw_vector_3d(
+            self.ax, self.point, color=ORIGINAL_COLOUR, label="p", linestyle="--"
+        )
+        self.rotated_arrow = draw_vector_3d(self.ax, self.point, label="p'")
+        (self.path_line,) = self.ax.plot([], [], [], ":", color=ROTATED_COLOUR, linewidth=1.5)
+        self.update(azimuth, elevation, angle)
+
+    def update(self, azimuth: float, elevation: float, angle: float) -> None:
+        """Turn to the rotation by ``angle`` about the axis (``azimuth``, ``elevation``)."""
+        if isinstance(angle, bool) or not isinstance(angle, (int, float)):
+            raise TypeError(f"the angle must be a number of degrees, got {angle!r}")
+        self.azimuth, self.elevation, self.angle_degrees = (
+            float(azimuth), float(elevation), float(angle)
+        )
+        self.axis = axis_from_angles(azimuth, elevation)
+        self.q = Quaternion.from_axis_angle(self.axis, angle, degrees=True)
+        self.rotated_point = self.q.rotate(self.point)
+        self.path = path_of_point(self.axis, angle, self.point)
+        self.scene.update(self.q)
+        self.rotated_arrow.set_vector(self.rotated_point)
+        self.path_line.set_data_3d(self.path[:, 0], self.path[:, 1], self.path[:, 2])
+        self.ax.set_title(
+            f"θ = {self.angle_degrees:.0f}° about a = {format_point(self.axis, 2)}"
+        )
+
+    def readout(self) -> str:
+        """The axis, the angle, q, and p → p' with their lengths, to 3 decimals."""
+        return (
+            f"axis a = {format_point(self.axis)}  (azimuth {self.azimuth:.0f}°, "
+            f"elevation {self.elevation:.0f}°)\n"
+            f"θ = {self.angle_degrees:.0f}°   q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k)"
+            f" = {self.q}\n"
+            f"p = {format_point(self.point)}  →  p' = q p q* = "
+            f"{format_point(self.rotated_point)}\n"
+            f"|p| = {np.linalg.norm(self.point):.3f}   |p'| = "
+            f"{np.linalg.norm(self.rotated_point):.3f}"
+        )
+
+
+def rotation_frame(
+    azimuth: float, elevation: float, angle: float, point: Sequence[float] = SEED_POINT
+) -> AxisAngleView:
+    """One frame of the axis-angle view (all angles in degrees).
+
+    Examples
+    --------
+    >>> view = rotation_frame(90, 0, 90)
+    >>> print(view.readout())
+    axis a = (0.000, 1.000, 0.000)  (azimuth 90°, elevation 0°)
+    θ = 90°   q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k) = 0.707107 + 0.707107j
+    p = (1.000, 0.000, 2.000)  →  p' = q p q* = (2.000, 0.000, -1.000)
+    |p| = 2.236   |p'| = 2.236
+    >>> view.close()
+    """
+    return AxisAngleView(azimuth, elevation, angle, point=point)
+
+
+def rotation_widget(
+    azimuth: float = 90.0,
+    elevation: float = 0.0,
+    angle: float = 90.0,
+    point: Sequence[float] = SEED_POINT,
+) -> widgets.VBox:
+    """Sliders for the axis (azimuth, elevation) and the angle, turning the F and ``point``.
+
+    Examples
+    --------
+    >>> box = rotation_widget()
+    >>> box.view.axis.round(6) + 0.0
+    array([0., 1., 0.])
+    >>> box.view.close()
+    """
+    view = AxisAngleView(azimuth, elevation, angle, point=point)
+    controls = {
+        "azimuth": angle_slider("axis azimuth (°)", azimuth),
+        "elevation": angle_slider("axis elevation (°)", elevation, -90.0, 90.0),
+        "angle": angle_slider("angle θ (°)", angle, -360.0, 360.0),
+    }
+    return interactive_view(view, controls)
