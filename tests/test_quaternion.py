@@ -152,6 +152,8 @@ def test_real_numbers_on_either_side():
     assert 2 * q == q * 2 == Quaternion(2, 4, 6, 8)
     assert q * 0.5 == Quaternion(0.5, 1.0, 1.5, 2.0)
     assert np.float64(2.0) * q == Quaternion(2, 4, 6, 8)
+    assert np.float64(1.0) + q == Quaternion(2, 2, 3, 4)
+    assert np.int64(1) - q == Quaternion(0, -2, -3, -4)
     assert q + Fraction(1, 2) == Quaternion(Fraction(3, 2), 2, 3, 4)
 
 
