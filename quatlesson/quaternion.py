@@ -550,7 +550,8 @@ class Quaternion:
         """
         self._require_unit("rotate (q p q*)")
         p = _points_array(points)
-        # (M @ p.T).T rather than p @ M.T: the same numbers, twice as fast on 10**6 points.
+        # (M @ p.T).T rather than p @ M.T: the same numbers, but BLAS runs this layout
+        # about twice as fast on 10**6 points.
         return (self.to_matrix() @ p.T).T
 
 
