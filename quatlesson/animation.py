@@ -22,6 +22,7 @@ from typing import Sequence
 
 import numpy as np
 
+from quatlesson.alternatives import euler_path, from_euler
 from quatlesson.quaternion import Quaternion, slerp
 
 
@@ -148,3 +149,41 @@ def total_angle(frames: Sequence[Quaternion], degrees: bool = False) -> float:
     120.0
     """
     return float(np.sum(successive_angles(frames, degrees=degrees)))
+
+
+#: The three ways notebook 06 moves between two orientations given by Euler angles.
+PATH_METHODS = ("slerp", "slerp the long way", "Euler angles")
+
+
+def orientation_path(
+    method: str, start: Sequence[float], end: Sequence[float], ts: Sequence[float]
+) -> list[Quaternion]:
+    """The frames from one orientation to another, both given as (yaw, pitch, roll) in
+    degrees, by one of the :data:`PATH_METHODS`.
+
+    * ``"slerp"``: :func:`slerp_frames`, the shortest turn at constant speed;
+    * ``"slerp the long way"``: the same great circle the other way round, towards
+      whichever of ``q1`` and ``-q1`` slerp did *not* pick;
+    * ``"Euler angles"``: the three angles stepped in a straight line
+      (:func:`quatlesson.alternatives.euler_path`).
+
+    Examples
+    --------
+    >>> ts = np.linspace(0, 1, 11)
+    >>> for method in PATH_METHODS:
+    ...     path = orientation_path(method, (0, 0, 0), (90, 0, 0), ts)
+    ...     print(f"{method}: {total_angle(path, degrees=True):.1f}")
+    slerp: 90.0
+    slerp the long way: 270.0
+    Euler angles: 90.0
+    """
+    if method not in PATH_METHODS:
+        raise ValueError(f"method must be one of {PATH_METHODS}, got {method!r}")
+    if method == "Euler angles":
+        return euler_path(start, end, ts, degrees=True)
+    q0 = from_euler(*start, degrees=True)
+    q1 = from_euler(*end, degrees=True)
+    if method == "slerp":
+        return slerp_frames(q0, q1, ts)
+    dot = float(np.dot(q0.to_array(), q1.to_array()))
+    return slerp_frames(q0, q1 if dot < 0 else -q1, ts, shortest=False)

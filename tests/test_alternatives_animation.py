@@ -8,12 +8,18 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-import pytest
-from scipy.spatial.transform import Rotation
+import matplotlib
 
-from quatlesson import Quaternion, same_rotation, slerp
-from quatlesson.alternatives import (
+matplotlib.use("Agg")
+
+import ipywidgets as widgets  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from scipy.spatial.transform import Rotation  # noqa: E402
+
+from quatlesson import Quaternion, same_rotation, slerp  # noqa: E402
+from quatlesson.alternatives import (  # noqa: E402
     Drift,
     axes_angle_degrees,
     euler_path,
@@ -26,9 +32,11 @@ from quatlesson.alternatives import (
     to_euler,
     to_float32,
 )
-from quatlesson.animation import (
+from quatlesson.animation import (  # noqa: E402
+    PATH_METHODS,
     angle_between,
     angle_frames,
+    orientation_path,
     power_frames,
     slerp_frames,
     successive_angles,
@@ -316,3 +324,161 @@ def test_animation_input_errors():
         successive_angles([IDENTITY, "q"])
     with pytest.raises(ValueError, match="1D"):
         power_frames(IDENTITY, [[0, 1]])
+
+
+def test_orientation_path_methods():
+    ts = np.linspace(0, 1, 51)
+    start, end = (0, 0, 0), (160, 80, 160)
+    totals = {m: total_angle(orientation_path(m, start, end, ts), degrees=True)
+              for m in PATH_METHODS}
+    direct = angle_between(from_euler(*start, degrees=True), from_euler(*end, degrees=True),
+                           degrees=True)
+    assert totals["slerp"] == pytest.approx(direct)
+    assert totals["slerp the long way"] == pytest.approx(360 - direct)
+    assert totals["Euler angles"] > direct + 50
+    for method in PATH_METHODS:
+        path = orientation_path(method, start, end, ts)
+        assert same_rotation(path[-1], from_euler(*end, degrees=True), tol=1e-9)
+    with pytest.raises(ValueError, match="method"):
+        orientation_path("lerp", start, end, ts)
+
+
+# ----- the views of notebook 06 -----------------------------------------------------------
+
+from quatlesson.widgets.animation import (  # noqa: E402
+    TRACKED_CORNER,
+    path_frame,
+    path_widget,
+    step_angle_frame,
+    step_angle_widget,
+)
+from quatlesson.widgets.gimbal import circle_about, gimbal_frame, gimbal_widget  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def close_figures():
+    yield
+    plt.close("all")
+
+
+def test_step_angle_frame_turns_the_f_by_frame_times_step():
+    view = step_angle_frame(9, axis=(1, 1, 1), step_degrees=10)
+    expected = Quaternion.from_axis_angle((1, 1, 1), 90, degrees=True)
+    assert same_rotation(view.q, expected, tol=1e-12)
+    assert np.allclose(view.scene.rotated_vertices, expected.rotate(view.scene.solid.vertices))
+    view.figure.canvas.draw()  # a 3D collection makes its 2D paths when drawn
+    assert len(view.scene.solid_artist.collection.get_paths()) == len(view.scene.solid.faces)
+    assert np.allclose(view.axis_arrow.end, 1.3 * np.ones(3) / math.sqrt(3))
+    assert view.ax.get_title() == "frame 9: 90° about (0.58, 0.58, 0.58)"
+    assert view.readout().startswith("frame 9 of 36: angle = 9 × 10° = 90°")
+
+
+def test_step_angle_frame_bad_frames():
+    view = step_angle_frame(0)
+    with pytest.raises(ValueError, match="between 0 and 36"):
+        view.update(37)
+    with pytest.raises(TypeError, match="whole number"):
+        view.update(1.5)
+
+
+def test_step_angle_widget_play_drives_the_picture():
+    box = step_angle_widget(frames=10)
+    assert isinstance(box.play, widgets.Play) and box.play.interval == 100
+    picture = next(child for child in box.children if isinstance(child, widgets.Image))
+    before = picture.value
+    box.play.value = 5
+    assert box.view.frame == 5 and box.view.angle_degrees == 50
+    assert picture.value != before
+    assert "frame 5 of 10" in box.children[-1].value
+
+
+def test_path_frame_draws_the_corner_path_of_every_method():
+    for method in PATH_METHODS:
+        view = path_frame(method, 20)
+        path = orientation_path(method, (0, 0, 0), (160, 80, 160), np.linspace(0, 1, 51))
+        corner = view.scene.solid.vertices[TRACKED_CORNER]
+        expected = np.array([q.rotate(corner) for q in path])
+        assert np.allclose(view.corner_path, expected)
+        assert np.allclose(np.array(view.path_line.get_data_3d()).T, expected)
+        assert np.allclose(np.array(view.corner_dot.get_data_3d()).T, [expected[20]])
+        assert same_rotation(view.q, path[20], tol=1e-12)
+        assert np.allclose(view.scene.rotated_vertices, path[20].rotate(view.scene.solid.vertices))
+        assert view.travelled_degrees == pytest.approx(total_angle(path[:21], degrees=True))
+        view.close()
+
+
+def test_path_frame_readouts_show_constant_slerp_and_uneven_euler_steps():
+    slerp_view = path_frame("slerp", 50)
+    euler_view = path_frame("Euler angles", 50)
+    assert np.allclose(slerp_view.steps_degrees, slerp_view.steps_degrees[0])
+    assert euler_view.steps_degrees.max() > 2 * euler_view.steps_degrees.min()
+    assert euler_view.total_degrees > slerp_view.total_degrees + 50
+    assert "whole path: 99.4° travelled for a direct turn of 99.4°" in slerp_view.readout()
+    assert "whole path: 158.3° travelled" in euler_view.readout()
+
+
+def test_path_frame_switches_method_in_place():
+    view = path_frame("slerp", 10)
+    line = view.path_line
+    view.update("slerp the long way", 10)
+    assert view.path_line is line
+    assert view.total_degrees == pytest.approx(360 - 99.44, abs=0.01)
+    with pytest.raises(ValueError, match="method"):
+        view.update("nonsense", 10)
+
+
+def test_path_widget_method_menu_and_play():
+    box = path_widget()
+    box.play.value = 25
+    assert box.view.frame == 25
+    box.method.value = "Euler angles"
+    assert box.view.method == "Euler angles" and box.view.frame == 25
+
+
+def test_gimbal_frame_axes_and_circles_at_gimbal_lock():
+    view = gimbal_frame(30, 90, 0)
+    assert np.allclose(view.axes["yaw"], [0, 0, 1])
+    assert np.allclose(view.axes["roll"], [0, 0, -1])
+    assert np.allclose(view.axes["pitch"], [-0.5, math.sqrt(3) / 2, 0])
+    assert view.is_locked and view.yaw_roll_degrees == pytest.approx(0, abs=1e-6)
+    yaw_ring = np.array(view.rings["yaw"].get_data_3d()).T
+    roll_ring = np.array(view.rings["roll"].get_data_3d()).T
+    for ring in (yaw_ring, roll_ring):  # both the circle of radius 1.1 in the x-y plane
+        assert np.allclose(ring[:, 2], 0) and np.allclose(np.linalg.norm(ring, axis=1), 1.1)
+    assert np.allclose(view.arrows["roll"].end, [0, 0, -1.1])
+    assert same_rotation(view.q, from_euler(30, 90, 0, degrees=True), tol=1e-12)
+    assert np.allclose(view.scene.rotated_vertices, view.q.rotate(view.scene.solid.vertices))
+    assert "(gimbal lock)" in view.ax.get_title()
+    assert "gimbal lock" in view.readout()
+
+
+def test_gimbal_frame_yaw_and_roll_do_the_same_at_pitch_90_only():
+    assert same_rotation(gimbal_frame(40, 90, 0).q, gimbal_frame(0, 90, -40).q, tol=1e-12)
+    assert not same_rotation(gimbal_frame(40, 45, 0).q, gimbal_frame(0, 45, -40).q, tol=1e-3)
+
+
+def test_gimbal_frame_away_from_lock():
+    view = gimbal_frame(0, 45, 10)
+    assert not view.is_locked
+    assert view.yaw_roll_degrees == pytest.approx(45)
+    assert "gimbal lock" not in view.readout()
+    assert "(gimbal lock)" not in view.ax.get_title()
+    with pytest.raises(TypeError, match="pitch"):
+        view.update(0, "90", 0)
+
+
+def test_circle_about_is_perpendicular_to_its_axis():
+    axis = np.array([1.0, 2.0, 2.0]) / 3
+    ring = circle_about(axis, 1.5)
+    assert np.allclose(ring @ axis, 0) and np.allclose(np.linalg.norm(ring, axis=1), 1.5)
+
+
+def test_gimbal_widget_sliders_move_the_view():
+    box = gimbal_widget()
+    sliders = [c for c in box.children[0].children if isinstance(c, widgets.FloatSlider)]
+    yaw, pitch, roll = sliders
+    assert (pitch.min, pitch.max) == (-90, 90)
+    pitch.value = 45
+    assert not box.view.is_locked
+    roll.value = 20
+    assert box.view.roll == 20
