@@ -1,8 +1,10 @@
 """Re-run notebooks in place, top to bottom in a fresh kernel, storing their outputs.
 
 Used by ``make notebooks``. The result is deterministic, so running it twice changes
-nothing: cell timings are not recorded, and the random ids ipywidgets gives its widget
-models are replaced by ids numbered in order of appearance.
+nothing: cell timings are not recorded, consecutive pieces of printed output are joined
+(how a kernel splits them depends on timing), and the random ids ipywidgets gives its
+widget models are replaced by ids numbered in a fixed order: widgets in the order the
+cells display them, then the widgets each one refers to.
 
 Usage: python tools/execute_notebooks.py notebooks/*.ipynb
 """
@@ -17,7 +19,9 @@ from pathlib import Path
 import nbformat
 from nbclient import NotebookClient
 
-WIDGET_ID = re.compile(r"\b[0-9a-f]{32}\b")
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+MODEL_REFERENCE = re.compile(r"IPY_MODEL_([0-9a-f]{32})")
 
 
 def execute(path: Path) -> None:
@@ -31,24 +35,68 @@ def execute(path: Path) -> None:
         resources={"metadata": {"path": str(path.parent)}},
     )
     client.execute()
-    text = json.dumps(notebook, indent=1, ensure_ascii=False, sort_keys=True)
-    text = renumber_widget_ids(text, prefix=path.stem)
+    for cell in notebook.cells:
+        if cell.cell_type == "code":
+            cell.outputs = join_streams(cell.outputs)
+    text = json.dumps(notebook, indent=1, ensure_ascii=False)
+    text = renumber_widget_ids(text, widget_order(notebook), prefix=path.stem)
+    # Sorting the keys after renumbering puts the widget state in the new ids' order.
+    text = json.dumps(json.loads(text), indent=1, ensure_ascii=False, sort_keys=True)
     path.write_text(text + "\n", encoding="utf-8")
     nbformat.validate(nbformat.read(path, as_version=4))
 
 
-def renumber_widget_ids(text: str, prefix: str) -> str:
-    """Replace each random 32-hex widget model id by a stable one, consistently."""
-    stable: dict[str, str] = {}
+def join_streams(outputs: list) -> list:
+    """Join consecutive stdout (or stderr) outputs into one, as a reader sees them."""
+    joined: list = []
+    for output in outputs:
+        previous = joined[-1] if joined else None
+        if (
+            output.get("output_type") == "stream"
+            and previous is not None
+            and previous.get("output_type") == "stream"
+            and previous.get("name") == output.get("name")
+        ):
+            previous["text"] += output["text"]
+        else:
+            joined.append(output)
+    return joined
+
+
+def widget_order(notebook: nbformat.NotebookNode) -> list[str]:
+    """Every widget model id, in a fixed order: displayed ones, then what they refer to."""
+    state = notebook.metadata.get("widgets", {}).get(WIDGET_STATE, {}).get("state", {})
+    displayed = [
+        output["data"][WIDGET_MIME]["model_id"]
+        for cell in notebook.cells
+        if cell.cell_type == "code"
+        for output in cell.outputs
+        if WIDGET_MIME in output.get("data", {})
+    ]
+    # Models no cell displays still need a fixed place: order them by their content.
+    undisplayed = sorted(
+        (model_id for model_id in state if model_id not in displayed),
+        key=lambda model_id: MODEL_REFERENCE.sub("", json.dumps(state[model_id], sort_keys=True)),
+    )
+    order: list[str] = []
+    queue = displayed + undisplayed
+    while queue:
+        model_id = queue.pop(0)
+        if model_id in order:
+            continue
+        order.append(model_id)
+        model = json.dumps(state.get(model_id, {}), sort_keys=True)
+        queue[:0] = MODEL_REFERENCE.findall(model)
+    return order
+
+
+def renumber_widget_ids(text: str, order: list[str], prefix: str) -> str:
+    """Replace each widget model id in ``text`` by a stable one, given by its place in ``order``."""
     tag = prefix.encode().hex()[:16].ljust(16, "0")
-
-    def replace(match: re.Match) -> str:
-        old = match.group(0)
-        if old not in stable:
-            stable[old] = f"{tag}{len(stable):016x}"
-        return stable[old]
-
-    return WIDGET_ID.sub(replace, text)
+    stable = {model_id: f"{tag}{number:016x}" for number, model_id in enumerate(order)}
+    for old, new in stable.items():
+        text = text.replace(old, new)
+    return text
 
 
 def main(paths: list[str]) -> None:

@@ -14,6 +14,7 @@ False
 from quatlesson.exercises import basics, composing, reading, rotating  # noqa: F401
 from quatlesson.exercises import alternatives, problem_set  # noqa: F401  (notebooks 06, 07)
 from quatlesson.exercises import complex_numbers, ijk  # noqa: F401  (notebooks 01, 02)
+from quatlesson.exercises import start  # noqa: F401  (notebook 00)
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import Exercise, all_exercises, check, exercise
 
