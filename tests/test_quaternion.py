@@ -202,7 +202,8 @@ def test_arithmetic_with_other_types_is_a_type_error(other):
         lambda: q / other,
         lambda: q**other,
     ):
-        with pytest.raises(TypeError, match="unsupported operand|can only concatenate"):
+        # Python writes these messages (the operators return NotImplemented).
+        with pytest.raises(TypeError, match="unsupported operand|can only concatenate|can't"):
             operation()
 
 
