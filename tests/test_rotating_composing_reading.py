@@ -38,6 +38,9 @@ from quatlesson.widgets.rotation import (  # noqa: E402
     axis_from_angles,
     format_point,
     large_f_solid,
+    read_rotation,
+    reading_frame,
+    reading_widget,
     rotation_frame,
     rotation_widget,
 )
@@ -504,3 +507,55 @@ def test_plot_both_orders_draws_both_products():
     assert orders.right.ax.get_title() == (
         "first y, then x:\n120.0° about (0.577, 0.577, 0.577)")
     assert len(orders.figure.axes) == 2
+
+
+# ----- the reading view (notebook 05) -----------------------------------------------------
+
+
+def test_read_rotation_uses_atan2_and_ignores_the_norm():
+    axis, angle = read_rotation(Quaternion(0.707, 0, 0.707, 0))
+    assert np.allclose(axis, (0, 1, 0)) and math.isclose(angle, 90)
+    axis, angle = read_rotation(Quaternion(3, 0, 0, 3))
+    assert np.allclose(axis, (0, 0, 1)) and math.isclose(angle, 90)
+    axis, angle = read_rotation(Quaternion(0, 1, 0, 0))
+    assert np.allclose(axis, (1, 0, 0)) and math.isclose(angle, 180)
+    assert read_rotation(Quaternion(-2, 0, 0, 0)) == (None, 360.0)
+    with pytest.raises(ValueError, match="zero quaternion"):
+        read_rotation(Quaternion(0, 0, 0, 0))
+    with pytest.raises(TypeError):
+        read_rotation((1, 0, 0, 0))
+
+
+def test_read_rotation_agrees_with_from_axis_angle():
+    for q in random_unit_quaternions(30):
+        axis, angle = read_rotation(q)
+        assert same_q(Quaternion.from_axis_angle(axis, angle, degrees=True), q)
+
+
+def test_reading_frame_draws_the_normalised_rotation():
+    view = reading_frame(0.707, 0, 0.707, 0)
+    unit = Quaternion(0.707, 0, 0.707, 0).normalized()
+    assert np.allclose(view.scene.rotated_vertices, unit.rotate(letter_f_solid().vertices))
+    assert np.allclose(view.scene.axis_arrow.axis, (0, 1, 0))
+    assert view.ax.get_title() == "90° about (0.00, 1.00, 0.00)"
+    assert "|q| = 0.999849" in view.readout()
+
+
+def test_reading_frame_readout_for_minus_q_and_the_identity():
+    text = reading_frame(-0.707, 0, -0.707, 0).readout()
+    assert "= 270.000°" in text and "axis = v/|v| = (0.000, -1.000, 0.000)" in text
+    assert "the same rotation as 90.000° about (0.000, 1.000, 0.000)" in text
+    identity = reading_frame(1, 0, 0, 0)
+    assert identity.axis is None and "no axis" in identity.readout()
+    assert not identity.scene.axis_arrow.arrow.lines.get_visible()
+
+
+def test_reading_widget_follows_its_sliders_and_refuses_zero():
+    box = reading_widget()
+    w, x, y, z = box.children[0].children
+    y.value = 0.0
+    assert box.view.axis is None and box.view.angle_degrees == 0
+    w.value = 0.0  # all four zero: refused, the message shown in red
+    assert "zero quaternion" in box.children[2].value
+    z.value = 1.0
+    assert np.allclose(box.view.axis, (0, 0, 1)) and math.isclose(box.view.angle_degrees, 180)

@@ -4,6 +4,10 @@ The axis ``a`` is set by two angles, as on a globe: its *azimuth* (the angle fro
 axis, turning towards y, in the x-y plane) and its *elevation* (the angle up from the x-y
 plane towards z). ``rotation_frame(azimuth, elevation, angle)`` draws one frame (testable,
 printable); ``rotation_widget()`` puts it behind three sliders.
+
+For notebook 05, ``reading_frame(w, x, y, z)`` and ``reading_widget()`` go the other way:
+from a quaternion to the rotation it stands for, read off by ``θ = 2·atan2(|v|, w)`` and
+``axis = v/|v|``.
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ from quatlesson.plotting import (
     letter_f_solid,
 )
 from quatlesson.quaternion import Quaternion
-from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view
+from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view, number_slider
 
 #: The point the view follows: the seed page's (1, 0, 2).
 SEED_POINT = (1.0, 0.0, 2.0)
@@ -245,5 +249,129 @@ def rotation_widget(
         "azimuth": angle_slider("axis azimuth (°)", azimuth),
         "elevation": angle_slider("axis elevation (°)", elevation, -90.0, 90.0),
         "angle": angle_slider("angle θ (°)", angle, -360.0, 360.0),
+    }
+    return interactive_view(view, controls)
+
+
+# ----- notebook 05: reading the rotation off a quaternion --------------------------------
+
+
+def read_rotation(q: Quaternion) -> tuple[np.ndarray | None, float]:
+    """The axis and angle read straight off ``q`` by the method of notebook 05:
+    ``θ = 2·atan2(|v|, w)`` in degrees (from 0 to 360) and ``axis = v/|v|``.
+
+    The norm of ``q`` does not matter. The axis is None when ``v = 0`` (the identity, or
+    ``-1``): there is nothing to divide by, and no axis is needed.
+
+    Examples
+    --------
+    >>> axis, angle = read_rotation(Quaternion(-0.707, 0, -0.707, 0))
+    >>> axis.round(6) + 0.0, round(angle, 6)
+    (array([ 0., -1.,  0.]), 270.0)
+    >>> read_rotation(Quaternion(1, 0, 0, 0))
+    (None, 0.0)
+    """
+    if not isinstance(q, Quaternion):
+        raise TypeError(f"expected a Quaternion, got {type(q).__name__}")
+    if q.norm_squared() == 0:
+        raise ValueError("the zero quaternion 0 is not a rotation: it has no axis or angle")
+    v = q.vector
+    length = float(np.linalg.norm(v))
+    angle = math.degrees(2 * math.atan2(length, float(q.w)))
+    return (None if length == 0 else v / length), angle
+
+
+class ReadingView(FrameView):
+    """The rotation a quaternion ``w + xi + yj + zk`` stands for, read off it.
+
+    The F is turned by ``q/|q|`` (the faint F is where it started), with the axis and angle
+    drawn; the readout shows the reading step by step.
+
+    Attributes
+    ----------
+    q : Quaternion
+        The quaternion as given (any non-zero norm).
+    unit : Quaternion
+        ``q / |q|``, the rotation drawn.
+    axis : ndarray or None
+        ``v/|v|`` (None when ``v = 0``).
+    angle_degrees : float
+        ``2·atan2(|v|, w)``, from 0 to 360.
+    scene : RotationScene
+        The F, the axis and the coordinate axes.
+
+    Examples
+    --------
+    >>> view = ReadingView(0.707, 0, 0.707, 0)
+    >>> view.axis.round(6) + 0.0, round(view.angle_degrees, 6)
+    (array([0., 1., 0.]), 90.0)
+    >>> view.close()
+    """
+
+    def __init__(self, w: float = 0.707, x: float = 0.0, y: float = 0.707, z: float = 0.0):
+        self.scene = RotationScene(Quaternion(1.0, 0.0, 0.0, 0.0), show_original=True)
+        self.ax = self.scene.ax
+        self.figure = self.scene.figure
+        sparse_ticks(self.ax, 1.3)
+        self.update(w, x, y, z)
+
+    def update(self, w: float, x: float, y: float, z: float) -> None:
+        """Show the rotation of ``w + xi + yj + zk`` (refused if all four are 0)."""
+        q = Quaternion(w, x, y, z)
+        self.axis, self.angle_degrees = read_rotation(q)
+        self.q = q
+        self.unit = q.normalized()
+        self.scene.update(self.unit)
+
+    def readout(self) -> str:
+        """q, its norm, θ = 2·atan2(|v|, w), the axis v/|v|, and the same rotation with an
+        angle of at most 180°."""
+        length = float(np.linalg.norm(self.q.vector))
+        lines = [
+            f"q = {self.q}   |q| = {self.q.norm():.6f}   q/|q| = {self.unit}",
+            f"θ = 2·atan2(|v|, w) = 2·atan2({length:.3f}, {float(self.q.w):.3f}) = "
+            f"{self.angle_degrees:.3f}°",
+        ]
+        if self.axis is None:
+            lines.append("v = 0: no axis (none is needed), the identity: nothing turns")
+            return "\n".join(lines)
+        lines.append(f"axis = v/|v| = {format_point(self.axis)}")
+        if self.angle_degrees > 180 + 1e-9:
+            lines.append(
+                f"the same rotation as {360 - self.angle_degrees:.3f}° about "
+                f"{format_point(-self.axis)} (the reading of -q)"
+            )
+        return "\n".join(lines)
+
+
+def reading_frame(w: float, x: float, y: float, z: float) -> ReadingView:
+    """One frame of the reading view: the rotation of ``w + xi + yj + zk``.
+
+    Examples
+    --------
+    >>> print(reading_frame(0.707, 0, 0.707, 0).readout())
+    q = 0.707 + 0.707j   |q| = 0.999849   q/|q| = 0.707107 + 0.707107j
+    θ = 2·atan2(|v|, w) = 2·atan2(0.707, 0.707) = 90.000°
+    axis = v/|v| = (0.000, 1.000, 0.000)
+    """
+    return ReadingView(w, x, y, z)
+
+
+def reading_widget(
+    w: float = 0.707, x: float = 0.0, y: float = 0.707, z: float = 0.0
+) -> widgets.VBox:
+    """Four sliders for ``w, x, y, z``; the F turns to the rotation read off ``q``.
+
+    Examples
+    --------
+    >>> box = reading_widget()
+    >>> round(box.view.angle_degrees, 6)
+    90.0
+    >>> box.view.close()
+    """
+    view = ReadingView(w, x, y, z)
+    controls = {
+        name: number_slider(name, value, step=0.01)
+        for name, value in (("w", w), ("x", x), ("y", y), ("z", z))
     }
     return interactive_view(view, controls)
