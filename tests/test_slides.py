@@ -8,6 +8,7 @@ from __future__ import annotations
 import html
 import json
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -54,6 +55,20 @@ def expected_sections(notebook: nbformat.NotebookNode) -> int:
     """nbconvert wraps each slide in a <section> holding one <section> per sub-slide."""
     types = [cell.metadata["slideshow"]["slide_type"] for cell in notebook.cells]
     return 2 * types.count("slide") + types.count("subslide")
+
+
+# --- the live slideshow: RISE in JupyterLab ------------------------------------------------
+
+
+def test_rise_extension_is_installed_and_enabled():
+    listing = subprocess.run(
+        [sys.executable, "-m", "jupyter", "labextension", "list"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    text = re.sub(r"\x1b\[[0-9;]*m", "", listing.stdout + listing.stderr)  # no colours
+    assert re.search(r"jupyterlab-rise v[0-9.]+ enabled OK", text), text
 
 
 # --- slide metadata of the course's notebooks -------------------------------------------
