@@ -58,6 +58,7 @@ ROTATION_AXIS_COLOUR = "#9467bd"
 FRONT_COLOUR = "#ff7f0e"
 BACK_COLOUR = "#8c564b"
 SIDE_COLOUR = "#dddddd"
+EDGE_COLOUR = "#333333"
 
 
 # ----- small shared pieces ---------------------------------------------------------------
@@ -600,11 +601,14 @@ class Solid:
         Each face lists the indices of its corners, in order around it.
     face_colours : tuple of str
         One colour per face.
+    edge_colours : tuple of str, optional
+        One colour per face for its edges; by default all dark grey.
     """
 
     vertices: np.ndarray
     faces: tuple[tuple[int, ...], ...]
     face_colours: tuple[str, ...]
+    edge_colours: tuple[str, ...] | None = None
 
     def rotated(self, q: Quaternion) -> Solid:
         """The same solid turned by the unit quaternion ``q`` (all corners at once).
@@ -617,11 +621,18 @@ class Solid:
         >>> bool(np.allclose(f.rotated(q).vertices[:, :2], -f.vertices[:, :2]))
         True
         """
-        return Solid(q.rotate(self.vertices), self.faces, self.face_colours)
+        return Solid(q.rotate(self.vertices), self.faces, self.face_colours, self.edge_colours)
 
     def polygons(self) -> list[np.ndarray]:
         """The corners of each face, one (n, 3) array per face (what matplotlib draws)."""
         return [self.vertices[list(face)] for face in self.faces]
+
+
+#: The F's front, cut into three rectangles (stem, top arm, middle arm), as indices into
+#: :func:`letter_f_outline`'s corners, 10 being the extra corner above the stem's inner
+#: edge. Convex pieces let matplotlib, which sorts whole faces by depth, draw the F
+#: without one face wrongly covering another.
+_F_PIECES = ((0, 1, 10, 9), (6, 7, 8, 10), (2, 3, 4, 5))
 
 
 def letter_f_solid(thickness: float = 0.3) -> Solid:
@@ -630,26 +641,32 @@ def letter_f_solid(thickness: float = 0.3) -> Solid:
     The F of :func:`letter_f_outline` stands in the x-z plane (stem along z, arms
     pointing to +x) and is ``thickness`` thick along y. You read it from the front, at
     ``y = -thickness/2`` (orange); the back is brown and the edges are light grey. An F has
-    no symmetry, so every rotation of it looks different.
+    no symmetry, so every rotation of it looks different. The front and the back are each
+    made of three rectangles (listed first: front, then back), then come the ten sides.
 
     Examples
     --------
     >>> f = letter_f_solid()
     >>> f.vertices.shape, len(f.faces)
-    ((20, 3), 12)
-    >>> f.face_colours[:2] == (FRONT_COLOUR, BACK_COLOUR)
+    ((22, 3), 16)
+    >>> f.face_colours[0] == FRONT_COLOUR and f.face_colours[3] == BACK_COLOUR
     True
     """
     outline = letter_f_outline()
-    n = len(outline)
+    corners = np.append(outline, complex(outline[6].real, outline[9].imag))
+    n, m = len(outline), len(corners)
     half = thickness / 2
-    front = np.column_stack([outline.real, np.full(n, -half), outline.imag])
-    back = np.column_stack([outline.real, np.full(n, half), outline.imag])
+    front = np.column_stack([corners.real, np.full(m, -half), corners.imag])
+    back = np.column_stack([corners.real, np.full(m, half), corners.imag])
     vertices = np.vstack([front, back])
-    faces = [tuple(range(n)), tuple(range(2 * n - 1, n - 1, -1))]
-    faces += [(a, (a + 1) % n, (a + 1) % n + n, a + n) for a in range(n)]
-    colours = (FRONT_COLOUR, BACK_COLOUR) + (SIDE_COLOUR,) * n
-    return Solid(vertices, tuple(faces), colours)
+    faces = [piece for piece in _F_PIECES]
+    faces += [tuple(m + index for index in reversed(piece)) for piece in _F_PIECES]
+    faces += [(a, (a + 1) % n, (a + 1) % n + m, a + m) for a in range(n)]
+    pieces = len(_F_PIECES)
+    face_colours = (FRONT_COLOUR,) * pieces + (BACK_COLOUR,) * pieces + (SIDE_COLOUR,) * n
+    # The rectangles of a face get edges of their own colour, so no seam shows between them.
+    edge_colours = face_colours[: 2 * pieces] + (EDGE_COLOUR,) * n
+    return Solid(vertices, tuple(faces), face_colours, edge_colours)
 
 
 class SolidArtist:
@@ -674,8 +691,9 @@ class SolidArtist:
     ) -> None:
         self.solid = solid
         self.collection = Poly3DCollection(
-            [], facecolors=list(solid.face_colours), edgecolors="#333333", linewidths=0.6,
-            alpha=alpha,
+            [], facecolors=list(solid.face_colours),
+            edgecolors=list(solid.edge_colours or [EDGE_COLOUR] * len(solid.faces)),
+            linewidths=0.6, alpha=alpha,
         )
         ax.add_collection3d(self.collection)
         self.set_rotation(q)
@@ -829,6 +847,7 @@ def plot_rotation(
 __all__ = [
     "AXIS_COLOURS",
     "BACK_COLOUR",
+    "EDGE_COLOUR",
     "FRONT_COLOUR",
     "ORIGINAL_COLOUR",
     "ROTATED_COLOUR",

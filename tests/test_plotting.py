@@ -223,21 +223,35 @@ def test_the_rotation_axis_wants_a_quaternion():
 # ----- the solid F ----------------------------------------------------------------------
 
 
-def test_the_solid_f_is_closed_every_edge_shared_by_two_faces():
-    f = letter_f_solid()
-    edges = Counter()
-    for face in f.faces:
-        for a, b in zip(face, face[1:] + face[:1]):
-            edges[frozenset((a, b))] += 1
-    assert set(edges.values()) == {2}
-    assert len(f.face_colours) == len(f.faces) == 12
+def polygon_area(points_2d):
+    """The area inside a polygon (shoelace formula), positive when anticlockwise."""
+    x, y = points_2d[:, 0], points_2d[:, 1]
+    return 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
+
+
+def test_the_solid_f_front_and_back_pieces_cover_exactly_the_letter():
+    f = letter_f_solid(thickness=0.3)
+    outline = letter_f_outline()
+    letter_area = polygon_area(np.column_stack([outline.real, outline.imag]))
+    for side, y in ((slice(0, 3), -0.15), (slice(3, 6), 0.15)):
+        pieces = [f.vertices[list(face)] for face in f.faces[side]]
+        assert all(np.allclose(piece[:, 1], y) for piece in pieces)
+        area = sum(abs(polygon_area(piece[:, [0, 2]])) for piece in pieces)
+        assert area == pytest.approx(letter_area)
+
+
+def test_the_solid_f_has_a_side_face_along_each_edge_of_the_letter():
+    f = letter_f_solid(thickness=0.3)
+    sides = [f.vertices[list(face)] for face in f.faces[6:]]
+    assert len(sides) == len(letter_f_outline()) == 10
+    for side in sides:
+        assert sorted(np.round(side[:, 1], 9).tolist()) == [-0.15, -0.15, 0.15, 0.15]
+    assert len(f.face_colours) == len(f.faces) == len(f.edge_colours) == 16
 
 
 def test_the_solid_f_faces_you_from_minus_y_and_its_back_is_another_colour():
     f = letter_f_solid(thickness=0.3)
-    front, back = (f.vertices[list(face)] for face in f.faces[:2])
-    assert np.allclose(front[:, 1], -0.15) and np.allclose(back[:, 1], 0.15)
-    assert f.face_colours[:2] == (FRONT_COLOUR, BACK_COLOUR)
+    assert f.face_colours[:6] == (FRONT_COLOUR,) * 3 + (BACK_COLOUR,) * 3
     assert FRONT_COLOUR != BACK_COLOUR
     # The F stands upright: its stem runs along z and its arms point to +x.
     assert np.ptp(f.vertices[:, 2]) > np.ptp(f.vertices[:, 0])
@@ -252,7 +266,7 @@ def test_rotating_the_solid_rotates_every_corner_and_leaves_the_original_alone()
         p = q * Quaternion.from_point(corner) * q.conjugate()
         assert np.allclose(new, p.vector)
     assert np.array_equal(f.vertices, before)
-    assert turned.faces == f.faces
+    assert turned.faces == f.faces and turned.edge_colours == f.edge_colours
 
 
 def test_a_non_unit_quaternion_is_refused_by_the_solid():
@@ -268,7 +282,7 @@ def test_a_drawn_solid_turns_in_place_and_is_projected_when_drawn():
     artist.set_rotation(q)
     assert np.allclose(artist.vertices, q.rotate(f.vertices))
     ax.figure.canvas.draw()
-    assert len(artist.collection.get_paths()) == 12
+    assert len(artist.collection.get_paths()) == 16
     assert len(ax.collections) == 1
 
 

@@ -60,6 +60,7 @@ def test_the_seed_example_one_plus_two_i_turned_by_90_degrees_is_minus_two_plus_
     assert cmath.isclose(view.rotated_point, -2 + 1j, abs_tol=1e-12)
     assert np.allclose(arrow_end_2d(view.arrow), [-2, 1])
     assert np.allclose(view.dot.get_offsets(), [[-2, 1]])
+    assert np.allclose(view.label.xy, (-2, 1))
     assert "(-2.000, 1.000)" in view.readout()
 
 

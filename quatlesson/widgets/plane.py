@@ -64,8 +64,8 @@ class PlaneRotationView(FrameView):
         The F's corners before and after.
     point, rotated_point : complex
         The followed point before and after.
-    polygon, arrow, dot
-        The artists of the turned F, the arrow to the turned point, and its dot.
+    polygon, arrow, dot, label
+        The artists of the turned F, the arrow to the turned point, its dot and label.
 
     Examples
     --------
@@ -89,6 +89,9 @@ class PlaneRotationView(FrameView):
         self.polygon = draw_polygon_2d(ax, self.shape, color=ROTATED_COLOUR)
         self.arrow = draw_arrow_2d(ax, self.point)
         self.dot = draw_points_2d(ax, [self.point])
+        self.label = ax.annotate(
+            "z·e^(iθ)", (0, 0), xytext=(5, 5), textcoords="offset points", color=ROTATED_COLOUR
+        )
         self.update(angle)
 
     def update(self, angle: float) -> None:
@@ -105,6 +108,7 @@ class PlaneRotationView(FrameView):
         self.polygon.set_xy(np.column_stack([self.rotated_shape.real, self.rotated_shape.imag]))
         set_arrow_2d(self.arrow, self.rotated_point)
         self.dot.set_offsets([[self.rotated_point.real, self.rotated_point.imag]])
+        self.label.xy = (self.rotated_point.real, self.rotated_point.imag)
         self.ax.set_title(f"z · e^(iθ), θ = {self.angle_degrees:.0f}°")
 
     def readout(self) -> str:
