@@ -331,17 +331,24 @@ def test_check_of_an_unknown_id_lists_the_known_ones():
 def test_check_survives_a_judge_that_raises():
     from quatlesson.exercises import exercise
 
-    @exercise("test-raising-judge", task="t", accepts="a", mistakes="m")
+    @exercise("test-raising-judge", task="t", accepts="the answer", mistakes="m")
     def judge(answer):
         raise RuntimeError("boom")
+
+    @exercise("test-silent-judge", task="t", accepts="the answer", mistakes="m")
+    def silent(answer):
+        return None
 
     try:
         feedback = check("test-raising-judge", 1)
         assert not feedback.correct and "boom" in feedback.message
+        assert "the answer" not in feedback.message
+        assert not check("test-silent-judge", 1).correct
     finally:
         from quatlesson.exercises import registry
 
         del registry._EXERCISES["test-raising-judge"]
+        del registry._EXERCISES["test-silent-judge"]
 
 
 # ----- how a Feedback shows --------------------------------------------------------------

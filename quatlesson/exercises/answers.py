@@ -10,11 +10,25 @@ is expected. A judge then stays short::
         q = read_quaternion(answer)
         if isinstance(q, Feedback):
             return q  # the answer was not a quaternion: the message says why
-        if same_up_to_sign(q, EXPECTED):
-            return Feedback(True, "...")
-        if same_up_to_sign(q, SOME_MISTAKE):
-            return mistake("the full angle", "q uses half the angle, because ...")
-        return Feedback(False, "...")
+        return verdict(q, EXPECTED, "praise, may show the answer", MISTAKES,
+                       "a hint that does not give the answer", same_up_to_sign)
+
+    MISTAKES = [(WRONG_VALUE, mistake("the full angle", "q uses half the angle: ...")), ...]
+
+What is here:
+
+* readers: :func:`read_quaternion` (Quaternion, 4 numbers, text ``'1 + 2i'``, a real),
+  :func:`read_vector3` (3 numbers or a pure quaternion), :func:`read_point2d` (complex or
+  2 numbers), :func:`read_angle` (a number, ``'90°'``, ``'pi/2'``: an :class:`Angle`),
+  :func:`read_axis_angle` (``(axis, angle)``), :func:`read_numbers`, :func:`read_number`;
+* comparing: :func:`close`, :func:`same_up_to_sign` (a rotation and its ``-q``),
+  :func:`is_unit`, :func:`looks_like_quaternion`;
+* messages: :func:`expected` (wrong kind of answer), :func:`mistake` (a named mistake),
+  :func:`find_mistake` and :func:`verdict` (match the known mistakes),
+  :func:`pure_quaternion_note`, :func:`describe`.
+
+Beware: a ``Feedback`` that is not correct is falsy, so never write
+``find_mistake(...) or Feedback(...)``; pass ``otherwise=`` (or use :func:`verdict`).
 
 Numbers are compared with an absolute tolerance, ``TOLERANCE``, loose enough for the
 rounded ``0.707`` of the lecture (``√2/2 = 0.70711``) and tight enough to tell mistakes apart.

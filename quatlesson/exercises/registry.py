@@ -66,13 +66,17 @@ def check(exercise_id: str, answer: object) -> Feedback:
         known = ", ".join(sorted(_EXERCISES))
         return Feedback(False, f"There is no exercise {exercise_id!r}. Known ids: {known}.")
     try:
-        return found.judge(answer)
+        feedback = found.judge(answer)
     except Exception as error:  # noqa: BLE001 (a checker must never crash on an answer)
+        # Not the `accepts` text here: it may show the answer.
         return Feedback(
             False,
             f"The checker could not read this answer ({type(error).__name__}: {error}). "
-            f"Expected: {found.accepts}.",
+            f"The exercise: {found.task}",
         )
+    if not isinstance(feedback, Feedback):
+        return Feedback(False, f"The checker of {exercise_id!r} gave no verdict (a bug in it).")
+    return feedback
 
 
 TABLE_COMMAND = "python -m quatlesson.exercises > docs/exercises.md"
