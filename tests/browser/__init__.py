@@ -1,0 +1,1 @@
+"""Tests that drive the course in JupyterLab in headless Chromium (see conftest.py)."""

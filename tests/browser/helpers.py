@@ -1,0 +1,658 @@
+"""Drive the course in a real JupyterLab, in Debian's headless Chromium, with Playwright.
+
+Two parts, used by ``conftest.py`` and the browser tests:
+
+- :class:`JupyterLab` and :func:`start_jupyter_lab`: a JupyterLab server on a free localhost
+  port, with a token, its own settings, workspaces and Jupyter directories in a temporary
+  folder (so nothing of the user's or the repository's is touched), and the app object
+  exposed to the page as ``window.jupyterapp`` (as JupyterLab's own Playwright tests do).
+- :class:`NotebookInLab`: one notebook open in a browser page: restart and run all, read the
+  errors and the rendered widgets, move sliders, press Play, take a screenshot.
+
+Facts this relies on are measured in ``/work/shared/TESTING-NOTES.md`` (kernel readiness,
+selectors). Every wait polls a condition with a deadline; none is a fixed sleep.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import quote
+
+REPOSITORY = Path(__file__).resolve().parents[2]
+# The notebooks under test: notebooks/ of the repository, or another folder of notebooks
+# (e.g. student/, or a scratch copy) named by $QUATLESSON_NOTEBOOKS.
+NOTEBOOKS = Path(os.environ.get("QUATLESSON_NOTEBOOKS", REPOSITORY / "notebooks")).resolve()
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--headless",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
+INSTALL_HINT = "apt-get install chromium chromium-driver"
+
+# JupyterLab settings for a quiet, predictable page: no news pop-up over the corner, no
+# update check, and every cell attached to the page (no lazy "windowing") so that what
+# is counted is what the notebook shows.
+LAB_SETTINGS = {
+    "@jupyterlab/apputils-extension/notification": {
+        "fetchNews": "false",
+        "checkForUpdates": False,
+    },
+    "@jupyterlab/notebook-extension/tracker": {"windowingMode": "none"},
+}
+
+# Which rendered element each kind of widget model gives, as checked in JupyterLab 4.6
+# with ipywidgets 8.1 and ipympl 0.10 (the description label of every widget also has the
+# class widget-label, so Label widgets are not counted by class).
+WIDGET_SELECTORS = {
+    "IntSliderModel": ".widget-slider",
+    "FloatSliderModel": ".widget-slider",
+    "FloatLogSliderModel": ".widget-slider",
+    "IntRangeSliderModel": ".widget-slider",
+    "FloatRangeSliderModel": ".widget-slider",
+    "SelectionSliderModel": ".widget-slider",
+    "SelectionRangeSliderModel": ".widget-slider",
+    "PlayModel": ".widget-play",
+    "OutputModel": ".widget-output",
+    "DropdownModel": ".widget-dropdown",
+    "CheckboxModel": ".widget-checkbox",
+    "ButtonModel": ".widget-button",
+    "ToggleButtonsModel": ".widget-toggle-buttons",
+    "ToggleButtonModel": ".jupyter-widgets.widget-toggle-button",
+    "RadioButtonsModel": ".widget-radio",
+    "HTMLModel": ".widget-html",
+    "HTMLMathModel": ".widget-htmlmath",
+    "MPLCanvasModel": ".jupyter-matplotlib",
+}
+
+# A figure a widget can redraw: an inline PNG inside an Output widget, or an ipympl canvas.
+FIGURE_SELECTOR = ".widget-output img, .jupyter-matplotlib-canvas-div canvas"
+WIDGET_FAILURE_TEXTS = ("Error displaying widget", "Loading widget")
+STDERR_SELECTOR = '[data-mime-type="application/vnd.jupyter.stderr"]'
+
+
+# --------------------------------------------------------------------------- the server
+
+
+def free_port() -> int:
+    """Return a TCP port on 127.0.0.1 that nothing listens on right now."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def write_lab_settings(settings_dir: Path, settings: dict[str, dict]) -> None:
+    """Write JupyterLab user settings, one ``<plugin>.jupyterlab-settings`` file each."""
+    for plugin, values in settings.items():
+        path = settings_dir / f"{plugin}.jupyterlab-settings"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(values, indent=1), encoding="utf-8")
+
+
+@dataclass
+class JupyterLab:
+    """A running JupyterLab server (see :func:`start_jupyter_lab`).
+
+    ``url`` ends with a slash, e.g. ``http://127.0.0.1:41235/``; ``root_dir`` is the folder it
+    serves; ``log_path`` receives the server's output (read it when something fails).
+    """
+
+    url: str
+    token: str
+    root_dir: Path
+    log_path: Path
+    process: subprocess.Popen = field(repr=False)
+
+    def url_for(self, url_path: str) -> str:
+        """Full URL of a page of this server, with the token, e.g. ``url_for("rise/a.ipynb")``."""
+        separator = "&" if "?" in url_path else "?"
+        return f"{self.url}{url_path}{separator}token={self.token}"
+
+    def lab_url(self, notebook: str) -> str:
+        """URL opening ``notebook`` (a path relative to ``root_dir``) in a fresh workspace."""
+        return self.url_for(f"lab/tree/{quote(notebook)}?reset")
+
+    def rise_url(self, notebook: str) -> str:
+        """URL of the jupyterlab-rise slideshow of ``notebook``."""
+        return self.url_for(f"rise/{quote(notebook)}")
+
+    def api(self, method: str, api_path: str) -> object:
+        """Call the server's REST API, e.g. ``api("GET", "api/sessions")``; return its JSON."""
+        request = urllib.request.Request(
+            self.url + api_path, method=method, headers={"Authorization": f"token {self.token}"}
+        )
+        with urllib.request.urlopen(request, timeout=30) as response:
+            body = response.read()
+        return json.loads(body) if body else None
+
+    def shutdown_kernels(self) -> None:
+        """Close every session and shut down every kernel, so the next notebook starts fresh."""
+        for session in self.api("GET", "api/sessions"):
+            self.api("DELETE", f"api/sessions/{session['id']}")
+        for kernel in self.api("GET", "api/kernels"):
+            self.api("DELETE", f"api/kernels/{kernel['id']}")
+
+    def log_tail(self, lines: int = 40) -> str:
+        """The last lines of the server's log."""
+        text = self.log_path.read_text(encoding="utf-8", errors="replace")
+        return "\n".join(text.splitlines()[-lines:])
+
+    def stop(self) -> None:
+        """Stop the server (it shuts its kernels down) and wait for it."""
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait(timeout=5)
+
+
+def start_jupyter_lab(
+    root_dir: Path,
+    work_dir: Path,
+    *,
+    settings: dict[str, dict] | None = None,
+    extra_args: tuple[str, ...] = (),
+    timeout: float = 90,
+) -> JupyterLab:
+    """Start JupyterLab serving ``root_dir``; keep its settings, logs and state in ``work_dir``.
+
+    The server uses the Python running the tests (the project's venv), a random token, a
+    free port on 127.0.0.1, ``--allow-root`` when run as root, and fresh Jupyter and IPython
+    directories, so the user's own configuration and kernels do not leak in.
+    ``settings`` replaces :data:`LAB_SETTINGS` (merge into a copy to add a plugin's).
+    """
+    work_dir.mkdir(parents=True, exist_ok=True)
+    settings_dir = work_dir / "user-settings"
+    write_lab_settings(settings_dir, LAB_SETTINGS if settings is None else settings)
+    port = free_port()
+    token = os.urandom(16).hex()
+    env = dict(os.environ)
+    env.pop("MPLBACKEND", None)
+    env.setdefault("PYTHONHASHSEED", "0")
+    env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env.get("PATH", "")
+    for name in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR", "IPYTHONDIR"):
+        env[name] = str(work_dir / name.lower())
+    command = [
+        sys.executable,
+        "-m",
+        "jupyterlab",
+        "--ServerApp.ip=127.0.0.1",
+        f"--ServerApp.port={port}",
+        "--ServerApp.port_retries=0",
+        "--ServerApp.open_browser=False",
+        f"--IdentityProvider.token={token}",
+        f"--ServerApp.root_dir={root_dir}",
+        f"--LabApp.user_settings_dir={settings_dir}",
+        f"--LabApp.workspaces_dir={work_dir / 'workspaces'}",
+        "--LabApp.expose_app_in_browser=True",
+        *(["--allow-root"] if os.geteuid() == 0 else []),
+        *extra_args,
+    ]
+    log_path = work_dir / "jupyterlab.log"
+    with log_path.open("wb") as log:
+        process = subprocess.Popen(
+            command, cwd=root_dir, env=env, stdout=log, stderr=subprocess.STDOUT
+        )
+    lab = JupyterLab(f"http://127.0.0.1:{port}/", token, root_dir, log_path, process)
+    deadline = time.monotonic() + timeout
+    while True:
+        if process.poll() is not None:
+            raise RuntimeError(f"JupyterLab exited with {process.returncode}:\n{lab.log_tail()}")
+        try:
+            lab.api("GET", "api/status")
+            return lab
+        except (urllib.error.URLError, ConnectionError, TimeoutError):
+            if time.monotonic() > deadline:
+                lab.stop()
+                raise RuntimeError(f"JupyterLab not ready after {timeout} s:\n{lab.log_tail()}")
+            time.sleep(0.25)
+
+
+def copy_notebooks(source: Path, target: Path) -> Path:
+    """Copy the notebooks folder to ``target`` (a scratch copy that running may modify)."""
+    shutil.copytree(source, target, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    return target
+
+
+def launch_chromium(playwright):
+    """Launch Debian's Chromium headless (never Playwright's own downloaded browsers)."""
+    return playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+
+
+# ---------------------------------------------------------------- reading the notebook file
+
+
+def cell_tags(notebook_path: Path) -> list[list[str]]:
+    """The tags of every cell of a stored notebook, in order."""
+    notebook = json.loads(notebook_path.read_text(encoding="utf-8"))
+    return [list(cell.get("metadata", {}).get("tags", [])) for cell in notebook["cells"]]
+
+
+# ----------------------------------------------------------------- the notebook in the page
+
+# JavaScript run in the page. PANEL finds the notebook panel of a path among the open tabs.
+PANEL = """
+(path) => {
+  for (const widget of window.jupyterapp.shell.widgets('main')) {
+    if (widget.context && widget.context.path === path && widget.content
+        && widget.content.widgets) { return widget; }
+  }
+  return null;
+}
+"""
+
+KERNEL_READY = """
+(args) => {
+  const panel = document.getElementById(args.panelId);
+  const name = panel && panel.querySelector('.jp-KernelName');
+  const bar = document.querySelector('#jp-main-statusbar');
+  return !!(name && !/No Kernel/.test(name.textContent) && bar && /Idle/.test(bar.textContent));
+}
+"""
+
+def for_each_cell(body: str, prelude: str = "") -> str:
+    """A page function ``(args) => [body for each cell]`` of the notebook ``args.panelId``.
+
+    ``body`` is a JavaScript expression using ``cell`` (the cell's element) and ``args``.
+    """
+    return (
+        "(args) => {\n" + prelude + "\n  return Array.from(document.getElementById(args.panelId)"
+        ".querySelectorAll('.jp-Notebook .jp-Cell')).map(cell => (" + body + "));\n}"
+    )
+
+
+PROMPTS = for_each_cell(
+    "cell.classList.contains('jp-CodeCell')"
+    " ? cell.querySelector('.jp-InputPrompt').textContent.trim() : null"
+)
+
+# A short digest of a string, to compare figures without shipping their PNGs to Python.
+DIGEST = """
+const digest = (text) => {
+  let h = 5381;
+  for (let i = 0; i < text.length; i++) { h = ((h * 33) ^ text.charCodeAt(i)) | 0; }
+  return text.length + ':' + (h >>> 0).toString(16);
+};
+const textWithoutWidgets = (element) => {
+  const copy = element.cloneNode(true);
+  copy.querySelectorAll('.jupyter-widgets').forEach(w => w.remove());
+  return copy.textContent.trim();
+};
+"""
+
+SNAPSHOT = for_each_cell(
+    """{
+    figures: Array.from(cell.querySelectorAll(args.figures)).map(
+      e => e.tagName === 'IMG' ? digest(e.src) : digest(e.toDataURL())),
+    texts: Array.from(cell.querySelectorAll('.widget-output, .widget-html, .widget-htmlmath'))
+      .map(textWithoutWidgets).filter(t => t.length > 0),
+    readouts: Array.from(cell.querySelectorAll('.widget-readout')).map(e => e.textContent.trim()),
+  }""",
+    prelude=DIGEST,
+)
+
+DOM_WIDGETS = for_each_cell(
+    "Object.fromEntries(args.selectors.map("
+    "s => [s, cell.querySelectorAll('.jp-Cell-outputArea ' + s).length]))"
+)
+
+CELL_PROBLEMS = for_each_cell(
+    """{
+    stderr: Array.from(cell.querySelectorAll(args.stderr)).map(e => e.textContent),
+    widgetFailures: Array.from(cell.querySelectorAll('.jp-OutputArea-output'))
+      .map(e => e.textContent.trim())
+      .filter(t => args.failures.some(f => t.startsWith(f))),
+  }"""
+)
+
+DISPLAYED_WIDGETS = (
+    "(path) => { const panel = ("
+    + PANEL
+    + """)(path);
+  const view = 'application/vnd.jupyter.widget-view+json';
+  return panel.content.widgets.map(cell => cell.model.type !== 'code' ? [] :
+    cell.model.outputs.toJSON()
+      .filter(o => o.data && o.data[view]).map(o => o.data[view].model_id));
+}"""
+)
+
+KERNEL_EXPRESSION = (
+    "async (args) => { const panel = ("
+    + PANEL
+    + """)(args.path);
+  const kernel = panel.sessionContext.session.kernel;
+  const future = kernel.requestExecute({code: '', silent: true, store_history: false,
+                                        user_expressions: {result: args.expression}});
+  const reply = await future.done;
+  const result = reply.content.user_expressions.result;
+  if (result.status !== 'ok') { return {error: result.ename + ': ' + result.evalue}; }
+  return {value: result.data['text/plain']};
+}"""
+)
+
+# Python run in the kernel, in a fresh namespace: for each cell's displayed widget views,
+# count the widget models it shows, following Box children and Output widgets' outputs.
+WIDGET_TREE_SOURCE = """
+import json
+try:
+    from ipywidgets.widgets.widget import _instances as instances
+except ImportError:
+    from ipywidgets import Widget
+    instances = Widget.widgets
+VIEW = "application/vnd.jupyter.widget-view+json"
+
+def walk(model_id, counts):
+    widget = instances.get(model_id)
+    name = "<closed widget>" if widget is None else widget._model_name
+    counts[name] = counts.get(name, 0) + 1
+    if widget is None:
+        return
+    for child in getattr(widget, "children", None) or ():
+        walk(child.model_id, counts)
+    if name == "OutputModel":
+        for output in widget.outputs:
+            nested = output.get("data", {}).get(VIEW, {}).get("model_id")
+            if nested:
+                walk(nested, counts)
+
+def count_cells(cells):
+    result = []
+    for model_ids in cells:
+        counts = {}
+        for model_id in model_ids:
+            walk(model_id, counts)
+        result.append(counts)
+    return result
+
+result = json.dumps(count_cells(CELLS))
+"""
+
+
+class NotebookInLab:
+    """One notebook open in JupyterLab in a Playwright ``page``.
+
+    ``path`` is relative to the server's root. Cells are numbered as in the .ipynb (0 first).
+    Call :meth:`open` first, then :meth:`restart_and_run_all`.
+    """
+
+    def __init__(self, page, lab: JupyterLab, path: str):
+        self.page = page
+        self.lab = lab
+        self.path = path
+        self.panel_id = ""
+        self.console_errors: list[str] = []
+        page.on("console", self._record_console)
+
+    def _record_console(self, message) -> None:
+        if message.type == "error":
+            self.console_errors.append(message.text)
+
+    def _in_page(self, function: str, **args):
+        """Evaluate a page function ``(args) => ...`` with ``args.panelId`` set."""
+        return self.page.evaluate(function, {"panelId": self.panel_id, **args})
+
+    def _poll(self, condition, timeout: float, what: str, interval: float = 0.2):
+        """Call ``condition()`` until it returns something truthy; return that."""
+        deadline = time.monotonic() + timeout
+        while True:
+            value = condition()
+            if value:
+                return value
+            if time.monotonic() > deadline:
+                raise TimeoutError(f"{self.path}: {what} (waited {timeout:.0f} s)")
+            time.sleep(interval)
+
+    # ------------------------------------------------------------------ open and run
+
+    def open(self, timeout: float = 90) -> None:
+        """Open the notebook in a fresh workspace and wait until its kernel is idle."""
+        self.page.goto(self.lab.lab_url(self.path))
+        self.page.wait_for_function(
+            "() => window.jupyterapp && window.jupyterapp.shell", timeout=timeout * 1000
+        )
+        panel_id = f"(path) => {{ const panel = ({PANEL})(path); return panel && panel.id; }}"
+        self.panel_id = self._poll(
+            lambda: self.page.evaluate(panel_id, self.path),
+            timeout,
+            "the notebook's tab did not open",
+        )
+        self.page.wait_for_selector(f"#{self.panel_id} .jp-Cell", timeout=timeout * 1000)
+        self._poll(self._kernel_ready_or_choose, timeout, "the kernel did not become idle")
+        self.page.evaluate(
+            "() => window.jupyterapp.shell.leftCollapsed"
+            " || window.jupyterapp.commands.execute('application:toggle-left-area')"
+        )
+
+    def _kernel_ready_or_choose(self) -> bool:
+        """Accept JupyterLab's kernel chooser if a notebook has no kernelspec; is it idle?"""
+        chooser = self.page.locator(".jp-Dialog", has_text="Select Kernel")
+        if chooser.count():
+            chooser.locator(".jp-mod-accept").click()
+        return self._in_page(KERNEL_READY)
+
+    def menu(self, menu: str, item: str) -> None:
+        """Click ``item`` in the menu bar's ``menu`` (as a student would)."""
+        self.page.locator(".lm-MenuBar-itemLabel", has_text=menu).click()
+        self.page.locator(".lm-Menu-itemLabel", has_text=item).first.click()
+
+    def prompts(self) -> list[str | None]:
+        """The input prompt of every cell ('[3]:', '[*]:', '[ ]:'); None for markdown cells."""
+        return self._in_page(PROMPTS)
+
+    def restart_and_run_all(self, timeout: float = 180) -> None:
+        """Clear the outputs, then Kernel > Restart Kernel and Run All Cells, and wait.
+
+        Returns when every code cell has an execution count and the kernel is idle, or when
+        execution stopped early (an error): then the cells left unrun are reported.
+        """
+        self.menu("Edit", "Clear Outputs of All Cells")
+        self._poll(
+            lambda: all(p in (None, "[ ]:") for p in self.prompts()), 20, "outputs not cleared"
+        )
+        self.menu("Kernel", "Restart Kernel and Run All Cells")
+        self.page.locator(".jp-Dialog .jp-mod-accept").click()
+        settled_since = None
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            prompts = [p for p in self.prompts() if p is not None]
+            idle = self._in_page(KERNEL_READY)
+            if idle and all(p.startswith("[") and p[1:-2].isdigit() for p in prompts):
+                return
+            stopped = idle and "[*]:" not in prompts and "[ ]:" not in prompts[:1]
+            if not stopped:
+                settled_since = None
+            elif settled_since is None:
+                settled_since = time.monotonic()
+            elif time.monotonic() - settled_since > 3:
+                unrun = [i for i, p in enumerate(self.prompts()) if p == "[ ]:"]
+                raise AssertionError(
+                    f"{self.path}: Run All stopped early; cells never run: {unrun}; "
+                    f"errors shown: {self.errors_shown()}"
+                )
+            time.sleep(0.25)
+        raise TimeoutError(f"{self.path}: Run All did not finish in {timeout} s: {self.prompts()}")
+
+    def scroll_through(self) -> None:
+        """Scroll the notebook from top to bottom and back (cells render when seen)."""
+        scroller = f"#{self.panel_id} .jp-WindowedPanel-outer"
+        self.page.evaluate(
+            """async (selector) => {
+                 const el = document.querySelector(selector);
+                 for (let y = 0; y <= el.scrollHeight; y += el.clientHeight / 2) {
+                   el.scrollTop = y;
+                   await new Promise(r => requestAnimationFrame(() => setTimeout(r, 30)));
+                 }
+                 el.scrollTop = 0;
+               }""",
+            scroller,
+        )
+
+    # ------------------------------------------------------------------ what is shown
+
+    def cell_problems(self) -> list[dict]:
+        """Per cell: the texts of its stderr outputs (errors, warnings), failed widget views."""
+        return self._in_page(
+            CELL_PROBLEMS, stderr=STDERR_SELECTOR, failures=list(WIDGET_FAILURE_TEXTS)
+        )
+
+    def errors_shown(self, allowed_cells: set[int] = frozenset()) -> dict[int, list[str]]:
+        """Error or warning outputs (also inside widgets), by cell, except in ``allowed_cells``."""
+        return {
+            index: problems["stderr"]
+            for index, problems in enumerate(self.cell_problems())
+            if problems["stderr"] and index not in allowed_cells
+        }
+
+    def widget_failures(self) -> dict[int, list[str]]:
+        """Widget views showing 'Error displaying widget' or stuck on 'Loading widget', by cell."""
+        return {
+            index: problems["widgetFailures"]
+            for index, problems in enumerate(self.cell_problems())
+            if problems["widgetFailures"]
+        }
+
+    def kernel_eval(self, expression: str) -> str:
+        """Evaluate a Python expression in the notebook's kernel (silently); return its repr."""
+        reply = self.page.evaluate(KERNEL_EXPRESSION, {"path": self.path, "expression": expression})
+        if "error" in reply:
+            raise RuntimeError(f"{self.path}: kernel expression failed: {reply['error']}")
+        return reply["value"]
+
+    def widgets_created(self) -> list[Counter]:
+        """Per cell, the widget models its displayed views show, counted in the kernel."""
+        displayed = self.page.evaluate(DISPLAYED_WIDGETS, self.path)
+        source = WIDGET_TREE_SOURCE.replace("CELLS", json.dumps(displayed))
+        expression = f"(lambda ns: (exec({source!r}, ns), ns['result'])[1])({{}})"
+        counts = json.loads(ast.literal_eval(self.kernel_eval(expression)))
+        return [Counter(cell) for cell in counts]
+
+    def widgets_rendered(self) -> list[Counter]:
+        """Per cell, how many rendered elements of each kind of :data:`WIDGET_SELECTORS`."""
+        counts = self._in_page(DOM_WIDGETS, selectors=sorted(set(WIDGET_SELECTORS.values())))
+        return [Counter({k: v for k, v in cell.items() if v}) for cell in counts]
+
+    def widget_count_mismatches(self, timeout: float = 20) -> dict[int, str]:
+        """Cells where the rendered widgets differ from what the kernel displayed ({} if none).
+
+        Waits up to ``timeout`` for the views to render before reporting.
+        """
+
+        def mismatches() -> dict[int, str]:
+            found = {}
+            for index, (created, rendered) in enumerate(
+                zip(self.widgets_created(), self.widgets_rendered())
+            ):
+                expected = Counter()
+                for model, number in created.items():
+                    if model in WIDGET_SELECTORS:
+                        expected[WIDGET_SELECTORS[model]] += number
+                    elif model == "<closed widget>":
+                        expected[model] += number
+                if expected != rendered:
+                    found[index] = f"kernel displayed {dict(expected)}, page shows {dict(rendered)}"
+            return found
+
+        deadline = time.monotonic() + timeout
+        while True:
+            found = mismatches()
+            if not found or time.monotonic() > deadline:
+                return found
+            time.sleep(0.5)
+
+    def snapshot(self) -> list[dict]:
+        """Per cell: digests of its redrawable figures, its widget texts, its slider readouts."""
+        return self._in_page(SNAPSHOT, figures=FIGURE_SELECTOR)
+
+    # ------------------------------------------------------------------ interacting
+
+    def cell_index_of(self, locator) -> int:
+        """The index of the cell that contains the element ``locator``."""
+        return locator.evaluate(
+            "(e, panelId) => Array.from(document.getElementById(panelId)"
+            ".querySelectorAll('.jp-Notebook .jp-Cell')).indexOf(e.closest('.jp-Cell'))",
+            self.panel_id,
+        )
+
+    def sliders(self):
+        """Locators of every rendered slider (``.widget-slider``), in page order."""
+        return self.page.locator(f"#{self.panel_id} .jp-Cell-outputArea .widget-slider").all()
+
+    def plays(self):
+        """Locators of every rendered Play widget, in page order."""
+        return self.page.locator(f"#{self.panel_id} .jp-Cell-outputArea .widget-play").all()
+
+    def wait_until_settled(self, timeout: float = 10, quiet: float = 0.4) -> list[dict]:
+        """Wait until the kernel is idle and nothing shown has changed for ``quiet`` s."""
+        deadline = time.monotonic() + timeout
+        last, since = None, time.monotonic()
+        while time.monotonic() < deadline:
+            now = self.snapshot()
+            if now != last:
+                last, since = now, time.monotonic()
+            elif time.monotonic() - since >= quiet and self._in_page(KERNEL_READY):
+                return now
+            time.sleep(0.15)
+        return last
+
+    def press_slider_key(self, slider) -> None:
+        """Focus the slider's handle and press ArrowRight (ArrowLeft when at its maximum)."""
+        handle = slider.locator(".noUi-handle").first
+        handle.scroll_into_view_if_needed()
+        at_max = handle.evaluate(
+            "h => Number(h.getAttribute('aria-valuenow'))"
+            " >= Number(h.getAttribute('aria-valuemax'))"
+        )
+        handle.focus()
+        self.page.keyboard.press("ArrowLeft" if at_max else "ArrowRight")
+
+    def drag_slider(self, slider, distance: float = 50) -> None:
+        """Drag the slider's handle with the mouse by ``distance`` px, toward the far end."""
+        handle = slider.locator(".noUi-handle").first
+        handle.scroll_into_view_if_needed()
+        box = handle.bounding_box()
+        track = slider.locator(".noUi-target").first.bounding_box() or box
+        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        vertical = track["height"] > track["width"]
+        if vertical:
+            toward = -distance if y > track["y"] + track["height"] / 2 else distance
+            target = (x, y + toward)
+        else:
+            toward = -distance if x > track["x"] + track["width"] / 2 else distance
+            target = (x + toward, y)
+        self.page.mouse.move(x, y)
+        self.page.mouse.down()
+        self.page.mouse.move(*target, steps=8)
+        self.page.mouse.up()
+
+    def screenshot(self, path: Path, width: int = 1280, max_height: int = 16000) -> Path:
+        """Save a picture of the whole notebook (the page is made as tall as the notebook)."""
+        scroller = f"#{self.panel_id} .jp-WindowedPanel-outer"
+        old = self.page.viewport_size
+        height = self.page.evaluate(
+            "(s) => { const e = document.querySelector(s); return e.scrollHeight; }", scroller
+        )
+        self.page.set_viewport_size({"width": width, "height": min(max_height, height + 200)})
+        self.page.evaluate("(s) => { document.querySelector(s).scrollTop = 0; }", scroller)
+        self.page.wait_for_timeout(500)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.page.screenshot(path=str(path))
+        self.page.set_viewport_size(old)
+        return path

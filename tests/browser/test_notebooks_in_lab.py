@@ -1,0 +1,171 @@
+"""Every notebook of the course, run in JupyterLab in headless Chromium, as a student sees it.
+
+For each notebook in notebooks/ (or in ``$QUATLESSON_NOTEBOOKS``), found by glob so that new
+notebooks are covered at once: restart the kernel and run all cells from the menus, then check that
+
+- no cell shows an error or warning, inside widgets too, except the cells tagged
+  ``raises-exception`` (read from the .ipynb), where an error is the point;
+- every widget renders: no "Error displaying widget", and the rendered sliders, Play
+  widgets, Output widgets, ipympl canvases... are as many as the kernel displayed;
+- each slider, moved with the keyboard (ArrowRight on its focused handle) and with a mouse
+  drag, changes its readout, redraws the figure it drives (an inline PNG in an Output
+  widget, or an ipympl canvas) and changes the printed values;
+- each Play widget, started, advances what it drives;
+- nothing shows an error after all this moving.
+
+A screenshot of each notebook after the run is kept outside the repository
+(``$QUATLESSON_ARTIFACTS`` or ``/tmp/quatlesson-browser-artifacts/<notebook>.png``).
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+
+from .helpers import NOTEBOOKS, NotebookInLab, cell_tags
+
+NOTEBOOK_NAMES = sorted(path.name for path in NOTEBOOKS.glob("*.ipynb"))
+
+pytestmark = pytest.mark.browser
+
+
+def describe(snapshot: list[dict], cell: int) -> dict:
+    """What a cell shows that a widget may change (for failure messages)."""
+    return {key: snapshot[cell][key] for key in ("figures", "texts", "readouts")}
+
+
+def missing_changes(before: list[dict], after: list[dict], cell: int) -> list[str]:
+    """What did not change, of what a control in ``cell`` should change.
+
+    Its own readout must change; if its cell shows a redrawable figure, some figure must be
+    redrawn; if its cell shows printed text, some text must change (anywhere in the
+    notebook: a control may drive a figure shown in another cell); a control whose cell
+    shows neither must change something somewhere.
+    """
+
+    def changed(key: str) -> bool:
+        return any(b[key] != a[key] for b, a in zip(before, after))
+
+    missing = []
+    if before[cell]["readouts"] == after[cell]["readouts"]:
+        missing.append("its readout")
+    if before[cell]["figures"] and not changed("figures"):
+        missing.append("the figure")
+    if before[cell]["texts"] and not changed("texts"):
+        missing.append("the printed values")
+    if not before[cell]["figures"] and not before[cell]["texts"]:
+        if not (changed("figures") or changed("texts")):
+            missing.append("any figure or printed value")
+    return missing
+
+
+def move_slider(
+    notebook: NotebookInLab, slider, how: str, before: list[dict], attempts: int = 3
+) -> tuple[str | None, list[dict]]:
+    """Move ``slider`` ("key" or "drag") until what it drives changes.
+
+    ``before`` is the settled snapshot to compare with. Returns a description of the
+    failure (None if it worked) and the settled snapshot after the move.
+    """
+    cell = notebook.cell_index_of(slider)
+    for _ in range(attempts):
+        if how == "key":
+            notebook.press_slider_key(slider)
+        else:
+            notebook.drag_slider(slider)
+        after = notebook.wait_until_settled()
+        missing = missing_changes(before, after, cell)
+        if not missing:
+            return None, after
+    label = slider.locator(".widget-label").first.text_content().strip() or "(no label)"
+    problem = (
+        f"cell {cell}: slider {label!r} moved by {how} {attempts} times, "
+        f"but {', '.join(missing)} did not change; cell shows {describe(after, cell)}"
+    )
+    return problem, after
+
+
+def check_sliders(notebook: NotebookInLab) -> list[str]:
+    """Move every visible slider by keyboard then by mouse; return what failed."""
+    problems = []
+    state = notebook.wait_until_settled()
+    for slider in notebook.sliders():
+        if not slider.is_visible():
+            continue
+        for how in ("key", "drag"):
+            problem, state = move_slider(notebook, slider, how, state)
+            if problem:
+                problems.append(problem)
+    return problems
+
+
+def check_plays(notebook: NotebookInLab, timeout: float = 10) -> list[str]:
+    """Start every Play widget, see what it drives advance, pause it; return what failed."""
+    problems = []
+    for play in notebook.plays():
+        cell = notebook.cell_index_of(play)
+        play.scroll_into_view_if_needed()
+        before = notebook.wait_until_settled()
+        play.locator("button").nth(0).click()  # play
+        deadline = time.monotonic() + timeout
+        missing = ["anything"]
+        while missing and time.monotonic() < deadline:
+            time.sleep(0.3)
+            now = notebook.snapshot()
+            missing = missing_changes(before, now, cell)
+            if before[cell]["readouts"] == [] and missing == ["its readout"]:
+                missing = []  # a Play with no slider beside it has no readout to advance
+        play.locator("button").nth(1).click()  # pause
+        notebook.wait_until_settled()
+        if missing:
+            problems.append(
+                f"cell {cell}: Play started, but {', '.join(missing)} did not advance "
+                f"in {timeout:.0f} s; cell shows {describe(now, cell)}"
+            )
+    return problems
+
+
+def check_no_errors(notebook: NotebookInLab, expected_errors: set[int], when: str) -> list[str]:
+    """Report cells showing errors or warnings (outside the raises-exception cells)."""
+    return [
+        f"cell {cell} shows an error or warning {when}:\n" + "\n".join(texts)
+        for cell, texts in notebook.errors_shown(expected_errors).items()
+    ]
+
+
+def check_widgets_render(notebook: NotebookInLab) -> list[str]:
+    """Report widget views that failed, and cells where fewer or more widgets rendered."""
+    problems = [
+        f"cell {cell}: widget failed to display: {texts}"
+        for cell, texts in notebook.widget_failures().items()
+    ]
+    problems += [
+        f"cell {cell}: {message}" for cell, message in notebook.widget_count_mismatches().items()
+    ]
+    return problems
+
+
+@pytest.mark.parametrize("name", NOTEBOOK_NAMES, ids=[Path(n).stem for n in NOTEBOOK_NAMES])
+def test_notebook_runs_and_its_widgets_work(name, open_notebook, lab_root, artifacts_dir):
+    started = time.monotonic()
+    tags = cell_tags(lab_root / name)
+    expected_errors = {index for index, cell in enumerate(tags) if "raises-exception" in cell}
+    notebook = open_notebook(name)
+    problems = []
+    moved = "no widget moved"
+    try:
+        notebook.restart_and_run_all()
+        notebook.scroll_through()
+        problems += check_no_errors(notebook, expected_errors, "after Run All")
+        problems += check_widgets_render(notebook)
+        if not problems:  # moving broken widgets would only repeat the same failures
+            problems += check_sliders(notebook)
+            problems += check_plays(notebook)
+            moved = f"{len(notebook.sliders())} sliders, {len(notebook.plays())} Play widgets moved"
+            problems += check_no_errors(notebook, expected_errors, "after moving the widgets")
+    finally:
+        shot = notebook.screenshot(artifacts_dir / f"{Path(name).stem}.png")
+        print(f"{name}: {moved}; screenshot {shot}; {time.monotonic() - started:.1f} s")
+    assert not problems, f"{name} in JupyterLab:\n" + "\n".join(problems)
