@@ -3,9 +3,13 @@
 A slider feels immediate when a frame takes well under 100 ms for a 2D view and under
 150 ms for a 3D one. For each view this script moves it through a series of values and
 times, per frame, ``view.update(**values)`` followed by a complete Agg render to PNG at
-the widgets' resolution (exactly what an inline widget does on each slider step). It
-prints the median and the best frame time; the best is what the code costs, the median
-includes whatever else the machine is doing.
+the widgets' resolution (exactly what an inline widget does on each slider step).
+
+It prints, per frame: the median and best wall-clock time, and the median CPU time of
+this process. On a busy machine the wall clock includes waiting for a processor; the CPU
+time is closer to what the frame costs. The first line is a yardstick: matplotlib's
+simplest figure (one line, default axes) drawn the same way, so a view's figures can be
+read relative to what any matplotlib figure costs on this machine today.
 
 Usage: python benchmarks/bench_frames.py
 
@@ -50,29 +54,47 @@ VIEWS = [
 ]
 
 
-def time_view(make, steps: list[dict]) -> tuple[float, float, float]:
-    """(first frame, median frame, best frame) in milliseconds."""
+class SimplestFigure:
+    """The yardstick: one line in default axes, the size of a 2D view."""
+
+    def __init__(self) -> None:
+        self.figure = plt.figure(figsize=(4.5, 4.5))
+        (self.line,) = self.figure.add_subplot().plot([0, 1], [0, 1])
+
+    def update(self, slope: float) -> None:
+        self.line.set_ydata([0, slope])
+
+
+def time_view(make, steps: list[dict]) -> tuple[float, float, float, float]:
+    """(first frame, median frame, best frame, median CPU per frame) in milliseconds."""
     start = time.perf_counter()
     view = make()
     figure_png(view.figure, dpi=PICTURE_DPI)
     first = (time.perf_counter() - start) * 1000
-    times = []
+    times, cpu_times = [], []
     for values in steps:
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         view.update(**values)
         figure_png(view.figure, dpi=PICTURE_DPI)
         times.append((time.perf_counter() - start) * 1000)
+        cpu_times.append((time.process_time() - cpu_start) * 1000)
     plt.close(view.figure)
-    return first, statistics.median(times), min(times)
+    return first, statistics.median(times), min(times), statistics.median(cpu_times)
+
+
+def report(name: str, kind: str, timings: tuple[float, float, float, float]) -> None:
+    first, median, best, cpu = timings
+    target = TARGET_MS.get(kind)
+    verdict = "" if target is None else f"  < {target:.0f} ms: {'ok' if median < target else 'SLOW'}"
+    print(f"{name:40} {kind:4} {first:7.1f}ms {median:7.1f}ms {best:7.1f}ms {cpu:7.1f}ms{verdict}")
 
 
 def main() -> None:
-    print(f"{'view':40} {'kind':4} {'first':>8} {'median':>8} {'best':>8}  target")
+    print(f"{'view':40} {'kind':4} {'first':>9} {'median':>9} {'best':>9} {'CPU':>9}  target")
+    yardstick = [{"slope": n / 36} for n in range(36)]
+    report("yardstick: simplest matplotlib figure", "-", time_view(SimplestFigure, yardstick))
     for name, kind, make, steps in VIEWS:
-        first, median, best = time_view(make, steps)
-        verdict = "ok" if median < TARGET_MS[kind] else "SLOW"
-        print(f"{name:40} {kind:4} {first:7.1f}ms {median:7.1f}ms {best:7.1f}ms"
-              f"  < {TARGET_MS[kind]:.0f} ms: {verdict}")
+        report(name, kind, time_view(make, steps))
 
 
 if __name__ == "__main__":
