@@ -33,6 +33,8 @@ from quatlesson.plotting import figure_png, plot_rotation  # noqa: E402
 from quatlesson.widgets import PICTURE_DPI, plane_frame, products_frame  # noqa: E402
 from quatlesson.widgets.composition import composition_frame  # noqa: E402
 from quatlesson.widgets.rotation import reading_frame, rotation_frame  # noqa: E402
+from quatlesson.widgets.animation import path_frame, step_angle_frame  # noqa: E402
+from quatlesson.widgets.gimbal import gimbal_frame  # noqa: E402
 
 TARGET_MS = {"2D": 100.0, "3D": 150.0}
 
@@ -51,6 +53,9 @@ VIEWS = [
     ("03 axis-angle (F, point, arc)", "3D", lambda: rotation_frame(30, 20, 0), [{"azimuth": 30, "elevation": 20, "angle": a} for a in ANGLES]),  # noqa: E501
     ("05 reading (4 sliders)", "3D", lambda: reading_frame(1, 0, 0, 0), [{"w": 1.0, "x": 0.0, "y": (a % 100) / 100, "z": 0.5} for a in ANGLES]),  # noqa: E501
     ("04 composition (two panels)", "3D", lambda: composition_frame("x", 90, "y", 0), [{"axis1": "x", "angle1": 90, "axis2": "y", "angle2": a} for a in ANGLES]),  # noqa: E501
+    ("06 step angle (Play, 10 frames/s)", "3D", lambda: step_angle_frame(0), [{"frame": n} for n in range(37)]),  # noqa: E501
+    ("06 path (Play, 10 frames/s)", "3D", lambda: path_frame("Euler angles", 0), [{"method": "Euler angles", "frame": n} for n in range(51)]),  # noqa: E501
+    ("06 gimbal (3 sliders)", "3D", lambda: gimbal_frame(0, 90, 0), [{"yaw": a, "pitch": 90, "roll": 0} for a in ANGLES]),  # noqa: E501
 ]
 
 

@@ -366,3 +366,25 @@ def axes_angle_degrees(M: object) -> float:
     x, y = A[:, 0], A[:, 1]
     cosine = x @ y / (np.linalg.norm(x) * np.linalg.norm(y))
     return math.degrees(math.acos(float(np.clip(cosine, -1.0, 1.0))))
+
+
+# ----- printing a comparison ------------------------------------------------------------
+
+
+def text_table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
+    """A plain-text table with aligned columns, for printing in a notebook.
+
+    Examples
+    --------
+    >>> print(text_table(["", "matrix", "quaternion"], [["numbers", 9, 4]]))
+              | matrix | quaternion
+    ----------+--------+-----------
+    numbers   | 9      | 4
+    """
+    cells = [[str(cell) for cell in header]] + [[str(cell) for cell in row] for row in rows]
+    widths = [max(len(row[column]) for row in cells) for column in range(len(header))]
+    widths[0] = max(widths[0], 9)
+    lines = [" | ".join(cell.ljust(width) for cell, width in zip(row, widths)).rstrip()
+             for row in cells]
+    lines.insert(1, "-+-".join("-" * width for width in widths))
+    return "\n".join(lines)

@@ -540,11 +540,11 @@ STEP_MISTAKES: list[Mistake] = [
     (STEP_TURN ** (-1 / STEP_COUNT), "a step the other way",
      "q^(-1/60) turns backwards; the step is q^(1/60)."),
     (Quaternion.from_axis_angle((0, 0, 1), 4, degrees=True), "a 4° step",
-     "cos 2° + sin 2° k turns by 4°: the quaternion holds half the angle, and the step "
-     "turns 120° / 60 = 2°."),
+     "A quaternion holds half the angle of its turn: cos(φ) + sin(φ) k turns by 2φ. "
+     "Work out the step's turn in degrees first, then halve it for the quaternion."),
     (Quaternion.from_axis_angle((0, 0, 1), 1, degrees=True), "a 1° step",
-     "The step turns 120° / 60 = 2°, and from_axis_angle halves the angle for you: give it "
-     "2°, not 1°."),
+     "from_axis_angle halves the angle for you: give it the angle of the step's turn "
+     "itself, 120° shared out over 60 steps."),
 ]
 
 
