@@ -201,7 +201,13 @@ def plane_axes(
     ax.axvline(0, color=AXIS_COLOURS["y"], linewidth=1)
     ax.set_xlabel("x (real part)", color=AXIS_COLOURS["x"])
     ax.set_ylabel("y (imaginary part)", color=AXIS_COLOURS["y"])
-    ax.grid(True, alpha=0.3)
+    # A grid line at every whole number, but a number written only at every other one:
+    # each label costs time on every frame of a slider.
+    whole = np.arange(-math.floor(limit), math.floor(limit) + 1)
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_ticks(whole[whole % 2 == 0])
+        axis.set_ticks(whole, minor=True)
+    ax.grid(True, which="both", alpha=0.3)
     ax.set_title(title)
     return ax
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from quatlesson.plotting import AXIS_COLOURS, ROTATED_COLOUR, ROTATION_AXIS_COLOUR, new_figure
 from quatlesson.quaternion import Quaternion
@@ -67,6 +68,7 @@ class ProductsView(FrameView):
         self.ax.axhline(0, color="black", linewidth=0.8)
         self.ax.set_xlabel("component (coefficient of 1, i, j, k)")
         self.ax.set_ylabel("value")
+        self.ax.yaxis.set_major_locator(MaxNLocator(5, integer=True))
         self.ax.legend(loc="upper right")
         self.figure.tight_layout()
         self.update(p, q)
