@@ -17,7 +17,7 @@ Used by notebook 04. Three ideas:
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 

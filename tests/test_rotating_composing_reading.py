@@ -78,7 +78,7 @@ def test_hamilton_products_row_by_row_match_the_class():
     left = np.array([q.to_array() for q in qs[:10]])
     right = np.array([q.to_array() for q in qs[10:]])
     got = hamilton_products(left, right)
-    for row, p, q in zip(got, qs[:10], qs[10:]):
+    for row, p, q in zip(got, qs[:10], qs[10:], strict=True):
         assert np.allclose(row, (p * q).to_array())
 
 
@@ -291,8 +291,14 @@ def test_rotate_diagonal_names_the_mistakes():
 
 @pytest.mark.parametrize(
     "answer",
-    [((S, -S, S), 120), ((-S, S, -S), 240), ((S, -S, S), "2*pi/3"), ((S, -S, S), 2.0944),
-     ((-S, S, -S), -120), {"axis": (S, -S, S), "angle": 120}],
+    [
+        ((S, -S, S), 120),
+        ((-S, S, -S), 240),
+        ((S, -S, S), "2*pi/3"),
+        ((S, -S, S), 2.0944),
+        ((-S, S, -S), -120),
+        {"axis": (S, -S, S), "angle": 120},
+    ],
 )
 def test_composed_axis_angle_accepts_every_way_of_saying_it(answer):
     assert check("composed-axis-angle", answer).correct
@@ -436,7 +442,10 @@ def test_rotation_widget_follows_its_sliders():
     box = rotation_widget()
     controls = box.children[0].children
     assert [c.description for c in controls] == [
-        "axis azimuth (°)", "axis elevation (°)", "angle θ (°)"]
+        "axis azimuth (°)",
+        "axis elevation (°)",
+        "angle θ (°)",
+    ]
     picture, readout = box.children[1], box.children[2]
     first = picture.value
     controls[1].value = 90  # elevation 90: the z axis
@@ -489,7 +498,7 @@ def test_composition_frame_updates_in_place_and_accepts_directions():
 def test_composition_widget_follows_its_menus_and_sliders():
     box = composition_widget()
     rows = box.children[0].children
-    (menu1, slider1), (menu2, slider2) = (row.children for row in rows)
+    (menu1, _), (menu2, slider2) = (row.children for row in rows)
     assert isinstance(menu1, widgets.Dropdown) and menu1.value == "x"
     menu2.value = "x"
     assert same_q(box.view.q, Quaternion.from_axis_angle((1, 0, 0), 180, degrees=True))
@@ -504,8 +513,7 @@ def test_plot_both_orders_draws_both_products():
     assert np.allclose(orders.left.rotated_vertices, QUARTER_Y.rotate(QUARTER_X.rotate(f)))
     assert np.allclose(orders.right.rotated_vertices, QUARTER_X.rotate(QUARTER_Y.rotate(f)))
     assert not np.allclose(orders.left.rotated_vertices, orders.right.rotated_vertices)
-    assert orders.right.ax.get_title() == (
-        "first y, then x:\n120.0° about (0.577, 0.577, 0.577)")
+    assert orders.right.ax.get_title() == ("first y, then x:\n120.0° about (0.577, 0.577, 0.577)")
     assert len(orders.figure.axes) == 2
 
 
@@ -552,7 +560,7 @@ def test_reading_frame_readout_for_minus_q_and_the_identity():
 
 def test_reading_widget_follows_its_sliders_and_refuses_zero():
     box = reading_widget()
-    w, x, y, z = box.children[0].children
+    w, _, y, z = box.children[0].children
     y.value = 0.0
     assert box.view.axis is None and box.view.angle_degrees == 0
     w.value = 0.0  # all four zero: refused, the message shown in red

@@ -4,7 +4,7 @@ of a combination, read off its quaternion, and the quaternion that undoes a comb
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 from quatlesson.exercises.answers import (
     Angle,
@@ -105,11 +105,19 @@ def judge_composed_axis_angle(answer: object) -> Feedback:
         "q = q_x q_z = 0.5 + 0.5i - 0.5j + 0.5k: w = 0.5 = cos 60°, so θ = 120°, and the "
         "axis is the direction of (0.5, -0.5, 0.5). Two quarter turns make a third of a turn.",
         [
-            (QUARTER_Z * QUARTER_X, "the order reversed",
-             "q_z q_x is first x, then z. 'First q1, then q2' is q2 q1: the first rotation "
-             "stands next to p."),
-            (half, "half the angle (the factor 2 forgotten)",
-             "w = cos(θ/2): the angle is twice the one whose cosine is w."),
+            (
+                QUARTER_Z * QUARTER_X,
+                "the order reversed",
+                (
+                    "q_z q_x is first x, then z. 'First q1, then q2' is q2 q1: the first rotation "
+                    "stands next to p."
+                ),
+            ),
+            (
+                half,
+                "half the angle (the factor 2 forgotten)",
+                "w = cos(θ/2): the angle is twice the one whose cosine is w.",
+            ),
         ],
     )
 
@@ -125,8 +133,7 @@ X_THEN_Y = QUARTER_Y * QUARTER_X
     task="q1 = 90° about x, q2 = 90° about y. Give the single unit quaternion that "
     "undoes 'first q1, then q2', i.e. brings every point back.",
     accepts="a Quaternion, 4 numbers (w, x, y, z), or text such as '1 + 2i'",
-    mistakes="q2* q1* (the undoing done in the wrong order); q2 q1 itself (no conjugate); "
-    "q1 q2",
+    mistakes="q2* q1* (the undoing done in the wrong order); q2 q1 itself (no conjugate); q1 q2",
 )
 def judge_undo_composition(answer: object) -> Feedback:
     """Judge the inverse of "first q1, then q2": ``(q2 q1)* = q1* q2*``.
@@ -144,13 +151,24 @@ def judge_undo_composition(answer: object) -> Feedback:
         "(q2 q1)* = q1* q2*: to undo, turn back q2 first, then q1, like taking off shoes "
         "after socks. It is 0.5 - 0.5i - 0.5j + 0.5k.",
         [
-            (QUARTER_Y.conjugate() * QUARTER_X.conjugate(), "q2* q1*",
-             "That undoes q1 first, but q2 was done last, so it must be undone first: "
-             "the conjugate of a product reverses the order, (q2 q1)* = q1* q2*."),
+            (
+                QUARTER_Y.conjugate() * QUARTER_X.conjugate(),
+                "q2* q1*",
+                (
+                    "That undoes q1 first, but q2 was done last, so it must be undone first: "
+                    "the conjugate of a product reverses the order, (q2 q1)* = q1* q2*."
+                ),
+            ),
             (X_THEN_Y, "q2 q1 itself", "That does the combination again. Undo it: conjugate."),
-            (QUARTER_X * QUARTER_Y, "q1 q2",
-             "That is first q2, then q1, forwards. To undo q2 q1, conjugate it."),
-            (Quaternion(1, 0, 0, 0), "the identity", "The identity does nothing; it undoes "
-             "nothing. Conjugate q2 q1."),
+            (
+                QUARTER_X * QUARTER_Y,
+                "q1 q2",
+                "That is first q2, then q1, forwards. To undo q2 q1, conjugate it.",
+            ),
+            (
+                Quaternion(1, 0, 0, 0),
+                "the identity",
+                "The identity does nothing; it undoes nothing. Conjugate q2 q1.",
+            ),
         ],
     )

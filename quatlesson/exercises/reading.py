@@ -40,23 +40,31 @@ MISTAKES = (
 QUIZ = {
     "read-half-turn": (
         Quaternion(0, 0, 0, 1),
-        "w = 0 means cos(θ/2) = 0: θ = 180°, a half turn, about (0, 0, 1). A half turn "
-        "about -z is the same rotation, so -k says the same.",
+        (
+            "w = 0 means cos(θ/2) = 0: θ = 180°, a half turn, about (0, 0, 1). A half turn "
+            "about -z is the same rotation, so -k says the same."
+        ),
     ),
     "read-minus-q": (
         Quaternion(-0.707, -0.707, 0, 0),
-        "This is -(0.707 + 0.707i), so it is the same rotation as 0.707 + 0.707i: 90° about "
-        "(1, 0, 0). The formula read straight gives 270° about (-1, 0, 0): the same turn.",
+        (
+            "This is -(0.707 + 0.707i), so it is the same rotation as 0.707 + 0.707i: 90° about "
+            "(1, 0, 0). The formula read straight gives 270° about (-1, 0, 0): the same turn."
+        ),
     ),
     "read-third-turn": (
         Quaternion(0.5, 0.5, 0.5, 0.5),
-        "w = 0.5 = cos 60°, so θ = 120°; v = (0.5, 0.5, 0.5) points along (1, 1, 1), "
-        "normalised (1, 1, 1)/√3 = (0.577, 0.577, 0.577).",
+        (
+            "w = 0.5 = cos 60°, so θ = 120°; v = (0.5, 0.5, 0.5) points along (1, 1, 1), "
+            "normalised (1, 1, 1)/√3 = (0.577, 0.577, 0.577)."
+        ),
     ),
     "read-not-unit": (
         Quaternion(1, 0, 0, 1),
-        "|q| = √2, so q/|q| = 0.707 + 0.707k: 90° about (0, 0, 1). (atan2(|v|, w) gives "
-        "the same without normalising, since it only uses the ratio |v|/w.)",
+        (
+            "|q| = √2, so q/|q| = 0.707 + 0.707k: 90° about (0, 0, 1). (atan2(|v|, w) gives "
+            "the same without normalising, since it only uses the ratio |v|/w.)"
+        ),
     ),
 }
 
@@ -66,19 +74,31 @@ def _reading_mistakes(q: Quaternion) -> list[Mistake]:
     unit = q.normalized()
     axis, angle = unit.to_axis_angle()
     slips: list[Mistake] = [
-        (Quaternion.from_axis_angle(axis, angle / 2), "half the angle (the factor 2 forgotten)",
-         "w = cos(θ/2), so θ is twice the angle whose cosine is w: θ = 2·atan2(|v|, w)."),
-        (Quaternion.from_axis_angle(-axis, angle), "the rotation the other way",
-         "The axis is v/|v|, with v = (x, y, z) as written in q, and the angle 2·atan2(|v|, w) "
-         "turns counterclockwise about it (right-hand rule)."),
+        (
+            Quaternion.from_axis_angle(axis, angle / 2),
+            "half the angle (the factor 2 forgotten)",
+            "w = cos(θ/2), so θ is twice the angle whose cosine is w: θ = 2·atan2(|v|, w).",
+        ),
+        (
+            Quaternion.from_axis_angle(-axis, angle),
+            "the rotation the other way",
+            (
+                "The axis is v/|v|, with v = (x, y, z) as written in q, and the angle "
+                "2·atan2(|v|, w) turns counterclockwise about it (right-hand rule)."
+            ),
+        ),
     ]
     if abs(q.norm() - 1) > 1e-3 and abs(q.w) <= 1:
         unnormalised_angle = 2 * math.acos(q.w)
         slips.append(
-            (Quaternion.from_axis_angle(axis, unnormalised_angle),
-             "θ = 2·acos(w) with q not normalised",
-             f"|q| = {q.norm():.4g}, not 1, so w is not cos(θ/2) yet: divide q by |q| first "
-             "(or use θ = 2·atan2(|v|, w), which does not mind the scale).")
+            (
+                Quaternion.from_axis_angle(axis, unnormalised_angle),
+                "θ = 2·acos(w) with q not normalised",
+                (
+                    f"|q| = {q.norm():.4g}, not 1, so w is not cos(θ/2) yet: divide q by |q| "
+                    "first (or use θ = 2·atan2(|v|, w), which does not mind the scale)."
+                ),
+            )
         )
     return slips
 
@@ -150,8 +170,7 @@ def judge_read_identity(answer: object) -> Feedback:
         return Feedback(True, praise)
     return mistake(
         "a turn by something",
-        "q = 1 has w = 1 = cos(θ/2) and v = 0 = sin(θ/2)·axis: what angle has sine 0 and "
-        "cosine 1?",
+        "q = 1 has w = 1 = cos(θ/2) and v = 0 = sin(θ/2)·axis: what angle has sine 0 and cosine 1?",
     )
 
 
@@ -181,4 +200,3 @@ def quiz_ids() -> list[str]:
     'read-identity'
     """
     return ["read-identity", *QUIZ]
-

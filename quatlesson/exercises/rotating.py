@@ -10,7 +10,7 @@ and with a list of named mistakes, each a value that a classic slip produces.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -90,7 +90,9 @@ def judge_point(
             f"Your point has length {length:.4g}, but a rotation keeps lengths: the answer "
             f"has length {expected_length:.4g}, like p. Compute q p q* with a unit q.",
         )
-    return Feedback(False, "Right length, wrong direction. Compute q p q* and read its vector part.")
+    return Feedback(
+        False, "Right length, wrong direction. Compute q p q* and read its vector part."
+    )
 
 
 def _turned(axis: Sequence[float], half_angle: float, point: Sequence[float]) -> np.ndarray:
@@ -128,14 +130,22 @@ def judge_half_turn_x(answer: object) -> Feedback:
         "cos 90° + sin 90° i = i: a half turn is a pure quaternion, its scalar part "
         "cos(θ/2) is 0. (-i is the same rotation.)",
         [
-            (Quaternion(-1, 0, 0, 0), "the full angle",
-             "cos 180° + sin 180° i = -1, which does not rotate at all (-1 is -(1), the "
-             "identity). " + halving),
-            (Quaternion(math.cos(90), math.sin(90), 0, 0), "degrees given to cos and sin",
-             "math.cos and math.sin take radians: use math.radians(90) or math.pi / 2."),
-            (Quaternion(math.cos(180), math.sin(180), 0, 0),
-             "degrees given to cos and sin, and the full angle",
-             "math.cos and math.sin take radians, and q needs half the angle."),
+            (
+                Quaternion(-1, 0, 0, 0),
+                "the full angle",
+                "cos 180° + sin 180° i = -1, which does not rotate at all (-1 is -(1), the "
+                "identity). " + halving,
+            ),
+            (
+                Quaternion(math.cos(90), math.sin(90), 0, 0),
+                "degrees given to cos and sin",
+                "math.cos and math.sin take radians: use math.radians(90) or math.pi / 2.",
+            ),
+            (
+                Quaternion(math.cos(180), math.sin(180), 0, 0),
+                "degrees given to cos and sin, and the full angle",
+                "math.cos and math.sin take radians, and q needs half the angle.",
+            ),
             (Quaternion(0, 0, 1, 0), "a half turn about y", "The axis is x: the i part."),
             (Quaternion(0, 0, 0, 1), "a half turn about z", "The axis is x: the i part."),
         ],
@@ -220,17 +230,28 @@ def judge_rotate_diagonal(answer: object) -> Feedback:
         "A third of a turn about (1, 1, 1) moves x to y, y to z and z to x, so the "
         "coordinates (1, 2, 3) move round to (3, 1, 2).",
         [
-            (_turned(_UNIT_DIAGONAL, math.radians(-60), DIAGONAL_POINT),
-             "the rotation the other way round (-120°)",
-             "Either q* p q was computed instead of q p q*, or q was built with the full "
-             "angle, 240°, which is the same as -120°. q = cos 60° + sin 60° (axis), then "
-             "q p q*."),
-            (_turned(DIAGONAL_AXIS, math.radians(60), DIAGONAL_POINT),
-             "the axis not normalised",
-             "With (1, 1, 1) as it is, |q| is not 1 and the point is scaled as well as "
-             "turned. Divide the axis by its length, √3, first."),
-            (_turned(_UNIT_DIAGONAL, 60, DIAGONAL_POINT), "degrees given to cos and sin",
-             "math.cos and math.sin take radians: use math.radians(60)."),
+            (
+                _turned(_UNIT_DIAGONAL, math.radians(-60), DIAGONAL_POINT),
+                "the rotation the other way round (-120°)",
+                (
+                    "Either q* p q was computed instead of q p q*, or q was built with the full "
+                    "angle, 240°, which is the same as -120°. q = cos 60° + sin 60° (axis), then "
+                    "q p q*."
+                ),
+            ),
+            (
+                _turned(DIAGONAL_AXIS, math.radians(60), DIAGONAL_POINT),
+                "the axis not normalised",
+                (
+                    "With (1, 1, 1) as it is, |q| is not 1 and the point is scaled as well as "
+                    "turned. Divide the axis by its length, √3, first."
+                ),
+            ),
+            (
+                _turned(_UNIT_DIAGONAL, 60, DIAGONAL_POINT),
+                "degrees given to cos and sin",
+                "math.cos and math.sin take radians: use math.radians(60).",
+            ),
             (DIAGONAL_POINT, "the point not rotated", "Compute q p q* and read its vector part."),
         ],
     )

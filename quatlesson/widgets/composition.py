@@ -11,7 +11,7 @@ quaternion ``q2 q1`` that does both, with its axis and angle.
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import ipywidgets as widgets
 from mpl_toolkits.mplot3d import Axes3D
@@ -52,12 +52,13 @@ def axis_and_angle_text(q: Quaternion) -> str:
     return f"{angle:.1f}° about {format_point(axis)}"
 
 
-def _read_axis(name: object) -> tuple[float, float, float]:
-    if isinstance(name, str) and name in AXES:
-        return AXES[name]
-    if isinstance(name, str):
+def _read_axis(name: object) -> object:
+    """An axis by its name in ``AXES``; anything else is passed on as a direction."""
+    if not isinstance(name, str):
+        return name
+    if name not in AXES:
         raise ValueError(f"unknown axis {name!r}: choose one of {', '.join(AXES)}")
-    return name
+    return AXES[name]
 
 
 def _three_d_axes(figsize: tuple[float, float]) -> tuple[object, Axes3D, Axes3D]:
@@ -110,10 +111,8 @@ class CompositionView(FrameView):
     ) -> None:
         self.figure, left, right = _three_d_axes((8.5, 4.4))
         identity = Quaternion(1.0, 0.0, 0.0, 0.0)
-        self.first = RotationScene(identity, show_original=True, ax=left,
-                                   limit=PANEL_LIMIT)
-        self.both = RotationScene(identity, show_original=True, ax=right,
-                                  limit=PANEL_LIMIT)
+        self.first = RotationScene(identity, show_original=True, ax=left, limit=PANEL_LIMIT)
+        self.both = RotationScene(identity, show_original=True, ax=right, limit=PANEL_LIMIT)
         _sparse(self.first, self.both)
         self.update(axis1, angle1, axis2, angle2)
 
@@ -182,25 +181,31 @@ def composition_widget(
     >>> box.view.close()
     """
     view = CompositionView(axis1, angle1, axis2, angle2)
-    menu_style = {"style": {"description_width": "initial"},
-                  "layout": widgets.Layout(width="160px")}
+    menu_style = {
+        "style": {"description_width": "initial"},
+        "layout": widgets.Layout(width="160px"),
+    }
     controls = {
-        "axis1": widgets.Dropdown(options=list(AXES), value=axis1, description="q1 axis",
-                                  **menu_style),
+        "axis1": widgets.Dropdown(
+            options=list(AXES), value=axis1, description="q1 axis", **menu_style
+        ),
         "angle1": angle_slider("q1 angle (°)", angle1),
-        "axis2": widgets.Dropdown(options=list(AXES), value=axis2, description="q2 axis",
-                                  **menu_style),
+        "axis2": widgets.Dropdown(
+            options=list(AXES), value=axis2, description="q2 axis", **menu_style
+        ),
         "angle2": angle_slider("q2 angle (°)", angle2),
     }
-    rows = widgets.VBox([
-        widgets.HBox([controls["axis1"], controls["angle1"]]),
-        widgets.HBox([controls["axis2"], controls["angle2"]]),
-    ])
+    rows = widgets.VBox(
+        [
+            widgets.HBox([controls["axis1"], controls["angle1"]]),
+            widgets.HBox([controls["axis2"], controls["angle2"]]),
+        ]
+    )
     return interactive_view(view, controls, layout=rows)
 
 
 class BothOrders:
-    """"First q1, then q2" beside "first q2, then q1": the F turned by ``q2 q1`` (left)
+    """ "First q1, then q2" beside "first q2, then q1": the F turned by ``q2 q1`` (left)
     and by ``q1 q2`` (right), each panel with its combination's axis and angle.
 
     Attributes
@@ -213,10 +218,8 @@ class BothOrders:
 
     def __init__(self, q1: Quaternion, q2: Quaternion, name1: str, name2: str) -> None:
         self.figure, left_ax, right_ax = _three_d_axes((8.5, 4.4))
-        self.left = RotationScene(q2 * q1, show_original=True, ax=left_ax,
-                                  limit=PANEL_LIMIT)
-        self.right = RotationScene(q1 * q2, show_original=True, ax=right_ax,
-                                   limit=PANEL_LIMIT)
+        self.left = RotationScene(q2 * q1, show_original=True, ax=left_ax, limit=PANEL_LIMIT)
+        self.right = RotationScene(q1 * q2, show_original=True, ax=right_ax, limit=PANEL_LIMIT)
         _sparse(self.left, self.right)
         self.left.ax.set_title(f"first {name1}, then {name2}:\n{axis_and_angle_text(self.left.q)}")
         self.right.ax.set_title(

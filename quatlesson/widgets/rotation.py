@@ -13,7 +13,7 @@ from a quaternion to the rotation it stands for, read off by ``θ = 2·atan2(|v|
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import ipywidgets as widgets
 import numpy as np
@@ -166,7 +166,9 @@ class AxisAngleView(FrameView):
     ) -> None:
         self.point = np.asarray(point, dtype=float)
         self.scene = RotationScene(
-            Quaternion(1.0, 0.0, 0.0, 0.0), solid=large_f_solid(), show_original=True,
+            Quaternion(1.0, 0.0, 0.0, 0.0),
+            solid=large_f_solid(),
+            show_original=True,
             limit=VIEW_LIMIT,
         )
         self.ax = self.scene.ax
@@ -184,7 +186,9 @@ class AxisAngleView(FrameView):
         if isinstance(angle, bool) or not isinstance(angle, (int, float)):
             raise TypeError(f"the angle must be a number of degrees, got {angle!r}")
         self.azimuth, self.elevation, self.angle_degrees = (
-            float(azimuth), float(elevation), float(angle)
+            float(azimuth),
+            float(elevation),
+            float(angle),
         )
         self.axis = axis_from_angles(azimuth, elevation)
         self.q = Quaternion.from_axis_angle(self.axis, angle, degrees=True)
@@ -193,9 +197,7 @@ class AxisAngleView(FrameView):
         self.scene.update(self.q)
         self.rotated_arrow.set_vector(self.rotated_point)
         self.path_line.set_data_3d(self.path[:, 0], self.path[:, 1], self.path[:, 2])
-        self.ax.set_title(
-            f"θ = {self.angle_degrees:.0f}° about a = {format_point(self.axis, 2)}"
-        )
+        self.ax.set_title(f"θ = {self.angle_degrees:.0f}° about a = {format_point(self.axis, 2)}")
 
     def readout(self) -> str:
         """The axis, the angle, q, and p → p' with their lengths, to 3 decimals."""
@@ -329,8 +331,10 @@ class ReadingView(FrameView):
         length = float(np.linalg.norm(self.q.vector))
         lines = [
             f"q = {self.q}   |q| = {self.q.norm():.6f}   q/|q| = {self.unit}",
-            f"θ = 2·atan2(|v|, w) = 2·atan2({length:.3f}, {float(self.q.w):.3f}) = "
-            f"{self.angle_degrees:.3f}°",
+            (
+                f"θ = 2·atan2(|v|, w) = 2·atan2({length:.3f}, {float(self.q.w):.3f}) = "
+                f"{self.angle_degrees:.3f}°"
+            ),
         ]
         if self.axis is None:
             lines.append("v = 0: no axis (none is needed), the identity: nothing turns")
