@@ -27,3 +27,6 @@ dependencies:
       # not packaged for conda: installed from PyPI
       - jupyterlab-rise==0.43.1
       - playwright==1.66.0
+      # make slides: offline reveal.js and MathJax files for the decks
+      - sphinx-revealjs==3.2.1
+      - jupyter-server-mathjax==0.2.6
