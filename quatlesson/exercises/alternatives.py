@@ -98,10 +98,8 @@ def judge_constant_speed(answer: object) -> Feedback:
             "Slerp turns at constant angular speed: 120° over 30 equal steps of t is 4° per "
             "frame, every frame (notebook 06 prints the angles to check).",
         )
-    named = find_mistake(angle, named_mistakes(SPEED_MISTAKES), _means_degrees)
-    if named is not None:
-        return named
-    return Feedback(False, "Not that. The total is 120°; how many steps are there?")
+    otherwise = Feedback(False, "Not that. The total is 120°; how many steps are there?")
+    return find_mistake(angle, named_mistakes(SPEED_MISTAKES), _means_degrees, otherwise)
 
 
 def _means_degrees(angle: Angle, degrees: float) -> bool:

@@ -91,8 +91,8 @@ def judge_rotation(
     direction = q.normalized()
     if same_up_to_sign(direction, right):
         return mistake("the right rotation, but not of norm 1", normalise.removeprefix("Also, "))
-    named = find_mistake(direction, named_mistakes(mistakes, also=normalise), same_up_to_sign)
-    return verdict if named is None else named
+    known = named_mistakes(mistakes, also=normalise)
+    return find_mistake(direction, known, same_up_to_sign, otherwise=verdict)
 
 
 def named_mistakes(mistakes: list[Mistake], also: str = "") -> list[tuple[object, Feedback]]:
@@ -210,11 +210,14 @@ def judge_inverse(answer: object) -> Feedback:
             "|q|² = 1 + 4 + 4 + 16 = 25, so q⁻¹ = q*/25 = 0.04 - 0.08i - 0.08j - 0.16k; "
             "check: q q⁻¹ = q q*/25 = 25/25 = 1.",
         )
-    named = find_mistake(q, named_mistakes(INVERSE_MISTAKES), lambda a, b: close(a, b, 1e-4))
-    if named is not None:  # a Feedback of a mistake is falsy: compare with None
-        return named
     product = INVERSE_Q * q
-    return Feedback(False, f"q times your answer is {product}, not 1. Try q* / |q|².")
+    otherwise = Feedback(False, f"q times your answer is {product}, not 1. Try q* / |q|².")
+    return find_mistake(q, named_mistakes(INVERSE_MISTAKES), _close_exact, otherwise=otherwise)
+
+
+def _close_exact(a: object, b: object) -> bool:
+    """Close within 1e-4: the inverse's parts are exact fractions, so be strict."""
+    return close(a, b, 1e-4)
 
 
 # ----- 3. the quaternion taking one vector to another (notebook 03) -----------------------
