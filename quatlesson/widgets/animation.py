@@ -191,7 +191,7 @@ def step_angle_widget(
 class PathView(FrameView):
     """From orientation ``start`` to ``end`` (Euler angles in degrees) by one method.
 
-    The F is drawn at the current frame, with faint copies at both ends; the orange line
+    The F is drawn at the current frame, with faint copies at both ends; the purple line
     is the path that one corner of the F travels over the whole animation, and the dot is
     where that corner is now.
 
@@ -213,7 +213,7 @@ class PathView(FrameView):
     q : Quaternion
         This frame's orientation.
     corner_path : ndarray, shape (frames + 1, 3)
-        Where the tracked corner is at each frame (the orange line).
+        Where the tracked corner is at each frame (the purple line).
     travelled_degrees : float
         The angle turned from the first frame up to this one.
 
@@ -243,11 +243,16 @@ class PathView(FrameView):
         self.ax = self.scene.ax
         self.figure = self.scene.figure
         solid = self.scene.solid
-        draw_solid(self.ax, solid, from_euler(*self.start, degrees=True), alpha=0.12)
-        draw_solid(self.ax, solid, from_euler(*self.end, degrees=True), alpha=0.12)
+        for ends in (self.start, self.end):
+            ghost = draw_solid(self.ax, solid, from_euler(*ends, degrees=True), alpha=0.12)
+            ghost.collection.set_zorder(0)  # under the F of the current frame
         self.corner = solid.vertices[TRACKED_CORNER]
-        (self.path_line,) = self.ax.plot([], [], [], "-", color=ROTATED_COLOUR, linewidth=1.5)
-        self.corner_dot = draw_points_3d(self.ax, [self.corner], color=ROTATED_COLOUR)
+        (self.path_line,) = self.ax.plot([], [], [], "-", color=ROTATION_AXIS_COLOUR,
+                                         linewidth=2.5, zorder=10)
+        self.corner_dot = draw_points_3d(self.ax, [self.corner], color=ROTATION_AXIS_COLOUR)
+        self.corner_dot.set_zorder(11)
+        # Draw in zorder, not by depth, so the path stays visible in front of the F.
+        self.ax.computed_zorder = False
         self.method = None
         self.update(method, frame)
 
