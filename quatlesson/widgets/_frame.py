@@ -170,6 +170,18 @@ def show_figure(figure: Figure) -> None:
     """Display ``figure`` in the notebook, whichever backend is on (inline or widget).
 
     Use it in the plain cell beside a widget, to show the frame its numbers describe.
+    Under ``%matplotlib inline`` this is the figure as a PNG (nbval compares only its
+    ``<Figure size ...>`` text). Under ``%matplotlib widget`` it is ipympl's canvas, whose
+    stored output carries a base64 PNG in ``text/html``: tag that cell
+    ``nbval-ignore-output``, or print the readout in one cell and show the figure in another.
+
+    Examples
+    --------
+    >>> from quatlesson.widgets.plane import plane_frame
+    >>> view = plane_frame(0)
+    >>> show_figure(view.figure)  # outside a notebook, only the figure's name is printed
+    Figure(450x450)
+    >>> view.close()
     """
     display(figure.canvas if uses_widget_canvas(figure) else figure)
 
