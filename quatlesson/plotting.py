@@ -8,16 +8,20 @@ does not).
 The pieces, from small to large:
 
 * 2D: :func:`plane_axes` (a labelled complex plane), :func:`draw_points_2d`,
-  :func:`draw_arrow_2d`, :func:`draw_polygon_2d`, :func:`plot_plane` (all of it at once),
+  :func:`draw_arrow_2d` (moved by :func:`set_arrow_2d`, read by :func:`arrow_end_2d`),
+  :func:`draw_polygon_2d`, :func:`plot_plane` (all of it at once),
   :func:`letter_f_outline` (the asymmetric shape the course turns).
 * 3D: :func:`space_axes` (labelled 3D axes), :func:`draw_coordinate_axes`,
-  :func:`draw_points_3d`, :func:`draw_vector_3d` (an :class:`Arrow3D`),
+  :func:`draw_points_3d` (moved by :func:`set_points_3d`), :func:`draw_vector_3d`
+  (an :class:`Arrow3D`),
   :func:`draw_rotation_axis` (a :class:`RotationAxisArrow`), :func:`letter_f_solid`
   (a :class:`Solid` with coloured faces), :func:`draw_solid` (a :class:`SolidArtist`).
 * One call for "the object turned by q, with q's axis": :func:`plot_rotation`, which
   returns a :class:`RotationScene`; ``scene.update(q)`` moves its artists in place, which
   is what makes a slider feel immediate.
-* :func:`figure_png`: a figure as PNG bytes (what the widgets and the benchmarks use).
+* :func:`new_figure`: a figure for any backend, shown only when you display it;
+  :func:`figure_png`: a figure as PNG bytes (what the widgets and the benchmarks use);
+  :func:`as_points_2d` / :func:`as_points_3d`: read points given in any usual form.
 
 Artists are updated in place rather than redrawn: each ``draw_*`` function returns the
 artist it made, and each artist class has a ``set_*`` method that moves it.
@@ -810,6 +814,7 @@ def plot_rotation(
     show_original: bool = False,
     title: str | None = None,
     ax: Axes3D | None = None,
+    limit: float = 1.3,
 ) -> RotationScene:
     """One call: the solid F turned by the unit quaternion ``q``, with ``q``'s axis drawn.
 
@@ -827,6 +832,9 @@ def plot_rotation(
         A fixed title; by default the title states the angle and axis.
     ax : 3D Axes, optional
         Draw into these axes (e.g. one of two side by side); by default a new figure.
+    limit : float
+        The axes run from ``-limit`` to ``limit``; the x, y, z and rotation-axis arrows
+        are this long.
 
     Returns
     -------
@@ -846,7 +854,8 @@ def plot_rotation(
     >>> plt.close(scene.figure)
     """
     return RotationScene(
-        q, solid=solid, show_axis=show_axis, show_original=show_original, title=title, ax=ax
+        q, solid=solid, show_axis=show_axis, show_original=show_original, title=title, ax=ax,
+        limit=limit,
     )
 
 

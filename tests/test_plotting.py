@@ -319,6 +319,12 @@ def test_a_scene_can_have_a_fixed_title_and_no_axis():
     assert scene.axis_arrow is None
 
 
+def test_a_scene_can_be_made_larger():
+    scene = plot_rotation(quarter_turn_about((0, 0, 1)), limit=2)
+    assert [float(v) for v in scene.ax.get_xlim()] == [-2, 2]
+    assert np.allclose(scene.axis_arrow.arrow.end, (0, 0, 2))
+
+
 def test_two_scenes_can_share_one_figure_side_by_side():
     fig = plt.figure(figsize=(8, 4))
     left = plot_rotation(quarter_turn_about((1, 0, 0)), ax=fig.add_subplot(1, 2, 1, projection="3d"))
