@@ -40,11 +40,23 @@ def demo_notebook() -> nbformat.NotebookNode:
     printed = slide_cell("code", "fragment", "print(1 + 2)")
     printed.execution_count = 1
     printed.outputs = [nbformat.v4.new_output("stream", name="stdout", text="3\n")]
+    slider = slide_cell("code", "-", "widgets.IntSlider(3)")
+    slider.execution_count = 2
+    slider.outputs = [
+        nbformat.v4.new_output(
+            "display_data",
+            data={
+                "text/plain": "IntSlider(value=3)",
+                build_slides.WIDGET_VIEW: {"model_id": "0" * 32, "version_major": 2},
+            },
+        )
+    ]
     cells = [
         slide_cell("markdown", "slide", "# Rotations\n\n$q = \\cos\\frac{\\theta}{2} + u$"),
         printed,
         slide_cell("markdown", "slide", "## Rules\n\n$$i^2 = j^2 = k^2 = ijk = -1$$"),
         slide_cell("markdown", "subslide", "More rules"),
+        slider,
         slide_cell("markdown", "notes", "Say: Hamilton, 1843"),
         slide_cell("markdown", "skip", "NOT-ON-ANY-SLIDE"),
     ]
@@ -128,6 +140,8 @@ def test_demo_deck_is_offline_and_has_its_slides(tmp_path):
     assert '<aside class="notes">' in page
     assert 'class="fragment"' in page
     assert "_assets/reveal.js/dist/theme/white.css" in page
+    assert build_slides.WIDGET_NOTE in page
+    assert build_slides.WIDGET_VIEW not in page and "IntSlider(value=3)" not in page
 
 
 @pytest.fixture(scope="module")

@@ -37,6 +37,12 @@ REVEAL_PREFIX = f"{ASSETS}/reveal.js"
 # template), so the configuration that includes HTML-CSS is the one to load.
 MATHJAX_URL = f"{ASSETS}/mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full"
 THEME = "white"  # "simple" and "sky" would fetch Google fonts; "white" needs nothing.
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+# What a static deck shows where the notebook shows a live widget (it needs a kernel).
+WIDGET_NOTE = (
+    '<p class="quatlesson-live-widget"><em>Live widget: open this notebook in JupyterLab '
+    "to move it.</em></p>"
+)
 
 
 def package_folder(package: str, inside: str, install_name: str) -> Path:
@@ -117,6 +123,28 @@ def slides_exporter() -> SlidesExporter:
     return SlidesExporter(config=config)
 
 
+def mark_live_widgets(notebook: nbformat.NotebookNode) -> int:
+    """Replace each widget view among the outputs by :data:`WIDGET_NOTE`; return how many.
+
+    A static deck has no kernel, so a slider would show as nothing at all (or as its
+    ``interactive(children=...)`` text); the note says where to use it.
+
+    Example
+    -------
+    >>> cell = nbformat.v4.new_code_cell("slider")
+    >>> cell.outputs = [nbformat.v4.new_output("display_data", data={WIDGET_VIEW: {}})]
+    >>> mark_live_widgets(nbformat.v4.new_notebook(cells=[cell]))
+    1
+    """
+    marked = 0
+    for cell in notebook.cells:
+        for output in cell.get("outputs", []):
+            if WIDGET_VIEW in output.get("data", {}):
+                output["data"] = {"text/html": WIDGET_NOTE}
+                marked += 1
+    return marked
+
+
 def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = None) -> Path:
     """Write the deck of one notebook into ``output`` and return its path.
 
@@ -130,6 +158,7 @@ def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = N
     node = nbformat.read(notebook, as_version=4)
     for problem in slide_metadata_problems(node):
         print(f"warning: {notebook}: {problem}", file=sys.stderr)
+    mark_live_widgets(node)
     body, _ = exporter.from_notebook_node(node, resources={"metadata": {"name": notebook.stem}})
     deck = output / f"{notebook.stem}.slides.html"
     deck.write_text(body, encoding="utf-8")
