@@ -32,7 +32,7 @@ POINT_PROBLEMS = {
 OTHER_PROBLEMS = {
     "ps-complex-2d": (ps.COMPLEX_ANSWER, ps.COMPLEX_MISTAKES),
     "ps-inverse": (ps.INVERSE_ANSWER, ps.INVERSE_MISTAKES),
-    "alt-constant-speed": (ps_speed := alt.SPEED_ANSWER_DEGREES, alt.SPEED_MISTAKES),
+    "alt-constant-speed": (alt.SPEED_ANSWER_DEGREES, alt.SPEED_MISTAKES),
 }
 ALL_PROBLEMS = {**ROTATION_PROBLEMS, **POINT_PROBLEMS, **OTHER_PROBLEMS}
 ALL_IDS = sorted([*ALL_PROBLEMS, "ps-read-rotation", "ps-gimbal-lock"])
@@ -236,7 +236,7 @@ def test_small_step_done_sixty_times_is_the_turn():
 
 
 def test_constant_speed_in_degrees_and_radians():
-    assert ps_speed == pytest.approx(4.0)
+    assert alt.SPEED_ANSWER_DEGREES == pytest.approx(4.0)
     assert check("alt-constant-speed", 4).correct
     assert check("alt-constant-speed", math.radians(4)).correct
     assert check("alt-constant-speed", "4°").correct

@@ -28,7 +28,6 @@ from quatlesson.animation import (
     successive_angles,
 )
 from quatlesson.plotting import (
-    ROTATED_COLOUR,
     ROTATION_AXIS_COLOUR,
     RotationScene,
     draw_points_3d,
