@@ -488,6 +488,8 @@ def pure_quaternion_note(answer: object) -> str:
     >>> from quatlesson import j, k
     >>> pure_quaternion_note(j + 2 * k)
     ' (You gave the pure quaternion j + 2k: the point is its vector part, (0, 1, 2).)'
+    >>> pure_quaternion_note(Quaternion(0, 2.2e-16, 1, 2))
+    ' (You gave the pure quaternion j + 2k: the point is its vector part, (0, 1, 2).)'
     >>> pure_quaternion_note((0, 1, 2))
     ''
     """
@@ -500,7 +502,11 @@ def pure_quaternion_note(answer: object) -> str:
 
 
 def _tidy(value: float) -> str:
-    text = f"{float(value):.4g}"
+    """A coordinate to 4 digits, with round-off such as 2.2e-16 shown as 0."""
+    value = float(value)
+    if abs(value) < 1e-12:
+        value = 0.0
+    text = f"{value:.4g}"
     return "0" if text == "-0" else text
 
 
