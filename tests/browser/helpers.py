@@ -78,11 +78,14 @@ WIDGET_SELECTORS = {
     "RadioButtonsModel": ".widget-radio",
     "HTMLModel": ".widget-html",
     "HTMLMathModel": ".widget-htmlmath",
+    "ImageModel": ".widget-image",
     "MPLCanvasModel": ".jupyter-matplotlib",
 }
 
-# A figure a widget can redraw: an inline PNG inside an Output widget, or an ipympl canvas.
-FIGURE_SELECTOR = ".widget-output img, .jupyter-matplotlib-canvas-div canvas"
+# A figure a widget can redraw: an Image widget (a PNG), an inline plot inside an Output
+# widget, or an ipympl canvas.
+FIGURE_SELECTOR = ".widget-image, .widget-output img, .jupyter-matplotlib-canvas-div canvas"
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_FAILURE_TEXTS = ("Error displaying widget", "Loading widget")
 STDERR_SELECTOR = '[data-mime-type="application/vnd.jupyter.stderr"]'
 
@@ -103,6 +106,27 @@ def write_lab_settings(settings_dir: Path, settings: dict[str, dict]) -> None:
         path = settings_dir / f"{plugin}.jupyterlab-settings"
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(values, indent=1), encoding="utf-8")
+
+
+def write_server_config(config_dir: Path) -> None:
+    """Server configuration for tests: two page-load requests that serve no test are off.
+
+    The check that JupyterLab needs a rebuild (``/lab/api/build``) and the list of export
+    formats (``/api/nbconvert``, asked by two plugins: the File menu's export submenu and
+    the raw cell format chooser) each block the server for seconds on a busy machine, at
+    every page load.
+    """
+    no_build = {"buildCheck": False, "buildAvailable": False}
+    server = {"tornado_settings": {"page_config_data": no_build}}
+    page = {
+        "disabledExtensions": {
+            "@jupyterlab/notebook-extension:export": True,
+            "@jupyterlab/notebook-extension:update-raw-mimetype": True,
+        }
+    }
+    (config_dir / "labconfig").mkdir(parents=True, exist_ok=True)
+    (config_dir / "jupyter_server_config.json").write_text(json.dumps({"ServerApp": server}))
+    (config_dir / "labconfig" / "page_config.json").write_text(json.dumps(page))
 
 
 @dataclass
@@ -190,6 +214,7 @@ def start_jupyter_lab(
     env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env.get("PATH", "")
     for name in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR", "IPYTHONDIR"):
         env[name] = str(work_dir / name.lower())
+    write_server_config(work_dir / "jupyter_config_dir")
     command = [
         sys.executable,
         "-m",
@@ -237,13 +262,30 @@ def launch_chromium(playwright):
     return playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
 
 
+def last_lines(text: str, count: int) -> str:
+    """The last ``count`` non-blank lines of ``text`` (the end of a traceback says most)."""
+    return "\n".join([line for line in text.splitlines() if line.strip()][-count:])
+
+
 # ---------------------------------------------------------------- reading the notebook file
+
+
+def read_cells(notebook_path: Path) -> list[dict]:
+    """The cells of a stored notebook, in order."""
+    return json.loads(notebook_path.read_text(encoding="utf-8"))["cells"]
 
 
 def cell_tags(notebook_path: Path) -> list[list[str]]:
     """The tags of every cell of a stored notebook, in order."""
-    notebook = json.loads(notebook_path.read_text(encoding="utf-8"))
-    return [list(cell.get("metadata", {}).get("tags", [])) for cell in notebook["cells"]]
+    return [list(cell.get("metadata", {}).get("tags", [])) for cell in read_cells(notebook_path)]
+
+
+def stored_widget_views(notebook_path: Path) -> list[int]:
+    """How many widget views each cell of a stored notebook displays (in its outputs)."""
+    return [
+        sum(WIDGET_VIEW in output.get("data", {}) for output in cell.get("outputs", []))
+        for cell in read_cells(notebook_path)
+    ]
 
 
 # ----------------------------------------------------------------- the notebook in the page
@@ -284,12 +326,23 @@ PROMPTS = for_each_cell(
     " ? cell.querySelector('.jp-InputPrompt').textContent.trim() : null"
 )
 
-# A short digest of a string, to compare figures without shipping their PNGs to Python.
+# A short digest of what a figure shows, to compare figures without shipping PNGs to
+# Python. Images are digested by their pixels, not their address: an Image widget gets a
+# new blob: URL at every update, even when the picture is the same.
 DIGEST = """
 const digest = (text) => {
   let h = 5381;
   for (let i = 0; i < text.length; i++) { h = ((h * 33) ^ text.charCodeAt(i)) | 0; }
   return text.length + ':' + (h >>> 0).toString(16);
+};
+const pixels = (element) => {
+  if (element.tagName !== 'IMG') { return digest(element.toDataURL()); }
+  if (!element.complete || !element.naturalWidth) { return 'loading'; }
+  const canvas = document.createElement('canvas');
+  canvas.width = element.naturalWidth;
+  canvas.height = element.naturalHeight;
+  canvas.getContext('2d').drawImage(element, 0, 0);
+  return digest(canvas.toDataURL());
 };
 const textWithoutWidgets = (element) => {
   const copy = element.cloneNode(true);
@@ -300,8 +353,7 @@ const textWithoutWidgets = (element) => {
 
 SNAPSHOT = for_each_cell(
     """{
-    figures: Array.from(cell.querySelectorAll(args.figures)).map(
-      e => e.tagName === 'IMG' ? digest(e.src) : digest(e.toDataURL())),
+    figures: Array.from(cell.querySelectorAll(args.figures)).map(pixels),
     texts: Array.from(cell.querySelectorAll('.widget-output, .widget-html, .widget-htmlmath'))
       .map(textWithoutWidgets).filter(t => t.length > 0),
     readouts: Array.from(cell.querySelectorAll('.widget-readout')).map(e => e.textContent.trim()),
@@ -483,9 +535,13 @@ class NotebookInLab:
                 settled_since = time.monotonic()
             elif time.monotonic() - settled_since > 3:
                 unrun = [i for i, p in enumerate(self.prompts()) if p == "[ ]:"]
+                shown = {
+                    cell: [last_lines(text, 3) for text in texts]
+                    for cell, texts in self.errors_shown().items()
+                }
                 raise AssertionError(
                     f"{self.path}: Run All stopped early; cells never run: {unrun}; "
-                    f"errors shown: {self.errors_shown()}"
+                    f"errors shown (last lines): {shown}"
                 )
             time.sleep(0.25)
         raise TimeoutError(f"{self.path}: Run All did not finish in {timeout} s: {self.prompts()}")
@@ -536,9 +592,13 @@ class NotebookInLab:
             raise RuntimeError(f"{self.path}: kernel expression failed: {reply['error']}")
         return reply["value"]
 
+    def displayed_widget_ids(self) -> list[list[str]]:
+        """Per cell, the model ids of the widget views among its outputs (in the page)."""
+        return self.page.evaluate(DISPLAYED_WIDGETS, self.path)
+
     def widgets_created(self) -> list[Counter]:
         """Per cell, the widget models its displayed views show, counted in the kernel."""
-        displayed = self.page.evaluate(DISPLAYED_WIDGETS, self.path)
+        displayed = self.displayed_widget_ids()
         source = WIDGET_TREE_SOURCE.replace("CELLS", json.dumps(displayed))
         expression = f"(lambda ns: (exec({source!r}, ns), ns['result'])[1])({{}})"
         counts = json.loads(ast.literal_eval(self.kernel_eval(expression)))

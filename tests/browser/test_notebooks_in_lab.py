@@ -5,11 +5,13 @@ notebooks are covered at once: restart the kernel and run all cells from the men
 
 - no cell shows an error or warning, inside widgets too, except the cells tagged
   ``raises-exception`` (read from the .ipynb), where an error is the point;
-- every widget renders: no "Error displaying widget", and the rendered sliders, Play
-  widgets, Output widgets, ipympl canvases... are as many as the kernel displayed;
+- every widget renders: each cell displays as many widgets as in the stored notebook, none
+  shows "Error displaying widget", and the rendered sliders, Play widgets, Images, Output
+  widgets, ipympl canvases... are as many as the kernel displayed;
 - each slider, moved with the keyboard (ArrowRight on its focused handle) and with a mouse
-  drag, changes its readout, redraws the figure it drives (an inline PNG in an Output
-  widget, or an ipympl canvas) and changes the printed values;
+  drag, changes its readout, redraws the figure it drives (its pixels change: an Image
+  widget, an inline plot in an Output widget, or an ipympl canvas) and changes the printed
+  values;
 - each Play widget, started, advances what it drives;
 - nothing shows an error after all this moving.
 
@@ -24,16 +26,18 @@ from pathlib import Path
 
 import pytest
 
-from .helpers import NOTEBOOKS, NotebookInLab, cell_tags
+from .helpers import NOTEBOOKS, NotebookInLab, cell_tags, stored_widget_views
 
 NOTEBOOK_NAMES = sorted(path.name for path in NOTEBOOKS.glob("*.ipynb"))
 
 pytestmark = pytest.mark.browser
 
 
-def describe(snapshot: list[dict], cell: int) -> dict:
-    """What a cell shows that a widget may change (for failure messages)."""
-    return {key: snapshot[cell][key] for key in ("figures", "texts", "readouts")}
+def describe(snapshot: list[dict], cell: int, width: int = 100) -> dict:
+    """What a cell shows that a widget may change (for failure messages, texts shortened)."""
+    shown = snapshot[cell]
+    texts = [text if len(text) <= width else text[:width] + "…" for text in shown["texts"]]
+    return {"figures": shown["figures"], "texts": texts, "readouts": shown["readouts"]}
 
 
 def missing_changes(before: list[dict], after: list[dict], cell: int) -> list[str]:
@@ -135,9 +139,20 @@ def check_no_errors(notebook: NotebookInLab, expected_errors: set[int], when: st
     ]
 
 
-def check_widgets_render(notebook: NotebookInLab) -> list[str]:
-    """Report widget views that failed, and cells where fewer or more widgets rendered."""
+def check_widgets_render(notebook: NotebookInLab, stored_views: list[int]) -> list[str]:
+    """Report widget views that failed, and cells where fewer or more widgets rendered.
+
+    ``stored_views`` is the number of widget views each cell has in the stored notebook
+    (made by tools/execute_notebooks.py): a cell that displayed a widget there and not in
+    JupyterLab, or the other way round, is reported too.
+    """
     problems = [
+        f"cell {cell}: the stored notebook displays {stored} widget(s) here, "
+        f"JupyterLab's run displayed {len(live)}"
+        for cell, (stored, live) in enumerate(zip(stored_views, notebook.displayed_widget_ids()))
+        if stored != len(live)
+    ]
+    problems += [
         f"cell {cell}: widget failed to display: {texts}"
         for cell, texts in notebook.widget_failures().items()
     ]
@@ -149,23 +164,30 @@ def check_widgets_render(notebook: NotebookInLab) -> list[str]:
 
 @pytest.mark.parametrize("name", NOTEBOOK_NAMES, ids=[Path(n).stem for n in NOTEBOOK_NAMES])
 def test_notebook_runs_and_its_widgets_work(name, open_notebook, lab_root, artifacts_dir):
-    started = time.monotonic()
     tags = cell_tags(lab_root / name)
     expected_errors = {index for index, cell in enumerate(tags) if "raises-exception" in cell}
+    timings = {"open": time.monotonic()}
     notebook = open_notebook(name)
     problems = []
     moved = "no widget moved"
     try:
+        timings["run all"] = time.monotonic()
         notebook.restart_and_run_all()
+        timings["checks"] = time.monotonic()
         notebook.scroll_through()
         problems += check_no_errors(notebook, expected_errors, "after Run All")
-        problems += check_widgets_render(notebook)
+        problems += check_widgets_render(notebook, stored_widget_views(lab_root / name))
         if not problems:  # moving broken widgets would only repeat the same failures
+            timings["widgets"] = time.monotonic()
             problems += check_sliders(notebook)
             problems += check_plays(notebook)
-            moved = f"{len(notebook.sliders())} sliders, {len(notebook.plays())} Play widgets moved"
             problems += check_no_errors(notebook, expected_errors, "after moving the widgets")
+            moved = f"{len(notebook.sliders())} sliders, {len(notebook.plays())} Play widgets moved"
     finally:
+        timings["screenshot"] = time.monotonic()
         shot = notebook.screenshot(artifacts_dir / f"{Path(name).stem}.png")
-        print(f"{name}: {moved}; screenshot {shot}; {time.monotonic() - started:.1f} s")
+        timings["end"] = time.monotonic()
+        steps = list(timings.items())
+        spent = ", ".join(f"{a} {t1 - t0:.1f} s" for (a, t0), (_, t1) in zip(steps, steps[1:]))
+        print(f"{name}: {moved}; {spent}; screenshot {shot}")
     assert not problems, f"{name} in JupyterLab:\n" + "\n".join(problems)
