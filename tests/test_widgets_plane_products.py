@@ -224,6 +224,9 @@ def test_an_inline_figure_is_shown_as_a_png_image():
     view = plane_frame(0)
     picture = picture_widget(view.figure)
     assert isinstance(picture, widgets.Image) and picture.value[:4] == b"\x89PNG"
+    # Shown at its own size (4.5 inches at PICTURE_DPI), not stretched to the page.
+    assert int.from_bytes(picture.value[16:20], "big") == 450
+    assert picture.layout.width == "450px"
 
 
 def test_with_ipympl_the_figure_canvas_itself_is_the_picture():

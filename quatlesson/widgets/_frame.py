@@ -28,8 +28,9 @@ from matplotlib.figure import Figure
 
 from quatlesson.plotting import figure_png
 
-#: The resolution (dots per inch) of the PNG pictures of inline views.
-PICTURE_DPI = 80
+#: The resolution (dots per inch) of the PNG pictures of inline views: the same as
+#: matplotlib's inline figures, so a widget's picture and the still figure beside it match.
+PICTURE_DPI = 100
 
 
 class FrameView:
@@ -80,7 +81,12 @@ def picture_widget(figure: Figure) -> widgets.Widget:
         figure.canvas.header_visible = False
         figure.canvas.resizable = False
         return figure.canvas
-    return widgets.Image(value=figure_png(figure, dpi=PICTURE_DPI), format="png")
+    # At its own size in pixels: otherwise the browser stretches it to the page's width.
+    width = round(figure.get_figwidth() * PICTURE_DPI)
+    return widgets.Image(
+        value=figure_png(figure, dpi=PICTURE_DPI), format="png",
+        layout=widgets.Layout(width=f"{width}px", max_width="100%"),
+    )
 
 
 def refresh_picture(picture: widgets.Widget, figure: Figure) -> None:
