@@ -13,7 +13,8 @@ Every view here has two halves:
    every change and refreshes the picture and the readout.
 
 The picture follows the notebook's matplotlib backend. Under ``%matplotlib inline`` it is
-an ``ipywidgets.Image`` re-rendered as PNG (about 30-60 ms a frame here); under
+an ``ipywidgets.Image`` re-rendered as PNG (40-60 ms a frame for one panel on the course's
+machine, when it is not busy: see ``benchmarks/bench_frames.py``); under
 ``%matplotlib widget`` (ipympl) it is the figure's own canvas, which a student can turn
 with the mouse. Either way the same view code runs.
 
