@@ -206,11 +206,7 @@ def angle_slider(
     >>> angle_slider("θ (°)", 90).value
     90.0
     """
-    return widgets.FloatSlider(
-        value=value, min=minimum, max=maximum, step=step, description=description,
-        continuous_update=True, readout_format=".0f",
-        style={"description_width": "initial"}, layout=widgets.Layout(width="420px"),
-    )
+    return number_slider(description, value, minimum, maximum, step, readout_format=".0f")
 
 
 def number_slider(
@@ -219,6 +215,7 @@ def number_slider(
     minimum: float = -1.0,
     maximum: float = 1.0,
     step: float = 0.05,
+    readout_format: str = ".2f",
 ) -> widgets.FloatSlider:
     """A slider for a real number (an axis component, a step t), the same look everywhere.
 
@@ -229,7 +226,7 @@ def number_slider(
     """
     return widgets.FloatSlider(
         value=value, min=minimum, max=maximum, step=step, description=description,
-        continuous_update=True, readout_format=".2f",
+        continuous_update=True, readout_format=readout_format,
         style={"description_width": "initial"}, layout=widgets.Layout(width="420px"),
     )
 
