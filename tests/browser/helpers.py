@@ -34,7 +34,8 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 # The notebooks under test: notebooks/ of the repository, or another folder of notebooks
 # (e.g. student/, or a scratch copy) named by $QUATLESSON_NOTEBOOKS.
 NOTEBOOKS = Path(os.environ.get("QUATLESSON_NOTEBOOKS", REPOSITORY / "notebooks")).resolve()
-CHROMIUM = Path("/usr/bin/chromium")
+# Debian's Chromium (``apt-get install chromium``); $QUATLESSON_CHROMIUM names another one.
+CHROMIUM = Path(os.environ.get("QUATLESSON_CHROMIUM", "/usr/bin/chromium"))
 CHROMIUM_ARGS = [
     "--no-sandbox",
     "--headless",

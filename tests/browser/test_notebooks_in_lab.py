@@ -15,8 +15,9 @@ notebooks are covered at once: restart the kernel and run all cells from the men
 - each Play widget, started, advances what it drives;
 - nothing shows an error after all this moving.
 
-A screenshot of each notebook after the run is kept outside the repository
-(``$QUATLESSON_ARTIFACTS`` or ``/tmp/quatlesson-browser-artifacts/<notebook>.png``).
+A screenshot of each notebook after Run All is kept outside the repository
+(``$QUATLESSON_ARTIFACTS`` or ``/tmp/quatlesson-browser-artifacts/<notebook>.png``), and one
+more, ``<notebook>-at-failure.png``, of the page as it was when a check failed.
 """
 
 from __future__ import annotations
@@ -65,6 +66,11 @@ def missing_changes(before: list[dict], after: list[dict], cell: int) -> list[st
     return missing
 
 
+def slider_label(slider) -> str:
+    """The description a slider shows beside it."""
+    return slider.locator(".widget-label").first.text_content().strip() or "(no label)"
+
+
 def move_slider(
     notebook: NotebookInLab, slider, how: str, before: list[dict], attempts: int = 3
 ) -> tuple[str | None, list[dict]]:
@@ -83,16 +89,19 @@ def move_slider(
         missing = missing_changes(before, after, cell)
         if not missing:
             return None, after
-    label = slider.locator(".widget-label").first.text_content().strip() or "(no label)"
     problem = (
-        f"cell {cell}: slider {label!r} moved by {how} {attempts} times, "
+        f"cell {cell}: slider {slider_label(slider)!r} moved by {how} {attempts} times, "
         f"but {', '.join(missing)} did not change; cell shows {describe(after, cell)}"
     )
     return problem, after
 
 
-def check_sliders(notebook: NotebookInLab) -> list[str]:
-    """Move every visible slider by keyboard then by mouse; return what failed."""
+def check_sliders(notebook: NotebookInLab, quiet_cells: set[int]) -> list[str]:
+    """Move every visible slider by keyboard then by mouse; return what failed.
+
+    A cell that starts showing an error after a move is reported with the slider that
+    caused it, and added to ``quiet_cells`` (cells whose errors are already accounted for).
+    """
     problems = []
     state = notebook.wait_until_settled()
     for slider in notebook.sliders():
@@ -102,17 +111,23 @@ def check_sliders(notebook: NotebookInLab) -> list[str]:
             problem, state = move_slider(notebook, slider, how, state)
             if problem:
                 problems.append(problem)
+            for cell, texts in notebook.errors_shown(quiet_cells).items():
+                quiet_cells.add(cell)
+                problems.append(
+                    f"cell {cell}: after moving slider {slider_label(slider)!r} by {how}, "
+                    f"it shows an error:\n" + "\n".join(texts)
+                )
     return problems
 
 
 def check_plays(notebook: NotebookInLab, timeout: float = 10) -> list[str]:
-    """Start every Play widget, see what it drives advance, pause it; return what failed."""
+    """Start every Play widget, see what it drives advance, stop it; return what failed."""
     problems = []
     for play in notebook.plays():
         cell = notebook.cell_index_of(play)
         play.scroll_into_view_if_needed()
         before = notebook.wait_until_settled()
-        play.locator("button").nth(0).click()  # play
+        play.locator("button").nth(0).click()  # play (the same button pauses)
         deadline = time.monotonic() + timeout
         missing = ["anything"]
         while missing and time.monotonic() < deadline:
@@ -121,7 +136,7 @@ def check_plays(notebook: NotebookInLab, timeout: float = 10) -> list[str]:
             missing = missing_changes(before, now, cell)
             if before[cell]["readouts"] == [] and missing == ["its readout"]:
                 missing = []  # a Play with no slider beside it has no readout to advance
-        play.locator("button").nth(1).click()  # pause
+        play.locator("button").nth(1).click()  # stop (back to the first frame)
         notebook.wait_until_settled()
         if missing:
             problems.append(
@@ -170,6 +185,7 @@ def test_notebook_runs_and_its_widgets_work(name, open_notebook, lab_root, artif
     notebook = open_notebook(name)
     problems = []
     moved = "no widget moved"
+    shots = []
     try:
         timings["run all"] = time.monotonic()
         notebook.restart_and_run_all()
@@ -177,17 +193,19 @@ def test_notebook_runs_and_its_widgets_work(name, open_notebook, lab_root, artif
         notebook.scroll_through()
         problems += check_no_errors(notebook, expected_errors, "after Run All")
         problems += check_widgets_render(notebook, stored_widget_views(lab_root / name))
+        timings["screenshot"] = time.monotonic()
+        shots.append(notebook.screenshot(artifacts_dir / f"{Path(name).stem}.png"))
         if not problems:  # moving broken widgets would only repeat the same failures
             timings["widgets"] = time.monotonic()
-            problems += check_sliders(notebook)
+            problems += check_sliders(notebook, quiet_cells=expected_errors)
             problems += check_plays(notebook)
-            problems += check_no_errors(notebook, expected_errors, "after moving the widgets")
+            problems += check_no_errors(notebook, expected_errors, "after pressing Play")
             moved = f"{len(notebook.sliders())} sliders, {len(notebook.plays())} Play widgets moved"
     finally:
-        timings["screenshot"] = time.monotonic()
-        shot = notebook.screenshot(artifacts_dir / f"{Path(name).stem}.png")
+        if problems or not shots:  # also keep what the page showed when it went wrong
+            shots.append(notebook.screenshot(artifacts_dir / f"{Path(name).stem}-at-failure.png"))
         timings["end"] = time.monotonic()
         steps = list(timings.items())
         spent = ", ".join(f"{a} {t1 - t0:.1f} s" for (a, t0), (_, t1) in zip(steps, steps[1:]))
-        print(f"{name}: {moved}; {spent}; screenshot {shot}")
+        print(f"{name}: {moved}; {spent}; screenshots {', '.join(map(str, shots))}")
     assert not problems, f"{name} in JupyterLab:\n" + "\n".join(problems)
