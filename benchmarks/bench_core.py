@@ -21,10 +21,19 @@ Times 1 and 2 are the best of several repeats (``time.perf_counter``), the two
 libraries taking turns so that a busy moment of the machine hits both alike; import
 times are the median and the minimum over fresh interpreters.
 
-Measured on 2026-12-14, Linux x86-64, 2 cores, Python 3.11.7, numpy 2.4.6 (OpenBLAS
-0.3.31), scipy 1.17.1, with other jobs running on the machine::
+Measured on 2026-12-14 (03:24-03:27 UTC), Linux x86-64, 2 cores, Python 3.11.7,
+numpy 2.4.6 (OpenBLAS 0.3.31), scipy 1.17.1; three runs, load average 1.2-1.6 (other jobs
+on the machine). Under heavy load (5-11) the rotate ratio ranged from 0.74 to 1.30::
 
-    FIGURES
+    task                              quatlesson          scipy             ratio    target
+    rotate 1,000,000 points           1.62-2.79 ms        1.62-2.73 ms      0.99-1.02x  <= 1x: tie
+    compose 10,000 one by one         11.2-22.3 ms        148-270 ms        12.1-13.3x  >= 5x: PASS
+                                      (1.1-2.2 us each)   (15-27 us each)
+    import quatlesson after numpy     median 2.4-3.1 ms (bytecode cached)     < 30 ms: PASS
+                                      median 8.7-11.6 ms (no bytecode cache)  < 30 ms: PASS
+
+Rotating points is memory-bound: both read 24 MB and write 24 MB, so a tie is the limit;
+``rotate`` gets there with one BLAS product ``(M @ p.T).T`` (``p @ M.T`` took twice as long).
 """
 
 from __future__ import annotations
@@ -121,6 +130,13 @@ def verdict(passed: bool) -> str:
     return "PASS" if passed else "MISS"
 
 
+def rotate_verdict(ratio: float) -> str:
+    """PASS at most 1x; a ratio up to 1.05x is a tie within the noise of the timing."""
+    if ratio <= 1.0:
+        return "PASS"
+    return "TIE (within 5%, MISS)" if ratio <= 1.05 else "MISS"
+
+
 def milliseconds(seconds: float) -> str:
     return f"{seconds * 1e3:7.2f} ms"
 
@@ -132,7 +148,7 @@ def report_rotate(rng: np.random.Generator) -> None:
     print(f"   quatlesson q.rotate(points)   {milliseconds(ours)}")
     print(f"   scipy r.apply(points)         {milliseconds(theirs)}")
     print(f"   quatlesson / scipy            {ratio:7.2f}x the time"
-          f"   target <= 1.00x   {verdict(ratio <= 1.0)}")
+          f"   target <= 1.00x   {rotate_verdict(ratio)}")
 
 
 def report_compose(rng: np.random.Generator) -> None:
