@@ -35,6 +35,7 @@ from quatlesson.widgets.composition import composition_frame  # noqa: E402
 from quatlesson.widgets.rotation import reading_frame, rotation_frame  # noqa: E402
 from quatlesson.widgets.animation import path_frame, step_angle_frame  # noqa: E402
 from quatlesson.widgets.gimbal import gimbal_frame  # noqa: E402
+from quatlesson.widgets.vectors import dot_cross_frame  # noqa: E402
 
 TARGET_MS = {"2D": 100.0, "3D": 150.0}
 
@@ -50,6 +51,7 @@ VIEWS = [
     ("plotting.plot_rotation (3D F + axis)", "3D",
      lambda: plot_rotation(Quaternion(1, 0, 0, 0)),
      [{"q": Quaternion.from_axis_angle((1, 1, 0), a, degrees=True)} for a in ANGLES]),
+    ("00 dot and cross products", "3D", lambda: dot_cross_frame(0), [{"angle": a % 180} for a in ANGLES]),  # noqa: E501
     ("03 axis-angle (F, point, arc)", "3D", lambda: rotation_frame(30, 20, 0), [{"azimuth": 30, "elevation": 20, "angle": a} for a in ANGLES]),  # noqa: E501
     ("05 reading (4 sliders)", "3D", lambda: reading_frame(1, 0, 0, 0), [{"w": 1.0, "x": 0.0, "y": (a % 100) / 100, "z": 0.5} for a in ANGLES]),  # noqa: E501
     ("04 composition (two panels)", "3D", lambda: composition_frame("x", 90, "y", 0), [{"axis1": "x", "angle1": 90, "axis2": "y", "angle2": a} for a in ANGLES]),  # noqa: E501
