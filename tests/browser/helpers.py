@@ -446,6 +446,10 @@ class NotebookInLab:
     Call :meth:`open` first, then :meth:`restart_and_run_all`.
     """
 
+    #: Errors the page logged in the browser's console since Run All (e.g. a widget view
+    #: that could not be made); shown with a failing test's problems.
+    console_errors: list[str]
+
     def __init__(self, page, lab: JupyterLab, path: str):
         self.page = page
         self.lab = lab
@@ -516,6 +520,7 @@ class NotebookInLab:
         Returns when every code cell has an execution count and the kernel is idle, or when
         execution stopped early (an error): then the cells left unrun are reported.
         """
+        self.console_errors.clear()  # what came before is about the stored outputs
         self.menu("Edit", "Clear Outputs of All Cells")
         self._poll(
             lambda: all(p in (None, "[ ]:") for p in self.prompts()), 20, "outputs not cleared"

@@ -208,4 +208,8 @@ def test_notebook_runs_and_its_widgets_work(name, open_notebook, lab_root, artif
         steps = list(timings.items())
         spent = ", ".join(f"{a} {t1 - t0:.1f} s" for (a, t0), (_, t1) in zip(steps, steps[1:]))
         print(f"{name}: {moved}; {spent}; screenshots {', '.join(map(str, shots))}")
+    if problems and notebook.console_errors:
+        # The first line of a console error is its message (the rest is a JS stack).
+        logged = list(dict.fromkeys(text.splitlines()[0] for text in notebook.console_errors))
+        problems.append("the browser's console logged:\n" + "\n".join(logged[-5:]))
     assert not problems, f"{name} in JupyterLab:\n" + "\n".join(problems)
