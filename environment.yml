@@ -23,6 +23,7 @@ dependencies:
   - nbval=0.11.0
   - hypothesis=6.173.2
   - scipy=1.17.1
+  - ruff=0.17.7
   - pip:
       # not packaged for conda: installed from PyPI
       - jupyterlab-rise==0.43.1

@@ -44,7 +44,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 import scipy
@@ -119,7 +119,10 @@ def import_seconds(environment: dict[str, str]) -> tuple[float, float]:
         "print(middle - start, end - middle)"
     )
     result = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, check=True,
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        check=True,
         env=environment,
     )
     numpy_seconds, extra_seconds = (float(word) for word in result.stdout.split())
@@ -147,20 +150,28 @@ def report_rotate(rng: np.random.Generator) -> None:
     print(f"1. rotate {POINTS:,} points by one quaternion (best of 25)")
     print(f"   quatlesson q.rotate(points)   {milliseconds(ours)}")
     print(f"   scipy r.apply(points)         {milliseconds(theirs)}")
-    print(f"   quatlesson / scipy            {ratio:7.2f}x the time"
-          f"   target <= 1.00x   {rotate_verdict(ratio)}")
+    print(
+        f"   quatlesson / scipy            {ratio:7.2f}x the time"
+        f"   target <= 1.00x   {rotate_verdict(ratio)}"
+    )
 
 
 def report_compose(rng: np.random.Generator) -> None:
     ours, theirs = bench_compose(rng)
     speedup = theirs / ours
     print(f"2. compose {COMPOSITIONS:,} rotations one by one in a Python loop (best of 5)")
-    print(f"   quatlesson q * total          {milliseconds(ours)}"
-          f"  ({ours / COMPOSITIONS * 1e6:.2f} us each)")
-    print(f"   scipy r * total               {milliseconds(theirs)}"
-          f"  ({theirs / COMPOSITIONS * 1e6:.2f} us each)")
-    print(f"   quatlesson is                 {speedup:7.1f}x faster"
-          f"      target >= 5x      {verdict(speedup >= 5)}")
+    print(
+        f"   quatlesson q * total          {milliseconds(ours)}"
+        f"  ({ours / COMPOSITIONS * 1e6:.2f} us each)"
+    )
+    print(
+        f"   scipy r * total               {milliseconds(theirs)}"
+        f"  ({theirs / COMPOSITIONS * 1e6:.2f} us each)"
+    )
+    print(
+        f"   quatlesson is                 {speedup:7.1f}x faster"
+        f"      target >= 5x      {verdict(speedup >= 5)}"
+    )
 
 
 def report_import(title: str, environment: dict[str, str]) -> None:
@@ -170,16 +181,22 @@ def report_import(title: str, environment: dict[str, str]) -> None:
     extra_times = [extra_seconds for _, extra_seconds in runs]
     extra = statistics.median(extra_times)
     print(f"   {title}")
-    print(f"     import numpy                median {milliseconds(statistics.median(numpy_times))}"
-          f", min {milliseconds(min(numpy_times))}")
-    print(f"     then import quatlesson      median {milliseconds(extra)}"
-          f", min {milliseconds(min(extra_times))}   target < 30 ms   {verdict(extra < 0.030)}")
+    print(
+        f"     import numpy                median {milliseconds(statistics.median(numpy_times))}"
+        f", min {milliseconds(min(numpy_times))}"
+    )
+    print(
+        f"     then import quatlesson      median {milliseconds(extra)}"
+        f", min {milliseconds(min(extra_times))}   target < 30 ms   {verdict(extra < 0.030)}"
+    )
 
 
 def main() -> None:
     rng = np.random.default_rng(0)
-    print(f"quatlesson core against scipy {scipy.__version__} Rotation "
-          f"(numpy {np.__version__}, Python {sys.version.split()[0]}, {os.cpu_count()} cores)")
+    print(
+        f"quatlesson core against scipy {scipy.__version__} Rotation "
+        f"(numpy {np.__version__}, Python {sys.version.split()[0]}, {os.cpu_count()} cores)"
+    )
     print()
     report_rotate(rng)
     print()

@@ -31,10 +31,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 from quatlesson import Quaternion  # noqa: E402
 from quatlesson.plotting import figure_png, plot_rotation  # noqa: E402
 from quatlesson.widgets import PICTURE_DPI, plane_frame, products_frame  # noqa: E402
-from quatlesson.widgets.composition import composition_frame  # noqa: E402
-from quatlesson.widgets.rotation import reading_frame, rotation_frame  # noqa: E402
 from quatlesson.widgets.animation import path_frame, step_angle_frame  # noqa: E402
+from quatlesson.widgets.composition import composition_frame  # noqa: E402
 from quatlesson.widgets.gimbal import gimbal_frame  # noqa: E402
+from quatlesson.widgets.rotation import reading_frame, rotation_frame  # noqa: E402
 from quatlesson.widgets.vectors import dot_cross_frame  # noqa: E402
 
 TARGET_MS = {"2D": 100.0, "3D": 150.0}
@@ -42,22 +42,66 @@ TARGET_MS = {"2D": 100.0, "3D": 150.0}
 ANGLES = range(0, 360, 10)
 
 VIEWS = [
-    ("01 plane (angle slider)", "2D",
-     lambda: plane_frame(0, degrees=True),
-     [{"angle": a} for a in ANGLES]),
-    ("02 products (8 sliders)", "2D",
-     lambda: products_frame((1, 2, 0, 0), (3, 0, 4, 0)),
-     [{"p": (1, n % 5, 0, 0), "q": (3, 0, 4, n % 3)} for n in range(36)]),
-    ("plotting.plot_rotation (3D F + axis)", "3D",
-     lambda: plot_rotation(Quaternion(1, 0, 0, 0)),
-     [{"q": Quaternion.from_axis_angle((1, 1, 0), a, degrees=True)} for a in ANGLES]),
-    ("00 dot and cross products", "3D", lambda: dot_cross_frame(0), [{"angle": a % 180} for a in ANGLES]),  # noqa: E501
-    ("03 axis-angle (F, point, arc)", "3D", lambda: rotation_frame(30, 20, 0), [{"azimuth": 30, "elevation": 20, "angle": a} for a in ANGLES]),  # noqa: E501
-    ("05 reading (4 sliders)", "3D", lambda: reading_frame(1, 0, 0, 0), [{"w": 1.0, "x": 0.0, "y": (a % 100) / 100, "z": 0.5} for a in ANGLES]),  # noqa: E501
-    ("04 composition (two panels)", "3D", lambda: composition_frame("x", 90, "y", 0), [{"axis1": "x", "angle1": 90, "axis2": "y", "angle2": a} for a in ANGLES]),  # noqa: E501
-    ("06 step angle (Play, 10 frames/s)", "3D", lambda: step_angle_frame(0), [{"frame": n} for n in range(37)]),  # noqa: E501
-    ("06 path (Play, 10 frames/s)", "3D", lambda: path_frame("Euler angles", 0), [{"method": "Euler angles", "frame": n} for n in range(51)]),  # noqa: E501
-    ("06 gimbal (3 sliders)", "3D", lambda: gimbal_frame(0, 90, 0), [{"yaw": a, "pitch": 90, "roll": 0} for a in ANGLES]),  # noqa: E501
+    (
+        "01 plane (angle slider)",
+        "2D",
+        lambda: plane_frame(0, degrees=True),
+        [{"angle": a} for a in ANGLES],
+    ),
+    (
+        "02 products (8 sliders)",
+        "2D",
+        lambda: products_frame((1, 2, 0, 0), (3, 0, 4, 0)),
+        [{"p": (1, n % 5, 0, 0), "q": (3, 0, 4, n % 3)} for n in range(36)],
+    ),
+    (
+        "plotting.plot_rotation (3D F + axis)",
+        "3D",
+        lambda: plot_rotation(Quaternion(1, 0, 0, 0)),
+        [{"q": Quaternion.from_axis_angle((1, 1, 0), a, degrees=True)} for a in ANGLES],
+    ),
+    (
+        "00 dot and cross products",
+        "3D",
+        lambda: dot_cross_frame(0),
+        [{"angle": a % 180} for a in ANGLES],
+    ),  # noqa: E501
+    (
+        "03 axis-angle (F, point, arc)",
+        "3D",
+        lambda: rotation_frame(30, 20, 0),
+        [{"azimuth": 30, "elevation": 20, "angle": a} for a in ANGLES],
+    ),  # noqa: E501
+    (
+        "05 reading (4 sliders)",
+        "3D",
+        lambda: reading_frame(1, 0, 0, 0),
+        [{"w": 1.0, "x": 0.0, "y": (a % 100) / 100, "z": 0.5} for a in ANGLES],
+    ),  # noqa: E501
+    (
+        "04 composition (two panels)",
+        "3D",
+        lambda: composition_frame("x", 90, "y", 0),
+        [{"axis1": "x", "angle1": 90, "axis2": "y", "angle2": a} for a in ANGLES],
+    ),  # noqa: E501
+    (
+        "06 step angle (Play, 10 frames/s)",
+        "3D",
+        lambda: step_angle_frame(0),
+        [{"frame": n} for n in range(37)],
+    ),  # noqa: E501
+    (
+        "06 path (Play, 10 frames/s)",
+        "3D",
+        lambda: path_frame("Euler angles", 0),
+        [{"method": "Euler angles", "frame": n} for n in range(51)],
+    ),  # noqa: E501
+    (
+        "06 gimbal (3 sliders)",
+        "3D",
+        lambda: gimbal_frame(0, 90, 0),
+        [{"yaw": a, "pitch": 90, "roll": 0} for a in ANGLES],
+    ),  # noqa: E501
 ]
 
 
@@ -92,7 +136,9 @@ def time_view(make, steps: list[dict]) -> tuple[float, float, float, float]:
 def report(name: str, kind: str, timings: tuple[float, float, float, float]) -> None:
     first, median, best, cpu = timings
     target = TARGET_MS.get(kind)
-    verdict = "" if target is None else f"  < {target:.0f} ms: {'ok' if median < target else 'SLOW'}"
+    verdict = (
+        "" if target is None else f"  < {target:.0f} ms: {'ok' if median < target else 'SLOW'}"
+    )
     print(f"{name:40} {kind:4} {first:7.1f}ms {median:7.1f}ms {best:7.1f}ms {cpu:7.1f}ms{verdict}")
 
 

@@ -28,8 +28,8 @@ measure how far (:func:`rotation_error`), repair it (:func:`snap_to_rotation`,
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 
@@ -384,7 +384,8 @@ def text_table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     cells = [[str(cell) for cell in header]] + [[str(cell) for cell in row] for row in rows]
     widths = [max(len(row[column]) for row in cells) for column in range(len(header))]
     widths[0] = max(widths[0], 9)
-    lines = [" | ".join(cell.ljust(width) for cell, width in zip(row, widths)).rstrip()
-             for row in cells]
+    lines = [
+        " | ".join(cell.ljust(width) for cell, width in zip(row, widths)).rstrip() for row in cells
+    ]
     lines.insert(1, "-+-".join("-" * width for width in widths))
     return "\n".join(lines)

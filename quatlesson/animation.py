@@ -18,7 +18,7 @@ Examples
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -131,9 +131,7 @@ def successive_angles(frames: Sequence[Quaternion], degrees: bool = False) -> np
     frames = list(frames)
     for index, q in enumerate(frames):
         _require_quaternion(q, f"frame {index}")
-    return np.array(
-        [angle_between(a, b, degrees=degrees) for a, b in zip(frames[:-1], frames[1:])]
-    )
+    return np.array([angle_between(a, b, degrees=degrees) for a, b in zip(frames[:-1], frames[1:])])
 
 
 def total_angle(frames: Sequence[Quaternion], degrees: bool = False) -> float:

@@ -31,8 +31,8 @@ from __future__ import annotations
 
 import io
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 # pyplot is used only to create figures, so that whichever backend the notebook chose
 # (inline or ipympl's widget) gives them their canvas.
@@ -128,8 +128,7 @@ def as_points_2d(points: object) -> np.ndarray:
         array = array.reshape(1, 2)
     if array.ndim != 2 or array.shape[1] != 2:
         raise ValueError(
-            f"points must be complex numbers or (x, y) pairs, got an array of shape "
-            f"{array.shape}"
+            f"points must be complex numbers or (x, y) pairs, got an array of shape {array.shape}"
         )
     return array
 
@@ -262,8 +261,17 @@ def draw_arrow_2d(
     """
     (x0, y0), (x1, y1) = as_points_2d(start)[0], as_points_2d(end)[0]
     arrow = FancyArrow(
-        x0, y0, x1 - x0, y1 - y0, width=0.02, head_width=0.15, head_length=0.2,
-        length_includes_head=True, color=color, label=label, zorder=3,
+        x0,
+        y0,
+        x1 - x0,
+        y1 - y0,
+        width=0.02,
+        head_width=0.15,
+        head_length=0.2,
+        length_includes_head=True,
+        color=color,
+        label=label,
+        zorder=3,
     )
     ax.add_patch(arrow)
     arrow.quatlesson_end = np.array([x1, y1])  # remembered for tests and readouts
@@ -303,8 +311,15 @@ def draw_polygon_2d(
     >>> plt.close(ax.figure)
     """
     polygon = Polygon(
-        as_points_2d(vertices), closed=True, facecolor=color, edgecolor=color,
-        alpha=alpha, label=label, linestyle=linestyle, linewidth=1.5, zorder=2,
+        as_points_2d(vertices),
+        closed=True,
+        facecolor=color,
+        edgecolor=color,
+        alpha=alpha,
+        label=label,
+        linestyle=linestyle,
+        linewidth=1.5,
+        zorder=2,
     )
     ax.add_patch(polygon)
     return polygon
@@ -361,8 +376,16 @@ def letter_f_outline() -> np.ndarray:
     (10, True)
     """
     corners = [
-        (0.0, 0.0), (0.3, 0.0), (0.3, 0.6), (0.75, 0.6), (0.75, 0.9),
-        (0.3, 0.9), (0.3, 1.2), (1.0, 1.2), (1.0, 1.5), (0.0, 1.5),
+        (0.0, 0.0),
+        (0.3, 0.0),
+        (0.3, 0.6),
+        (0.75, 0.6),
+        (0.75, 0.9),
+        (0.3, 0.9),
+        (0.3, 1.2),
+        (1.0, 1.2),
+        (1.0, 1.5),
+        (0.0, 1.5),
     ]
     # Centre it on the origin and make it a little smaller than the unit disc.
     return np.array([complex(x - 0.4, y - 0.75) * 0.9 for x, y in corners])
@@ -413,7 +436,9 @@ def _arrow_segments(start: np.ndarray, end: np.ndarray, head: float = 0.12) -> n
     side /= np.linalg.norm(side)
     size = min(head, 0.4 * length)
     back = end - size * unit
-    return np.array([[start, end], [end, back + 0.5 * size * side], [end, back - 0.5 * size * side]])
+    return np.array(
+        [[start, end], [end, back + 0.5 * size * side], [end, back - 0.5 * size * side]]
+    )
 
 
 class Arrow3D:
@@ -447,7 +472,9 @@ class Arrow3D:
         self.end = self.start + as_points_3d(vector)[0]
         self.segments = _arrow_segments(self.start, self.end)
         self.lines = Line3DCollection(
-            self.segments, colors=color, linestyles=linestyle,
+            self.segments,
+            colors=color,
+            linestyles=linestyle,
             linewidths=linewidth,
         )
         ax.add_collection3d(self.lines)
@@ -701,9 +728,11 @@ class SolidArtist:
     ) -> None:
         self.solid = solid
         self.collection = Poly3DCollection(
-            [], facecolors=list(solid.face_colours),
+            [],
+            facecolors=list(solid.face_colours),
             edgecolors=list(solid.edge_colours or [EDGE_COLOUR] * len(solid.faces)),
-            linewidths=0.6, alpha=alpha,
+            linewidths=0.6,
+            alpha=alpha,
         )
         ax.add_collection3d(self.collection)
         self.set_rotation(q)
@@ -802,9 +831,7 @@ class RotationScene:
         if axis is None:
             self.ax.set_title("No rotation (q = 1)")
         else:
-            self.ax.set_title(
-                f"{angle:.0f}° about ({axis[0]:.2f}, {axis[1]:.2f}, {axis[2]:.2f})"
-            )
+            self.ax.set_title(f"{angle:.0f}° about ({axis[0]:.2f}, {axis[1]:.2f}, {axis[2]:.2f})")
 
 
 def plot_rotation(
@@ -854,7 +881,12 @@ def plot_rotation(
     >>> plt.close(scene.figure)
     """
     return RotationScene(
-        q, solid=solid, show_axis=show_axis, show_original=show_original, title=title, ax=ax,
+        q,
+        solid=solid,
+        show_axis=show_axis,
+        show_original=show_original,
+        title=title,
+        ax=ax,
         limit=limit,
     )
 

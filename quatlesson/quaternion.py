@@ -15,9 +15,9 @@ your back: where a unit quaternion is needed, a non-unit one is refused with a m
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from numbers import Rational, Real
-from typing import Iterator, Sequence
 
 import numpy as np
 
@@ -513,8 +513,12 @@ class Quaternion:
         M = _rotation_matrix(matrix)
         trace = M[0, 0] + M[1, 1] + M[2, 2]
         # Four times the square of each component; the largest is the safe one to divide by.
-        squares = [1 + trace, 1 + 2 * M[0, 0] - trace, 1 + 2 * M[1, 1] - trace,
-                   1 + 2 * M[2, 2] - trace]
+        squares = [
+            1 + trace,
+            1 + 2 * M[0, 0] - trace,
+            1 + 2 * M[1, 1] - trace,
+            1 + 2 * M[2, 2] - trace,
+        ]
         largest = int(np.argmax(squares))
         s = 2 * math.sqrt(squares[largest])  # s = 4 * (largest component)
         if largest == 0:
@@ -576,9 +580,7 @@ def _vector3(values: object, name: str) -> tuple[float, float, float]:
     except (TypeError, ValueError):
         raise TypeError(f"{name} must be 3 numbers (x, y, z), got {values!r}") from None
     if array.shape != (3,):
-        raise ValueError(
-            f"{name} must be 3 numbers (x, y, z), got an array of shape {array.shape}"
-        )
+        raise ValueError(f"{name} must be 3 numbers (x, y, z), got an array of shape {array.shape}")
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must be finite numbers, got {values!r}")
     return float(array[0]), float(array[1]), float(array[2])
@@ -606,8 +608,7 @@ def _points_array(points: object) -> np.ndarray:
         ) from None
     if p.ndim == 0 or p.shape[-1] != 3 or p.ndim > 2:
         raise ValueError(
-            f"points must have shape (3,) for one point or (N, 3) for N points, "
-            f"got shape {p.shape}"
+            f"points must have shape (3,) for one point or (N, 3) for N points, got shape {p.shape}"
         )
     return p
 

@@ -120,8 +120,9 @@ def test_gimbal_lock_yaw_and_roll_do_the_same_thing(pitch, sign):
 
 
 def test_away_from_gimbal_lock_yaw_and_roll_differ():
-    assert not same_rotation(from_euler(30, 45, 0, degrees=True),
-                             from_euler(0, 45, -30, degrees=True), tol=1e-3)
+    assert not same_rotation(
+        from_euler(30, 45, 0, degrees=True), from_euler(0, 45, -30, degrees=True), tol=1e-3
+    )
 
 
 def test_to_euler_refuses_a_tuple():
@@ -329,10 +330,12 @@ def test_animation_input_errors():
 def test_orientation_path_methods():
     ts = np.linspace(0, 1, 51)
     start, end = (0, 0, 0), (160, 80, 160)
-    totals = {m: total_angle(orientation_path(m, start, end, ts), degrees=True)
-              for m in PATH_METHODS}
-    direct = angle_between(from_euler(*start, degrees=True), from_euler(*end, degrees=True),
-                           degrees=True)
+    totals = {
+        m: total_angle(orientation_path(m, start, end, ts), degrees=True) for m in PATH_METHODS
+    }
+    direct = angle_between(
+        from_euler(*start, degrees=True), from_euler(*end, degrees=True), degrees=True
+    )
     assert totals["slerp"] == pytest.approx(direct)
     assert totals["slerp the long way"] == pytest.approx(360 - direct)
     assert totals["Euler angles"] > direct + 50

@@ -56,7 +56,9 @@ def test_environment_lists_the_same_packages_as_pyproject():
 def test_environment_pins_the_versions_of_constraints():
     pins = constraint_pins()
     for name, version in environment_pins().items():
-        assert pins.get(name) == version, f"{name}: environment.yml {version}, constraints.txt {pins.get(name)}"
+        assert pins.get(name) == version, (
+            f"{name}: environment.yml {version}, constraints.txt {pins.get(name)}"
+        )
 
 
 def test_every_package_of_pyproject_is_pinned():
@@ -66,7 +68,9 @@ def test_every_package_of_pyproject_is_pinned():
 
 def test_environment_python_matches_requires_python():
     environment = yaml.safe_load((ROOT / "environment.yml").read_text())
-    python = [e for e in environment["dependencies"] if isinstance(e, str) and e.startswith("python=")]
+    python = [
+        e for e in environment["dependencies"] if isinstance(e, str) and e.startswith("python=")
+    ]
     assert python == ["python=3.11"]
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     assert project["requires-python"] == ">=3.11"

@@ -69,7 +69,9 @@ def test_it_holds_what_a_student_needs(unpacked):
     }  # fmt: skip
     assert sorted(p.name for p in (unpacked / "notebooks").iterdir()) == [p.name for p in NOTEBOOKS]
     package = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "quatlesson").rglob("*.py"))
-    shipped = sorted(p.relative_to(unpacked).as_posix() for p in (unpacked / "quatlesson").rglob("*.py"))
+    shipped = sorted(
+        p.relative_to(unpacked).as_posix() for p in (unpacked / "quatlesson").rglob("*.py")
+    )
     assert shipped == package
     for name in ("pyproject.toml", "constraints.txt", "environment.yml", "README.md"):
         assert (unpacked / name).read_bytes() == (ROOT / name).read_bytes()
@@ -160,7 +162,10 @@ def ran_cell(source: str, error: str | None, tags: tuple[str, ...] = ()) -> nbfo
 def test_only_unfinished_exercises_are_forgiven():
     notebook = nbformat.v4.new_notebook(
         cells=[
-            ran_cell("# YOUR CODE HERE\nraise NotImplementedError()\ncheck('a', answer)", "NotImplementedError"),
+            ran_cell(
+                "# YOUR CODE HERE\nraise NotImplementedError()\ncheck('a', answer)",
+                "NotImplementedError",
+            ),
             ran_cell("raise NotImplementedError()", "NotImplementedError"),
             ran_cell("print(answer)", "NameError"),
             ran_cell("1 / 0", "ZeroDivisionError", tags=("raises-exception",)),
@@ -175,7 +180,15 @@ def test_only_unfinished_exercises_are_forgiven():
 
 def test_the_handouts_notebooks_run_up_to_the_exercises(unpacked):
     result = subprocess.run(
-        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/test_notebooks_run.py"],
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            "tests/test_notebooks_run.py",
+        ],
         cwd=unpacked,
         env=handout_env(unpacked),
         capture_output=True,

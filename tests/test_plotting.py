@@ -2,7 +2,6 @@
 
 import subprocess
 import sys
-from collections import Counter
 
 import matplotlib
 
@@ -11,6 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from matplotlib.colors import to_hex  # noqa: E402
 
 from quatlesson import Quaternion  # noqa: E402
 from quatlesson.plotting import (  # noqa: E402
@@ -38,7 +38,6 @@ from quatlesson.plotting import (  # noqa: E402
     set_points_3d,
     space_axes,
 )
-from matplotlib.colors import to_hex  # noqa: E402
 
 
 @pytest.fixture(autouse=True)
@@ -130,8 +129,9 @@ def test_a_2d_arrow_moves_in_place():
 
 def test_plot_plane_draws_everything_in_one_call():
     f = letter_f_outline()
-    fig = plot_plane(points=[1 + 2j], labels=["1 + 2i"], arrows=[1 + 2j],
-                     polygons=[f, 1j * f], title="Turned")
+    fig = plot_plane(
+        points=[1 + 2j], labels=["1 + 2i"], arrows=[1 + 2j], polygons=[f, 1j * f], title="Turned"
+    )
     ax = fig.axes[0]
     assert ax.get_title() == "Turned"
     assert len(ax.patches) == 3  # two polygons, one arrow
@@ -143,8 +143,12 @@ def test_the_letter_f_has_no_symmetry():
     assert len(f) == 10 and np.all(abs(f) < 1)
     corners = {complex(round(z.real, 9), round(z.imag, 9)) for z in f}
     # Not the same after any turn of a quarter or half turn, or any mirror image.
-    for change in (lambda z: 1j * z, lambda z: -z, lambda z: z.conjugate(),
-                   lambda z: -z.conjugate()):
+    for change in (
+        lambda z: 1j * z,
+        lambda z: -z,
+        lambda z: z.conjugate(),
+        lambda z: -z.conjugate(),
+    ):
         moved = {complex(round(w.real, 9), round(w.imag, 9)) for w in change(f)}
         assert moved != corners
 
@@ -327,8 +331,12 @@ def test_a_scene_can_be_made_larger():
 
 def test_two_scenes_can_share_one_figure_side_by_side():
     fig = plt.figure(figsize=(8, 4))
-    left = plot_rotation(quarter_turn_about((1, 0, 0)), ax=fig.add_subplot(1, 2, 1, projection="3d"))
-    right = plot_rotation(quarter_turn_about((0, 1, 0)), ax=fig.add_subplot(1, 2, 2, projection="3d"))
+    left = plot_rotation(
+        quarter_turn_about((1, 0, 0)), ax=fig.add_subplot(1, 2, 1, projection="3d")
+    )
+    right = plot_rotation(
+        quarter_turn_about((0, 1, 0)), ax=fig.add_subplot(1, 2, 2, projection="3d")
+    )
     assert left.figure is right.figure is fig
     assert not np.allclose(left.rotated_vertices, right.rotated_vertices)
 

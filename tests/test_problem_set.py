@@ -111,8 +111,10 @@ def test_point_of_wrong_length_is_told_lengths_are_kept():
 
 
 def test_complex_2d_answer_and_forms():
-    expected = complex(3 * math.cos(2 * math.pi / 3) - math.sin(2 * math.pi / 3),
-                       3 * math.sin(2 * math.pi / 3) + math.cos(2 * math.pi / 3))
+    expected = complex(
+        3 * math.cos(2 * math.pi / 3) - math.sin(2 * math.pi / 3),
+        3 * math.sin(2 * math.pi / 3) + math.cos(2 * math.pi / 3),
+    )
     assert ps.COMPLEX_ANSWER == pytest.approx(expected)
     assert check("ps-complex-2d", expected).correct
     assert check("ps-complex-2d", (expected.real, expected.imag)).correct
@@ -202,8 +204,7 @@ def test_slerp_halfway_average_after_flipping_is_right_once_normalised():
     assert check("ps-slerp-halfway", average.normalized()).correct
 
 
-@pytest.mark.parametrize("answer", [-40, "-40°", "-40 degrees", 320, math.radians(-40),
-                                    "-2*pi/9"])
+@pytest.mark.parametrize("answer", [-40, "-40°", "-40 degrees", 320, math.radians(-40), "-2*pi/9"])
 def test_gimbal_lock_right_rolls(answer):
     assert check("ps-gimbal-lock", answer).correct
 
@@ -214,8 +215,9 @@ def test_gimbal_lock_right_roll_checked_against_scipy():
     assert np.allclose(by_yaw.as_matrix(), by_roll.as_matrix())
 
 
-@pytest.mark.parametrize("answer, looks_like", [(40, "wrong sign"), ("40°", "wrong sign"),
-                                                (0, "no roll at all")])
+@pytest.mark.parametrize(
+    "answer, looks_like", [(40, "wrong sign"), ("40°", "wrong sign"), (0, "no roll at all")]
+)
 def test_gimbal_lock_mistakes(answer, looks_like):
     feedback = check("ps-gimbal-lock", answer)
     assert not feedback.correct and looks_like in feedback.message

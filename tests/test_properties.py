@@ -21,13 +21,12 @@ fractions = st.fractions(min_value=-10, max_value=10, max_denominator=12)
 exact_numbers = st.one_of(small_ints, fractions)
 floats = st.floats(min_value=-10, max_value=10, allow_nan=False, allow_infinity=False)
 
-exact_quaternions = st.builds(Quaternion, exact_numbers, exact_numbers, exact_numbers,
-                              exact_numbers)
+exact_quaternions = st.builds(
+    Quaternion, exact_numbers, exact_numbers, exact_numbers, exact_numbers
+)
 int_quaternions = st.builds(Quaternion, small_ints, small_ints, small_ints, small_ints)
 float_quaternions = st.builds(Quaternion, floats, floats, floats, floats)
-unit_quaternions = float_quaternions.filter(lambda q: q.norm() > 0.1).map(
-    lambda q: q.normalized()
-)
+unit_quaternions = float_quaternions.filter(lambda q: q.norm() > 0.1).map(lambda q: q.normalized())
 points = st.tuples(floats, floats, floats).map(np.array)
 
 
@@ -93,7 +92,7 @@ def test_real_numbers_commute_with_quaternions(q, s):
 def test_subtraction_undoes_addition(p, q):
     assert (p + q) - q == p
     assert p - p == 0
-    assert -(-p) == p
+    assert -(-p) == p  # noqa: B002 (negating twice, on purpose)
 
 
 @SETTINGS
@@ -160,8 +159,9 @@ def test_rotation_keeps_lengths(q, p):
 @given(unit_quaternions, points, points)
 def test_rotation_keeps_dot_products_and_handedness(q, a, b):
     assert close(q.rotate(a) @ q.rotate(b), a @ b, 1e-9)
-    np.testing.assert_allclose(q.rotate(np.cross(a, b)), np.cross(q.rotate(a), q.rotate(b)),
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        q.rotate(np.cross(a, b)), np.cross(q.rotate(a), q.rotate(b)), atol=1e-9
+    )
 
 
 @SETTINGS

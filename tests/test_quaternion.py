@@ -302,8 +302,9 @@ def test_normalizing_zero_is_refused():
 
 def test_inverse_is_exact_for_integers():
     q = Quaternion(1, 2, 3, 4)
-    assert q.inverse() == Quaternion(Fraction(1, 30), Fraction(-1, 15), Fraction(-1, 10),
-                                     Fraction(-2, 15))
+    assert q.inverse() == Quaternion(
+        Fraction(1, 30), Fraction(-1, 15), Fraction(-1, 10), Fraction(-2, 15)
+    )
     assert q * q.inverse() == 1
     assert q.inverse() * q == 1
     assert q.inverse().inverse() == q
@@ -329,11 +330,7 @@ def test_no_method_changes_the_quaternion_it_is_called_on():
     q.inverse()
     q.norm()
     q.to_axis_angle()
-    -q
-    q * q
-    q + 1
-    q / 2
-    q**2
+    assert all(isinstance(result, Quaternion) for result in [-q, q * q, q + 1, q / 2, q**2])
     with pytest.raises(ValueError):
         q.rotate((1, 0, 0))
     with pytest.raises(ValueError):
@@ -546,8 +543,7 @@ def test_rotate_many_points_at_once():
     points = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 2, 3]])
     result = Z90.rotate(points)
     assert result.shape == (4, 3)
-    np.testing.assert_allclose(result, [[0, 1, 0], [-1, 0, 0], [0, 0, 1], [-2, 1, 3]],
-                               atol=1e-15)
+    np.testing.assert_allclose(result, [[0, 1, 0], [-1, 0, 0], [0, 0, 1], [-2, 1, 3]], atol=1e-15)
     for point, rotated in zip(points, result):
         np.testing.assert_allclose(Z90.rotate(point), rotated, atol=1e-15)
 
@@ -555,8 +551,9 @@ def test_rotate_many_points_at_once():
 def test_rotate_agrees_with_q_p_q_conjugate():
     q = Quaternion.from_axis_angle((1, 2, 3), 0.8)
     p = Quaternion.from_point((0.5, -1.0, 2.0))
-    np.testing.assert_allclose(q.rotate((0.5, -1.0, 2.0)), (q * p * q.conjugate()).vector,
-                               atol=1e-15)
+    np.testing.assert_allclose(
+        q.rotate((0.5, -1.0, 2.0)), (q * p * q.conjugate()).vector, atol=1e-15
+    )
 
 
 def test_rotate_takes_lists_and_an_empty_batch():
@@ -566,12 +563,17 @@ def test_rotate_takes_lists_and_an_empty_batch():
 
 @pytest.mark.parametrize(
     "points, shape",
-    [((1, 2), r"\(2,\)"), (np.zeros((4, 2)), r"\(4, 2\)"), (np.zeros((2, 4, 3)), r"\(2, 4, 3\)"),
-     (5.0, r"\(\)")],
+    [
+        ((1, 2), r"\(2,\)"),
+        (np.zeros((4, 2)), r"\(4, 2\)"),
+        (np.zeros((2, 4, 3)), r"\(2, 4, 3\)"),
+        (5.0, r"\(\)"),
+    ],
 )
 def test_rotate_refuses_points_of_the_wrong_shape(points, shape):
-    with pytest.raises(ValueError, match=r"shape \(3,\) for one point or \(N, 3\).*got shape "
-                       + shape):
+    with pytest.raises(
+        ValueError, match=r"shape \(3,\) for one point or \(N, 3\).*got shape " + shape
+    ):
         Z90.rotate(points)
 
 

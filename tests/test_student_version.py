@@ -37,7 +37,10 @@ def test_a_solution_region_becomes_the_stub_and_the_rest_of_the_cell_stays():
 
 
 def test_the_stub_keeps_the_indentation_of_the_region():
-    code = "def f(x):\n    if x:\n        ### BEGIN SOLUTION\n        return 2\n        ### END SOLUTION\n    return 0"
+    code = (
+        "def f(x):\n    if x:\n        ### BEGIN SOLUTION\n        return 2\n"
+        "        ### END SOLUTION\n    return 0"
+    )
     assert remove_solutions(code) == (
         "def f(x):\n    if x:\n        # YOUR CODE HERE\n        raise NotImplementedError()\n"
         "    return 0"
@@ -45,7 +48,10 @@ def test_the_stub_keeps_the_indentation_of_the_region():
 
 
 def test_several_regions_in_one_cell_and_a_cell_that_ends_with_the_marker():
-    code = "### BEGIN SOLUTION\na = 1\n### END SOLUTION\nb = 2\n### BEGIN SOLUTION\nc = 3\n### END SOLUTION"
+    code = (
+        "### BEGIN SOLUTION\na = 1\n### END SOLUTION\nb = 2\n"
+        "### BEGIN SOLUTION\nc = 3\n### END SOLUTION"
+    )
     assert remove_solutions(code) == STUB + "b = 2\n" + STUB.rstrip("\n")
 
 

@@ -80,7 +80,7 @@ def reveal_folder() -> Path:
 
 
 def mathjax_folder() -> Path:
-    """MathJax 2.7 (``MathJax.js``, ``config/``, ``jax/``, ``fonts/``) from jupyter-server-mathjax."""
+    """MathJax 2.7 (MathJax.js, config/, jax/, fonts/) of jupyter-server-mathjax."""
     return package_folder("jupyter_server_mathjax", "static", "jupyter-server-mathjax")
 
 

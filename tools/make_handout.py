@@ -57,13 +57,15 @@ def handout_makefile(text: str) -> str:
     .PHONY: lab test
     <BLANKLINE>
     test: x
-    	$(RUN) $(BIN)/python -m pytest tests
+        $(RUN) $(BIN)/python -m pytest tests
     <BLANKLINE>
     """
     blocks = text.split("\n\n")
     kept = [block for block in blocks if defined_target(block) not in TEACHER_TARGETS]
     result = "\n\n".join(kept)
-    result, found = re.subn(r"(?m)^(test:.*\n)\t.*pytest.*$", lambda m: m.group(1) + HANDOUT_TEST, result)
+    result, found = re.subn(
+        r"(?m)^(test:.*\n)\t.*pytest.*$", lambda m: m.group(1) + HANDOUT_TEST, result
+    )
     if found != 1:
         raise ValueError("the Makefile has no `test:` target running pytest to adapt")
     result = re.sub(

@@ -10,11 +10,16 @@ Examples
 False
 """
 
-# Importing each part's module registers its exercises.
-from quatlesson.exercises import basics, composing, reading, rotating  # noqa: F401
-from quatlesson.exercises import alternatives, problem_set  # noqa: F401  (notebooks 06, 07)
-from quatlesson.exercises import complex_numbers, ijk  # noqa: F401  (notebooks 01, 02)
+# Importing each part's module registers its exercises, in the order of the course
+# (which is the order of the table in docs/exercises.md).
+# isort: off
 from quatlesson.exercises import start  # noqa: F401  (notebook 00)
+from quatlesson.exercises import basics  # noqa: F401  (the lecture page's own exercises)
+from quatlesson.exercises import complex_numbers, ijk  # noqa: F401  (notebooks 01, 02)
+from quatlesson.exercises import rotating, composing, reading  # noqa: F401  (03, 04, 05)
+from quatlesson.exercises import alternatives, problem_set  # noqa: F401  (notebooks 06, 07)
+
+# isort: on
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import Exercise, all_exercises, check, exercise
 

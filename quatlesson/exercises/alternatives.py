@@ -21,13 +21,22 @@ QUARTER_Z = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
 
 EULER_ANSWER = from_euler(90, 0, 90, degrees=True)
 EULER_MISTAKES: list[Mistake] = [
-    (QUARTER_X * QUARTER_Z, "q_x q_z, the order reversed",
-     "Intrinsic z-y'-x'' turns about z first and then about the object's new x; in fixed "
-     "axes that is first x, then z, which is q_z q_y q_x."),
-    ((QUARTER_X + QUARTER_Z).normalized(), "adding the quaternions",
-     "Rotations combine by multiplying: q = q_z q_y q_x."),
-    (Quaternion(0, 0, 0, 1) * Quaternion(0, 1, 0, 0), "the full angle in each quaternion",
-     "A 90° turn is cos 45° + sin 45° (axis): half the angle."),
+    (
+        QUARTER_X * QUARTER_Z,
+        "q_x q_z, the order reversed",
+        "Intrinsic z-y'-x'' turns about z first and then about the object's new x; in fixed "
+        "axes that is first x, then z, which is q_z q_y q_x.",
+    ),
+    (
+        (QUARTER_X + QUARTER_Z).normalized(),
+        "adding the quaternions",
+        "Rotations combine by multiplying: q = q_z q_y q_x.",
+    ),
+    (
+        Quaternion(0, 0, 0, 1) * Quaternion(0, 1, 0, 0),
+        "the full angle in each quaternion",
+        "A 90° turn is cos 45° + sin 45° (axis): half the angle.",
+    ),
 ]
 
 
@@ -62,10 +71,16 @@ SLERP_TOTAL_DEGREES = 120.0
 SLERP_FRAMES = 31  # t = 0, 1/30, ..., 1
 SPEED_ANSWER_DEGREES = SLERP_TOTAL_DEGREES / (SLERP_FRAMES - 1)
 SPEED_MISTAKES: list[Mistake] = [
-    (SLERP_TOTAL_DEGREES / SLERP_FRAMES, "120° divided by the 31 frames",
-     "31 frames have 30 gaps between them: the object turns 30 times."),
-    (SPEED_ANSWER_DEGREES / 2, "half the angle",
-     "The quaternion of each step holds half its angle, but the object turns the whole of it."),
+    (
+        SLERP_TOTAL_DEGREES / SLERP_FRAMES,
+        "120° divided by the 31 frames",
+        "31 frames have 30 gaps between them: the object turns 30 times.",
+    ),
+    (
+        SPEED_ANSWER_DEGREES / 2,
+        "half the angle",
+        "The quaternion of each step holds half its angle, but the object turns the whole of it.",
+    ),
 ]
 
 
@@ -111,10 +126,16 @@ def _means_degrees(angle: Angle, degrees: float) -> bool:
 DRIFTED = Quaternion(0.606, 0.0, 0.0, 0.808)  # 0.6 + 0.8k after a 1% drift in length
 REPAIRED = DRIFTED.normalized()
 REPAIR_MISTAKES: list[Mistake] = [
-    (DRIFTED / DRIFTED.norm_squared(), "dividing by |q|² instead of |q|",
-     "q / |q|² has norm 1/|q|; to get norm 1, divide by |q| itself."),
-    (DRIFTED.conjugate() / DRIFTED.norm(), "the conjugate",
-     "The conjugate turns the other way. Keep the direction of q: divide it by |q|."),
+    (
+        DRIFTED / DRIFTED.norm_squared(),
+        "dividing by |q|² instead of |q|",
+        "q / |q|² has norm 1/|q|; to get norm 1, divide by |q| itself.",
+    ),
+    (
+        DRIFTED.conjugate() / DRIFTED.norm(),
+        "the conjugate",
+        "The conjugate turns the other way. Keep the direction of q: divide it by |q|.",
+    ),
 ]
 
 

@@ -38,9 +38,10 @@ Examples
 >>> from quatlesson import Quaternion
 >>> print(read_quaternion("1 + 2i - k"))
 1 + 2i - k
->>> print(read_quaternion("abc"))
-✗ Not yet. Expected a quaternion, e.g. Quaternion(1, 2, 3, 4), (1, 2, 3, 4) or '1 + 2i + 3j + 4k'; got the text 'abc', which does not read as a quaternion.
->>> same_up_to_sign(Quaternion(0.707, 0, 0, 0.707), -Quaternion.from_axis_angle((0, 0, 1), 1.5708))
+>>> print(read_quaternion("abc"))  # doctest: +ELLIPSIS
+✗ Not yet. Expected a quaternion, e.g. ...; got the text 'abc', which does not read as a quaternion.
+>>> quarter_turn = Quaternion.from_axis_angle((0, 0, 1), 1.5708)
+>>> same_up_to_sign(Quaternion(0.707, 0, 0, 0.707), -quarter_turn)
 True
 """
 

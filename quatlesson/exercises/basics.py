@@ -7,8 +7,8 @@ it (cos of 45 taken in radians, q* p q, q_x q_y...), so the mistakes stay true t
 Examples
 --------
 >>> from quatlesson.exercises import check
->>> print(check("rotate-2d", -2 + 1j))
-✓ Correct. (1 + 2i)·e^(iπ/2) = (1 + 2i)·i = -2 + i: the point (-2, 1), a quarter turn counterclockwise.
+>>> print(check("rotate-2d", -2 + 1j))  # doctest: +ELLIPSIS
+✓ Correct. (1 + 2i)·e^(iπ/2) = (1 + 2i)·i = -2 + i: the point (-2, 1), a quarter turn ...
 >>> check("rotate-2d", (2, -1)).correct
 False
 """

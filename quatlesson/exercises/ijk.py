@@ -46,8 +46,7 @@ MISTAKES_IJK = [
 
 @exercise(
     "ijk-product",
-    task="Compute the product i j k (the rule Hamilton carved in the stone of Brougham "
-    "Bridge).",
+    task="Compute the product i j k (the rule Hamilton carved in the stone of Brougham Bridge).",
     accepts="-1, as a number, a Quaternion or text '-1'",
     mistakes="+1 (ij = -k used); k (i j alone); -k; 0",
 )

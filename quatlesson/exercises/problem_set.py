@@ -105,8 +105,9 @@ def named_mistakes(mistakes: list[Mistake], also: str = "") -> list[tuple[object
     >>> [(value, str(f)) for value, f in named_mistakes([(2, "two", "Halve it.")])]
     [(2, '✗ Not yet. This looks like two. Halve it.')]
     """
-    return [(value, mistake(looks_like, f"{how} {also}".strip()))
-            for value, looks_like, how in mistakes]
+    return [
+        (value, mistake(looks_like, f"{how} {also}".strip())) for value, looks_like, how in mistakes
+    ]
 
 
 # ----- 1. a 2D rotation with a complex number (notebook 01) ------------------------------
@@ -115,15 +116,27 @@ COMPLEX_POINT = 3 + 1j
 COMPLEX_ANGLE = math.radians(120)
 COMPLEX_ANSWER = COMPLEX_POINT * cmath.exp(1j * COMPLEX_ANGLE)
 COMPLEX_MISTAKES: list[Mistake] = [
-    (COMPLEX_POINT * cmath.exp(-1j * COMPLEX_ANGLE), "a turn clockwise (by -120°)",
-     "Multiplying by e^{iθ} with θ > 0 turns counterclockwise; e^{-iθ} turns the other way."),
-    (COMPLEX_POINT * complex(math.cos(120), math.sin(120)), "degrees given to cos and sin",
-     "math.cos and math.sin take radians: use math.radians(120), or cmath.exp(1j * θ) "
-     "with θ in radians."),
-    (COMPLEX_POINT + cmath.exp(1j * COMPLEX_ANGLE), "adding e^{iθ} instead of multiplying",
-     "A rotation multiplies: z' = z e^{iθ}. Adding moves the point, it does not turn it."),
-    (COMPLEX_POINT * 1j, "a quarter turn (multiplying by i)",
-     "Multiplying by i turns by 90°; this asks for 120°: multiply by e^{i·120°}."),
+    (
+        COMPLEX_POINT * cmath.exp(-1j * COMPLEX_ANGLE),
+        "a turn clockwise (by -120°)",
+        "Multiplying by e^{iθ} with θ > 0 turns counterclockwise; e^{-iθ} turns the other way.",
+    ),
+    (
+        COMPLEX_POINT * complex(math.cos(120), math.sin(120)),
+        "degrees given to cos and sin",
+        "math.cos and math.sin take radians: use math.radians(120), or cmath.exp(1j * θ) "
+        "with θ in radians.",
+    ),
+    (
+        COMPLEX_POINT + cmath.exp(1j * COMPLEX_ANGLE),
+        "adding e^{iθ} instead of multiplying",
+        "A rotation multiplies: z' = z e^{iθ}. Adding moves the point, it does not turn it.",
+    ),
+    (
+        COMPLEX_POINT * 1j,
+        "a quarter turn (multiplying by i)",
+        "Multiplying by i turns by 90°; this asks for 120°: multiply by e^{i·120°}.",
+    ),
 ]
 
 
@@ -172,16 +185,28 @@ def judge_complex_2d(answer: object) -> Feedback:
 INVERSE_Q = Quaternion(1, 2, 2, 4)
 INVERSE_ANSWER = INVERSE_Q.inverse()
 INVERSE_MISTAKES: list[Mistake] = [
-    (INVERSE_Q.conjugate(), "the conjugate q* alone",
-     "q q* = |q|² = 25, not 1: divide the conjugate by |q|²."),
-    (INVERSE_Q.conjugate() / INVERSE_Q.norm(), "q* divided by |q|",
-     "q q*/|q| = |q| = 5, not 1: divide by |q|² = 25, not by |q|."),
-    (INVERSE_Q / INVERSE_Q.norm_squared(), "q divided by |q|², without the conjugate",
-     "The vector part changes sign: q⁻¹ = q* / |q|²."),
+    (
+        INVERSE_Q.conjugate(),
+        "the conjugate q* alone",
+        "q q* = |q|² = 25, not 1: divide the conjugate by |q|².",
+    ),
+    (
+        INVERSE_Q.conjugate() / INVERSE_Q.norm(),
+        "q* divided by |q|",
+        "q q*/|q| = |q| = 5, not 1: divide by |q|² = 25, not by |q|.",
+    ),
+    (
+        INVERSE_Q / INVERSE_Q.norm_squared(),
+        "q divided by |q|², without the conjugate",
+        "The vector part changes sign: q⁻¹ = q* / |q|².",
+    ),
     (-INVERSE_Q, "-q", "-q is q times -1; the inverse satisfies q q⁻¹ = 1."),
-    (-INVERSE_ANSWER, "-q⁻¹",
-     "As rotations q⁻¹ and -q⁻¹ are the same, but here the number is asked: q q⁻¹ = 1, "
-     "while q (-q⁻¹) = -1."),
+    (
+        -INVERSE_ANSWER,
+        "-q⁻¹",
+        "As rotations q⁻¹ and -q⁻¹ are the same, but here the number is asked: q q⁻¹ = 1, "
+        "while q (-q⁻¹) = -1.",
+    ),
 ]
 
 
@@ -228,15 +253,27 @@ _CROSS = np.cross(VECTOR_FROM, VECTOR_TO)  # (1, -1, 1), of length √3
 _ANGLE = math.acos(VECTOR_FROM @ VECTOR_TO / (np.linalg.norm(VECTOR_FROM) ** 2))  # 60°
 VECTOR_ANSWER = Quaternion.from_axis_angle(_CROSS, _ANGLE)
 VECTOR_MISTAKES: list[Mistake] = [
-    (Quaternion.from_axis_angle(-_CROSS, _ANGLE), "the turn from v to u",
-     "The axis v × u turns the other way; the axis of the turn from u to v is u × v "
-     "(right-hand rule)."),
-    (_slip_quaternion(_CROSS / math.sqrt(3), _ANGLE), "the full angle in cos and sin",
-     "q = cos(θ/2) + sin(θ/2)(axis): half of 60° goes into cos and sin."),
-    (_slip_quaternion(_CROSS, _ANGLE / 2), "the axis not normalised",
-     "u × v = (1, -1, 1) has length √3: divide it by its length before using it in q."),
-    (_slip_quaternion(_CROSS / math.sqrt(3), 30), "degrees given to cos and sin",
-     "math.cos and math.sin take radians: use math.radians(30)."),
+    (
+        Quaternion.from_axis_angle(-_CROSS, _ANGLE),
+        "the turn from v to u",
+        "The axis v × u turns the other way; the axis of the turn from u to v is u × v "
+        "(right-hand rule).",
+    ),
+    (
+        _slip_quaternion(_CROSS / math.sqrt(3), _ANGLE),
+        "the full angle in cos and sin",
+        "q = cos(θ/2) + sin(θ/2)(axis): half of 60° goes into cos and sin.",
+    ),
+    (
+        _slip_quaternion(_CROSS, _ANGLE / 2),
+        "the axis not normalised",
+        "u × v = (1, -1, 1) has length √3: divide it by its length before using it in q.",
+    ),
+    (
+        _slip_quaternion(_CROSS / math.sqrt(3), 30),
+        "degrees given to cos and sin",
+        "math.cos and math.sin take radians: use math.radians(30).",
+    ),
 ]
 
 
@@ -282,11 +319,17 @@ def judge_vector_to_vector(answer: object) -> Feedback:
 ORDER_POINT = (1.0, 2.0, 3.0)
 ORDER_ANSWER = (QUARTER_Y * QUARTER_X).rotate(ORDER_POINT)
 ORDER_MISTAKES: list[Mistake] = [
-    ((QUARTER_X * QUARTER_Y).rotate(ORDER_POINT), "the order reversed (first y, then x)",
-     "'First q1, then q2' is q2 q1: the first rotation stands next to p, "
-     "p' = q2 (q1 p q1*) q2*."),
-    ((QUARTER_Y * QUARTER_X).conjugate().rotate(ORDER_POINT), "both turns the other way",
-     "That is q* p q for each: it undoes the rotations. Rotating is q p q*."),
+    (
+        (QUARTER_X * QUARTER_Y).rotate(ORDER_POINT),
+        "the order reversed (first y, then x)",
+        "'First q1, then q2' is q2 q1: the first rotation stands next to p, "
+        "p' = q2 (q1 p q1*) q2*.",
+    ),
+    (
+        (QUARTER_Y * QUARTER_X).conjugate().rotate(ORDER_POINT),
+        "both turns the other way",
+        "That is q* p q for each: it undoes the rotations. Rotating is q p q*.",
+    ),
     (QUARTER_X.rotate(ORDER_POINT), "only the first turn", "Then turn the result about y."),
     (QUARTER_Y.rotate(ORDER_POINT), "only the turn about y", "Turn about x first."),
 ]
@@ -322,12 +365,21 @@ def judge_composition_order(answer: object) -> Feedback:
 SEQUENCE_ANSWER = QUARTER_Z * QUARTER_Y * QUARTER_X
 _FULL_X, _FULL_Y, _FULL_Z = (_slip_quaternion(axis, math.pi / 2) for axis in np.eye(3))
 SEQUENCE_MISTAKES: list[Mistake] = [
-    (QUARTER_X * QUARTER_Y * QUARTER_Z, "the order reversed (q_x q_y q_z)",
-     "'First q1, then q2, then q3' is q3 q2 q1: the first turn stands on the right."),
-    ((QUARTER_X + QUARTER_Y + QUARTER_Z).normalized(), "adding the quaternions",
-     "Rotations combine by multiplying, not adding."),
-    (_FULL_Z * _FULL_Y * _FULL_X, "the full angle in each quaternion",
-     "Each quarter turn is cos 45° + sin 45° (axis), half of 90°."),
+    (
+        QUARTER_X * QUARTER_Y * QUARTER_Z,
+        "the order reversed (q_x q_y q_z)",
+        "'First q1, then q2, then q3' is q3 q2 q1: the first turn stands on the right.",
+    ),
+    (
+        (QUARTER_X + QUARTER_Y + QUARTER_Z).normalized(),
+        "adding the quaternions",
+        "Rotations combine by multiplying, not adding.",
+    ),
+    (
+        _FULL_Z * _FULL_Y * _FULL_X,
+        "the full angle in each quaternion",
+        "Each quarter turn is cos 45° + sin 45° (axis), half of 90°.",
+    ),
 ]
 
 
@@ -399,8 +451,11 @@ UNDO_Q = Quaternion(0.5, 0.5, 0.5, 0.5)
 UNDO_SEEN = (1.0, 2.0, 3.0)
 UNDO_ANSWER = UNDO_Q.conjugate().rotate(UNDO_SEEN)
 UNDO_MISTAKES: list[Mistake] = [
-    (UNDO_Q.rotate(UNDO_SEEN), "turning the point again with q p q*",
-     "That turns (1, 2, 3) a second time, forwards. To undo q, use q*: p = q* p' q."),
+    (
+        UNDO_Q.rotate(UNDO_SEEN),
+        "turning the point again with q p q*",
+        "That turns (1, 2, 3) a second time, forwards. To undo q, use q*: p = q* p' q.",
+    ),
     (UNDO_SEEN, "the point as seen, not turned back", "Undo the rotation: p = q* p' q."),
 ]
 
@@ -437,12 +492,18 @@ SLERP_FROM = QUARTER_X
 SLERP_TO = -QUARTER_Y  # the same orientation as QUARTER_Y, written with the other sign
 SLERP_ANSWER = slerp(SLERP_FROM, SLERP_TO, 0.5)
 SLERP_MISTAKES: list[Mistake] = [
-    (SLERP_FROM * (SLERP_FROM.conjugate() * SLERP_TO) ** 0.5, "halfway the long way round",
-     "q0 · q1 < 0 here, so going straight from q0 towards q1 as written turns the long way. "
-     "Use -q1 (the same orientation) first, as slerp does."),
-    ((-SLERP_TO * SLERP_FROM.conjugate()) ** 0.5, "half of the turn from q0 to q1, not the "
-     "orientation halfway", "That is the turn r^(1/2), r = q1 q0*. The orientation halfway "
-     "is that turn applied after q0: r^(1/2) q0."),
+    (
+        SLERP_FROM * (SLERP_FROM.conjugate() * SLERP_TO) ** 0.5,
+        "halfway the long way round",
+        "q0 · q1 < 0 here, so going straight from q0 towards q1 as written turns the long way. "
+        "Use -q1 (the same orientation) first, as slerp does.",
+    ),
+    (
+        (-SLERP_TO * SLERP_FROM.conjugate()) ** 0.5,
+        "half of the turn from q0 to q1, not the orientation halfway",
+        "That is the turn r^(1/2), r = q1 q0*. The orientation halfway "
+        "is that turn applied after q0: r^(1/2) q0.",
+    ),
 ]
 
 
@@ -538,16 +599,28 @@ STEP_TURN = Quaternion.from_axis_angle((0, 0, 1), 120, degrees=True)
 STEP_COUNT = 60
 STEP_ANSWER = STEP_TURN ** (1 / STEP_COUNT)
 STEP_MISTAKES: list[Mistake] = [
-    (STEP_TURN / STEP_COUNT, "q divided by 60",
-     "q / 60 has norm 1/60, so it is not a rotation (it shrinks). Divide the angle: q^(1/60)."),
-    (STEP_TURN ** (-1 / STEP_COUNT), "a step the other way",
-     "q^(-1/60) turns backwards; the step is q^(1/60)."),
-    (Quaternion.from_axis_angle((0, 0, 1), 4, degrees=True), "a 4° step",
-     "A quaternion holds half the angle of its turn: cos(φ) + sin(φ) k turns by 2φ. "
-     "Work out the step's turn in degrees first, then halve it for the quaternion."),
-    (Quaternion.from_axis_angle((0, 0, 1), 1, degrees=True), "a 1° step",
-     "from_axis_angle halves the angle for you: give it the angle of the step's turn "
-     "itself, 120° shared out over 60 steps."),
+    (
+        STEP_TURN / STEP_COUNT,
+        "q divided by 60",
+        "q / 60 has norm 1/60, so it is not a rotation (it shrinks). Divide the angle: q^(1/60).",
+    ),
+    (
+        STEP_TURN ** (-1 / STEP_COUNT),
+        "a step the other way",
+        "q^(-1/60) turns backwards; the step is q^(1/60).",
+    ),
+    (
+        Quaternion.from_axis_angle((0, 0, 1), 4, degrees=True),
+        "a 4° step",
+        "A quaternion holds half the angle of its turn: cos(φ) + sin(φ) k turns by 2φ. "
+        "Work out the step's turn in degrees first, then halve it for the quaternion.",
+    ),
+    (
+        Quaternion.from_axis_angle((0, 0, 1), 1, degrees=True),
+        "a 1° step",
+        "from_axis_angle halves the angle for you: give it the angle of the step's turn "
+        "itself, 120° shared out over 60 steps.",
+    ),
 ]
 
 

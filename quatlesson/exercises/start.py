@@ -91,8 +91,7 @@ MISTAKES_CROSS = [
         _PART_BY_PART,
         mistake(
             "the products part by part",
-            "The cross product mixes the parts: its x part uses only the y and z parts of u "
-            "and v.",
+            "The cross product mixes the parts: its x part uses only the y and z parts of u and v.",
         ),
     ),
 ]

@@ -19,7 +19,7 @@ and the readout. The picture is
 from __future__ import annotations
 
 import html
-from typing import Callable, Mapping
+from collections.abc import Callable, Mapping
 
 import ipywidgets as widgets
 import matplotlib.pyplot as plt
@@ -84,7 +84,8 @@ def picture_widget(figure: Figure) -> widgets.Widget:
     # At its own size in pixels: otherwise the browser stretches it to the page's width.
     width = round(figure.get_figwidth() * PICTURE_DPI)
     return widgets.Image(
-        value=figure_png(figure, dpi=PICTURE_DPI), format="png",
+        value=figure_png(figure, dpi=PICTURE_DPI),
+        format="png",
         layout=widgets.Layout(width=f"{width}px", max_width="100%"),
     )
 
@@ -225,9 +226,15 @@ def number_slider(
     1.0
     """
     return widgets.FloatSlider(
-        value=value, min=minimum, max=maximum, step=step, description=description,
-        continuous_update=True, readout_format=readout_format,
-        style={"description_width": "initial"}, layout=widgets.Layout(width="420px"),
+        value=value,
+        min=minimum,
+        max=maximum,
+        step=step,
+        description=description,
+        continuous_update=True,
+        readout_format=readout_format,
+        style={"description_width": "initial"},
+        layout=widgets.Layout(width="420px"),
     )
 
 
@@ -242,7 +249,12 @@ def integer_slider(
     2
     """
     return widgets.IntSlider(
-        value=value, min=minimum, max=maximum, step=1, description=description,
-        continuous_update=True, style={"description_width": "initial"},
+        value=value,
+        min=minimum,
+        max=maximum,
+        step=1,
+        description=description,
+        continuous_update=True,
+        style={"description_width": "initial"},
         layout=widgets.Layout(width="220px"),
     )

@@ -15,7 +15,7 @@ kernel (``jslink`` would only run in the browser), so the slider, and the pictur
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 import ipywidgets as widgets
 import numpy as np
@@ -62,8 +62,13 @@ def frame_controls(frames: int, value: int = 0) -> tuple[widgets.Play, widgets.I
         value=value, min=0, max=frames, step=1, interval=PLAY_INTERVAL_MS, description="play"
     )
     slider = widgets.IntSlider(
-        value=value, min=0, max=frames, step=1, description="frame",
-        continuous_update=True, layout=widgets.Layout(width="420px"),
+        value=value,
+        min=0,
+        max=frames,
+        step=1,
+        description="frame",
+        continuous_update=True,
+        layout=widgets.Layout(width="420px"),
     )
     widgets.link((play, "value"), (slider, "value"))
     return play, slider
@@ -148,7 +153,9 @@ class StepAngleView(FrameView):
 
 
 def step_angle_frame(
-    frame: int, axis: Sequence[float] = (1.0, 1.0, 1.0), step_degrees: float = 10.0,
+    frame: int,
+    axis: Sequence[float] = (1.0, 1.0, 1.0),
+    step_degrees: float = 10.0,
     frames: int = 36,
 ) -> StepAngleView:
     """One frame of the angle-stepping animation.
@@ -236,8 +243,9 @@ class PathView(FrameView):
         self.end = tuple(float(a) for a in end)
         self.frames = int(frames)
         ts = np.linspace(0.0, 1.0, self.frames + 1)
-        self.paths = {name: orientation_path(name, self.start, self.end, ts)
-                      for name in PATH_METHODS}
+        self.paths = {
+            name: orientation_path(name, self.start, self.end, ts) for name in PATH_METHODS
+        }
         self.scene = RotationScene(IDENTITY, show_axis=False)
         self.ax = self.scene.ax
         self.figure = self.scene.figure
@@ -246,8 +254,9 @@ class PathView(FrameView):
             ghost = draw_solid(self.ax, solid, from_euler(*ends, degrees=True), alpha=0.12)
             ghost.collection.set_zorder(0)  # under the F of the current frame
         self.corner = solid.vertices[TRACKED_CORNER]
-        (self.path_line,) = self.ax.plot([], [], [], "-", color=ROTATION_AXIS_COLOUR,
-                                         linewidth=2.5, zorder=10)
+        (self.path_line,) = self.ax.plot(
+            [], [], [], "-", color=ROTATION_AXIS_COLOUR, linewidth=2.5, zorder=10
+        )
         self.corner_dot = draw_points_3d(self.ax, [self.corner], color=ROTATION_AXIS_COLOUR)
         self.corner_dot.set_zorder(11)
         # Draw in zorder, not by depth, so the path stays visible in front of the F.
@@ -287,8 +296,11 @@ class PathView(FrameView):
 
 
 def path_frame(
-    method: str, frame: int, start: Sequence[float] = (0.0, 0.0, 0.0),
-    end: Sequence[float] = (160.0, 80.0, 160.0), frames: int = 50,
+    method: str,
+    frame: int,
+    start: Sequence[float] = (0.0, 0.0, 0.0),
+    end: Sequence[float] = (160.0, 80.0, 160.0),
+    frames: int = 50,
 ) -> PathView:
     """One frame of the path view.
 
@@ -303,7 +315,8 @@ def path_frame(
 
 
 def path_widget(
-    start: Sequence[float] = (0.0, 0.0, 0.0), end: Sequence[float] = (160.0, 80.0, 160.0),
+    start: Sequence[float] = (0.0, 0.0, 0.0),
+    end: Sequence[float] = (160.0, 80.0, 160.0),
     frames: int = 50,
 ) -> widgets.VBox:
     """A method menu and a Play button: watch each method go from ``start`` to ``end``.
@@ -321,7 +334,8 @@ def path_widget(
     method = widgets.Dropdown(options=PATH_METHODS, value="slerp", description="method")
     view = PathView("slerp", 0, start=start, end=end, frames=frames)
     box = interactive_view(
-        view, {"method": method, "frame": slider},
+        view,
+        {"method": method, "frame": slider},
         layout=widgets.VBox([method, widgets.HBox([play, slider])]),
     )
     box.play, box.method = play, method

@@ -110,8 +110,9 @@ class GimbalView(FrameView):
             self.arrows[name] = draw_vector_3d(
                 self.ax, (0, 0, RING_RADIUS), color=colour, label=name, linestyle="--"
             )
-            (self.rings[name],) = self.ax.plot([], [], [], "-", color=colour, linewidth=width,
-                                              alpha=0.6)
+            (self.rings[name],) = self.ax.plot(
+                [], [], [], "-", color=colour, linewidth=width, alpha=0.6
+            )
         self.update(yaw, pitch, roll)
 
     def update(self, yaw: float, pitch: float, roll: float) -> None:

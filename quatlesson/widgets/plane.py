@@ -75,9 +75,7 @@ class PlaneRotationView(FrameView):
     >>> view.close()
     """
 
-    def __init__(
-        self, angle: float = 0.0, degrees: bool = False, point: complex = 1 + 2j
-    ) -> None:
+    def __init__(self, angle: float = 0.0, degrees: bool = False, point: complex = 1 + 2j) -> None:
         self.degrees = degrees
         self.point = complex(point)
         self.shape = 1.6 * letter_f_outline()

@@ -58,10 +58,12 @@ class ProductsView(FrameView):
         self.figure = new_figure((5.0, 3.2))
         self.ax = self.figure.add_subplot()
         places = np.arange(4)
-        self.pq_bars = self.ax.bar(places - 0.2, np.zeros(4), 0.4, color=ROTATED_COLOUR,
-                                   label="p q")
-        self.qp_bars = self.ax.bar(places + 0.2, np.zeros(4), 0.4, color=ROTATION_AXIS_COLOUR,
-                                   label="q p")
+        self.pq_bars = self.ax.bar(
+            places - 0.2, np.zeros(4), 0.4, color=ROTATED_COLOUR, label="p q"
+        )
+        self.qp_bars = self.ax.bar(
+            places + 0.2, np.zeros(4), 0.4, color=ROTATION_AXIS_COLOUR, label="q p"
+        )
         self.ax.set_xticks(places, COMPONENT_NAMES)
         for tick, colour in zip(self.ax.get_xticklabels()[1:], AXIS_COLOURS.values()):
             tick.set_color(colour)  # i, j, k go with the x, y, z axes

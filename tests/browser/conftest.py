@@ -51,8 +51,7 @@ from .helpers import (
 )
 
 SKIP_REASON = (
-    f"browser tests skipped: {CHROMIUM} not found; "
-    f"to run them install Chromium: `{INSTALL_HINT}`"
+    f"browser tests skipped: {CHROMIUM} not found; to run them install Chromium: `{INSTALL_HINT}`"
 )
 SKIPPED = pytest.StashKey[int]()
 ARTIFACTS = pytest.StashKey[Path]()

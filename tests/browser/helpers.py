@@ -248,7 +248,9 @@ def start_jupyter_lab(
         except (urllib.error.URLError, ConnectionError, TimeoutError):
             if time.monotonic() > deadline:
                 lab.stop()
-                raise RuntimeError(f"JupyterLab not ready after {timeout} s:\n{lab.log_tail()}")
+                raise RuntimeError(
+                    f"JupyterLab not ready after {timeout} s:\n{lab.log_tail()}"
+                ) from None
             time.sleep(0.25)
 
 
@@ -310,6 +312,7 @@ KERNEL_READY = """
   return !!(name && !/No Kernel/.test(name.textContent) && bar && /Idle/.test(bar.textContent));
 }
 """
+
 
 def for_each_cell(body: str, prelude: str = "") -> str:
     """A page function ``(args) => [body for each cell]`` of the notebook ``args.panelId``.

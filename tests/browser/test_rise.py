@@ -55,7 +55,11 @@ def math_notebook(folder: Path) -> str:
     return write_notebook(
         folder / "rise_math.ipynb",
         [
-            cell("markdown", "slide", "# Half angles\n\n$q = \\cos\\frac{\\theta}{2} + \\sin\\frac{\\theta}{2}\\,u$"),
+            cell(
+                "markdown",
+                "slide",
+                "# Half angles\n\n$q = \\cos\\frac{\\theta}{2} + \\sin\\frac{\\theta}{2}\\,u$",
+            ),
             cell("code", "fragment", "print(2 + 2)"),
             cell("markdown", "slide", "$$i^2 = j^2 = k^2 = ijk = -1$$"),
         ],
@@ -145,7 +149,9 @@ def open_slideshow(page, jupyter_lab, name: str) -> None:
 # ------------------------------------------------------------------- the RISE slideshow
 
 
-def test_rise_shows_the_first_slide_with_math_offline(rise_page, jupyter_lab, lab_root, artifacts_dir):
+def test_rise_shows_the_first_slide_with_math_offline(
+    rise_page, jupyter_lab, lab_root, artifacts_dir
+):
     page, refused = rise_page
     open_slideshow(page, jupyter_lab, math_notebook(lab_root))
     present = page.locator(".reveal .slides section.present").first
