@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from quatlesson.quaternion import Quaternion
+from quatlesson.quaternion import Quaternion, as_matrix3
 
 X_AXIS = (1.0, 0.0, 0.0)
 Y_AXIS = (0.0, 1.0, 0.0)
@@ -167,7 +167,7 @@ def rotation_error(M: object) -> float:
     >>> round(rotation_error(np.diag([1.0, 1.0, 1.1])), 6)
     0.21
     """
-    A = _matrix3(M)
+    A = as_matrix3(M)
     return float(np.linalg.norm(A.T @ A - np.eye(3)))
 
 
@@ -185,7 +185,7 @@ def snap_to_rotation(M: object) -> np.ndarray:
     >>> round(rotation_error(R), 12), round(float(np.linalg.det(R)), 12)
     (0.0, 1.0)
     """
-    A = _matrix3(M)
+    A = as_matrix3(M)
     U, _, Vt = np.linalg.svd(A)
     if np.linalg.det(U @ Vt) < 0:
         U[:, -1] = -U[:, -1]
@@ -207,7 +207,7 @@ def gram_schmidt(M: object) -> np.ndarray:
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    A = _matrix3(M)
+    A = as_matrix3(M)
     x = A[:, 0] / np.linalg.norm(A[:, 0])
     y = A[:, 1] - (A[:, 1] @ x) * x
     y = y / np.linalg.norm(y)
@@ -235,7 +235,7 @@ def matrix_power(M: object, t: float) -> np.ndarray:
     >>> bool(np.allclose(half, (q ** 0.5).to_matrix()))
     True
     """
-    A = _matrix3(M)
+    A = as_matrix3(M)
     eigenvalues, V = np.linalg.eig(A)
     if np.min(np.abs(eigenvalues + 1)) < 1e-6:
         raise ValueError(
@@ -244,16 +244,6 @@ def matrix_power(M: object, t: float) -> np.ndarray:
         )
     powered = V @ np.diag(eigenvalues ** float(t)) @ np.linalg.inv(V)
     return powered.real
-
-
-def _matrix3(M: object) -> np.ndarray:
-    try:
-        A = np.array(M, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"expected a 3x3 matrix of numbers, got {M!r}") from None
-    if A.shape != (3, 3):
-        raise ValueError(f"expected a 3x3 matrix, got shape {A.shape}")
-    return A
 
 
 # ----- repeating a small rotation: drift in 32-bit floats -------------------------------
@@ -362,7 +352,7 @@ def axes_angle_degrees(M: object) -> float:
     >>> round(axes_angle_degrees(np.eye(3)), 6)
     90.0
     """
-    A = _matrix3(M)
+    A = as_matrix3(M)
     x, y = A[:, 0], A[:, 1]
     cosine = x @ y / (np.linalg.norm(x) * np.linalg.norm(y))
     return math.degrees(math.acos(float(np.clip(cosine, -1.0, 1.0))))

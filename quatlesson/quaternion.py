@@ -613,15 +613,27 @@ def _points_array(points: object) -> np.ndarray:
     return p
 
 
-def _rotation_matrix(matrix: object) -> np.ndarray:
+def as_matrix3(matrix: object, name: str = "the matrix") -> np.ndarray:
+    """``matrix`` as a 3x3 float array (a copy), or a clear error saying what was expected.
+
+    Examples
+    --------
+    >>> as_matrix3([[1, 0, 0], [0, 1, 0], [0, 0, 1]]).shape
+    (3, 3)
+    """
     try:
-        M = np.asarray(matrix, dtype=float)
+        M = np.array(matrix, dtype=float)
     except (TypeError, ValueError):
-        raise TypeError(f"a rotation matrix must be 3x3 numbers, got {matrix!r}") from None
+        raise TypeError(f"{name} must be 3x3 numbers, got {matrix!r}") from None
     if M.shape != (3, 3):
-        raise ValueError(f"a rotation matrix must have shape (3, 3), got shape {M.shape}")
+        raise ValueError(f"{name} must be 3x3, of shape (3, 3), got shape {M.shape}")
     if not np.all(np.isfinite(M)):
-        raise ValueError("a rotation matrix must contain finite numbers only")
+        raise ValueError(f"{name} must contain finite numbers only")
+    return M
+
+
+def _rotation_matrix(matrix: object) -> np.ndarray:
+    M = as_matrix3(matrix, "a rotation matrix")
     error = float(np.abs(M.T @ M - np.eye(3)).max())
     determinant = float(np.linalg.det(M))
     if error > MATRIX_TOLERANCE or determinant < 0:
