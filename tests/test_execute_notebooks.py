@@ -1,0 +1,65 @@
+"""`make notebooks` is deterministic: re-running a notebook gives back the stored file.
+
+Each notebook is copied to a temporary folder and re-run there with the same tool
+(tools/execute_notebooks.py); the result must equal the stored notebook byte for byte,
+figures and widget state included. The one allowed difference is a timing cell (tagged
+``nbval-ignore-output`` and printing only text), whose measured time varies by design.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+
+
+def load_tool():
+    spec = importlib.util.spec_from_file_location(
+        "execute_notebooks", ROOT / "tools" / "execute_notebooks.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def is_timing_cell(cell: dict) -> bool:
+    tags = cell.get("metadata", {}).get("tags", [])
+    outputs = cell.get("outputs", [])
+    return (
+        "nbval-ignore-output" in tags
+        and bool(outputs)
+        and all(output["output_type"] == "stream" for output in outputs)
+    )
+
+
+def without_timings(text: str) -> dict:
+    notebook = json.loads(text)
+    for cell in notebook["cells"]:
+        if is_timing_cell(cell):
+            cell["outputs"] = "(a measured time)"
+    return notebook
+
+
+def test_there_are_notebooks():
+    assert (ROOT / "notebooks" / "00_start_here.ipynb") in NOTEBOOKS
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda path: path.name)
+def test_re_running_a_notebook_gives_back_the_stored_file(path, tmp_path):
+    copy = tmp_path / path.name
+    shutil.copy(path, copy)
+    load_tool().execute(copy)
+    stored, fresh = path.read_text(encoding="utf-8"), copy.read_text(encoding="utf-8")
+    assert without_timings(fresh) == without_timings(stored), (
+        f"{path.name} changes when it is re-run: run `make notebooks` and commit the result "
+        "(or find what is not deterministic: an unseeded random number, a time, a set's order)"
+    )
+    timing_cells = [cell for cell in json.loads(stored)["cells"] if is_timing_cell(cell)]
+    if not timing_cells:
+        assert fresh == stored
