@@ -151,7 +151,7 @@ def mistake(looks_like: str, how_to_think: str) -> Feedback:
     >>> print(mistake("the full angle", "q = cos(θ/2) + sin(θ/2)(axis): half the angle."))
     ✗ Not yet. This looks like the full angle. q = cos(θ/2) + sin(θ/2)(axis): half the angle.
     """
-    return Feedback(False, f"This looks like {looks_like}. {how_to_think}")
+    return Feedback(False, f"This looks like {looks_like}. {how_to_think}", mistake=looks_like)
 
 
 def find_mistake(

@@ -18,14 +18,26 @@ class Feedback:
     ✓ Correct. That is the point (-2, 1).
     >>> bool(Feedback(False, "Try again."))
     False
+    >>> print(Feedback(False, "Replace ... by your answer.", answered=False))
+    … Not answered yet. Replace ... by your answer.
     """
 
     correct: bool
     message: str
+    #: The short name of the classic mistake the answer looks like, when one was recognised
+    #: ("the full angle"): what a grade report counts across a class.
+    mistake: str | None = None
+    #: False when no answer was given yet (the exercise cell still says ``answer = ...``).
+    answered: bool = True
 
     def __str__(self) -> str:
-        mark = "✓ Correct." if self.correct else "✗ Not yet."
+        mark = self._mark()
         return f"{mark} {self.message}".strip()
+
+    def _mark(self) -> str:
+        if self.correct:
+            return "✓ Correct."
+        return "✗ Not yet." if self.answered else "… Not answered yet."
 
     def __repr__(self) -> str:
         return str(self)
@@ -34,8 +46,8 @@ class Feedback:
         return self.correct
 
     def _repr_html_(self) -> str:
-        colour = "#1a7f37" if self.correct else "#cf222e"
-        mark = "✓ Correct." if self.correct else "✗ Not yet."
+        colour = "#1a7f37" if self.correct else ("#cf222e" if self.answered else "#6e7781")
+        mark = self._mark()
         return (
             f'<div style="color: {colour}; font-weight: bold;">{mark} '
             f'<span style="font-weight: normal;">{html.escape(self.message)}</span></div>'

@@ -65,6 +65,8 @@ def check(exercise_id: str, answer: object) -> Feedback:
     if found is None:
         known = ", ".join(sorted(_EXERCISES))
         return Feedback(False, f"There is no exercise {exercise_id!r}. Known ids: {known}.")
+    if answer is Ellipsis:
+        return not_answered_yet()
     try:
         feedback = found.judge(answer)
     except Exception as error:  # noqa: BLE001 (a checker must never crash on an answer)
@@ -77,6 +79,21 @@ def check(exercise_id: str, answer: object) -> Feedback:
     if not isinstance(feedback, Feedback):
         return Feedback(False, f"The checker of {exercise_id!r} gave no verdict (a bug in it).")
     return feedback
+
+
+def not_answered_yet() -> Feedback:
+    """The verdict on an exercise cell still holding ``answer = ...``: not an error.
+
+    Examples
+    --------
+    >>> print(not_answered_yet())  # doctest: +ELLIPSIS
+    … Not answered yet. Replace the ... after `answer =` ...
+    """
+    return Feedback(
+        False,
+        "Replace the ... after `answer =` by your answer, then run the cell again.",
+        answered=False,
+    )
 
 
 TABLE_COMMAND = "python -m quatlesson.exercises > docs/exercises.md"
