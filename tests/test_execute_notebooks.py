@@ -66,3 +66,19 @@ def test_re_running_a_notebook_gives_back_the_stored_file(path, tmp_path):
         f"{path.name} changes when it is re-run: run `make notebooks` and commit the result "
         "(or find what is not deterministic: an unseeded random number, a time, a set's order)"
     )
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_a_stored_notebook_does_not_depend_on_the_python_version(path):
+    """Re-run on 3.12 or 3.13, a notebook must come back as stored: no version in it."""
+    language = json.loads(path.read_text(encoding="utf-8"))["metadata"].get("language_info", {})
+    assert "version" not in language, f"{path.name} stores Python {language.get('version')}"
+
+
+def test_the_executor_forgets_the_running_python_version():
+    import nbformat
+
+    notebook = nbformat.v4.new_notebook()
+    notebook.metadata["language_info"] = {"name": "python", "version": "3.13.0"}
+    load_tool().forget_python_version(notebook)
+    assert notebook.metadata["language_info"] == {"name": "python"}

@@ -35,6 +35,7 @@ def execute(path: Path) -> None:
         resources={"metadata": {"path": str(path.parent)}},
     )
     client.execute()
+    forget_python_version(notebook)
     for cell in notebook.cells:
         if cell.cell_type == "code":
             cell.outputs = join_streams(cell.outputs)
@@ -44,6 +45,15 @@ def execute(path: Path) -> None:
     text = json.dumps(json.loads(text), indent=1, ensure_ascii=False, sort_keys=True)
     path.write_text(text + "\n", encoding="utf-8")
     nbformat.validate(nbformat.read(path, as_version=4))
+
+
+def forget_python_version(notebook: nbformat.NotebookNode) -> None:
+    """Drop the running Python's version from the notebook's metadata.
+
+    The kernel writes it (e.g. "3.11.7") into ``language_info``; stored, it would make a
+    re-run on Python 3.12 or 3.13 differ from the course as committed, for no reader's gain.
+    """
+    notebook.metadata.get("language_info", {}).pop("version", None)
 
 
 def join_streams(outputs: list) -> list:
