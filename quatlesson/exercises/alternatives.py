@@ -7,7 +7,14 @@ from __future__ import annotations
 import math
 
 from quatlesson.alternatives import from_euler
-from quatlesson.exercises.answers import Angle, close, find_mistake, read_angle, read_quaternion
+from quatlesson.exercises.answers import (
+    ANGLE_RULE,
+    Angle,
+    close,
+    find_mistake,
+    read_angle,
+    read_quaternion,
+)
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.problem_set import QUATERNION_ACCEPTS, judge_rotation, named_mistakes
 from quatlesson.exercises.registry import exercise
@@ -89,7 +96,7 @@ SPEED_MISTAKES: list[Mistake] = [
     task="An animation slerps between two orientations 120° apart, with frames at "
     "t = 0, 1/30, 2/30, ..., 1. By what angle does the object turn from one frame to the "
     "next?",
-    accepts="an angle: a number (degrees or radians) or text such as '4°'",
+    accepts="an angle: a number of degrees, or text such as '4°' or 'pi/45'; " + ANGLE_RULE,
     mistakes="dividing by the number of frames (31) instead of the gaps (30); half the angle",
 )
 def judge_constant_speed(answer: object) -> Feedback:
@@ -107,18 +114,23 @@ def judge_constant_speed(answer: object) -> Feedback:
     angle = read_angle(answer)
     if isinstance(angle, Feedback):
         return angle
-    if _means_degrees(angle, SPEED_ANSWER_DEGREES):
+    note = angle.match(lambda radians: _same_angle(radians, SPEED_ANSWER_DEGREES))
+    if note is not None:
         return Feedback(
             True,
             "Slerp turns at constant angular speed: 120° over 30 equal steps of t is 4° per "
-            "frame, every frame (notebook 06 prints the angles to check).",
+            "frame, every frame (notebook 06 prints the angles to check)." + note,
         )
     otherwise = Feedback(False, "Not that. The total is 120°; how many steps are there?")
     return find_mistake(angle, named_mistakes(SPEED_MISTAKES), _means_degrees, otherwise)
 
 
 def _means_degrees(angle: Angle, degrees: float) -> bool:
-    return angle.means(math.radians(degrees), tol=1e-4)
+    return angle.match(lambda radians: _same_angle(radians, degrees)) is not None
+
+
+def _same_angle(radians: float, degrees: float) -> bool:
+    return abs(radians - math.radians(degrees)) <= 1e-4
 
 
 # ----- repairing a drifted quaternion -----------------------------------------------------

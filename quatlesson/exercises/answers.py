@@ -566,12 +566,28 @@ def _parse_complex(text: str, what: str, example: str) -> complex | Feedback:
 # ----- angles and axis-angle pairs ---------------------------------------------------------
 
 
+#: The rule for a bare number, as the exercise table states it (see :class:`Angle`).
+ANGLE_RULE = (
+    "a bare number is degrees, and is read as radians only if it is at most 2π in size and "
+    "right that way (the verdict then says so)"
+)
+
+#: The largest size of a bare number that may be read as radians: one full turn, 2π
+#: (with room for a rounded 6.2832). Beyond it a bare number is degrees only.
+RADIANS_LIMIT = 2 * math.pi + TOLERANCE
+
+
 @dataclass(frozen=True)
 class Angle:
     """An angle as the student gave it: a number, and its unit if the student said it.
 
     ``unit`` is ``"degrees"`` or ``"radians"`` when the answer said so (``'90°'``,
-    ``'pi/2'``, ``'1.57 rad'``), ``None`` for a bare number, which may mean either.
+    ``'pi/2'``, ``'1.57 rad'``), ``None`` for a bare number.
+
+    The one rule for a bare number, in every checker: it is degrees. It is read as radians
+    only when its size is at most 2π (one turn) *and* it is right that way; the verdict then
+    says it was read as radians. So 1.5708 is accepted for 90°, but 457.8 (which is π/2
+    plus 72 turns, in radians) is not: a value right only when misread as radians never is.
 
     Examples
     --------
@@ -579,24 +595,62 @@ class Angle:
     True
     >>> Angle(1.5708, None).means(math.pi / 2)
     True
+    >>> Angle(1.5708 + 144 * math.pi, None).means(math.pi / 2)  # 72 turns more, in radians
+    False
     >>> Angle(90.0, "radians").means(math.pi / 2)
     False
+    >>> Angle(1.5708, None).match(lambda radians: abs(radians - math.pi / 2) < 1e-3)
+    ' (Read as radians: 1.5708 rad = 90°.)'
     """
 
     value: float
     unit: str | None
 
-    def candidates(self) -> list[float]:
-        """The angle in radians, under each reading its unit allows."""
+    def readings(self) -> list[tuple[float, str]]:
+        """The angle in radians under each reading the rule allows, degrees first, each with
+        the note a verdict adds when that reading is the one that matched."""
         if self.unit == "degrees":
-            return [math.radians(self.value)]
+            return [(math.radians(self.value), "")]
         if self.unit == "radians":
-            return [self.value]
-        return [self.value, math.radians(self.value)]
+            return [(self.value, "")]
+        readings = [(math.radians(self.value), "")]
+        if abs(self.value) <= RADIANS_LIMIT:
+            note = f" (Read as radians: {self.value:.5g} rad = {math.degrees(self.value):.4g}°.)"
+            readings.append((self.value, note))
+        return readings
+
+    def match(self, test: Callable[[float], bool]) -> str | None:
+        """The note of the first reading (in radians) that passes ``test``: ``""`` when it
+        is the angle's own unit (or degrees), the "read as radians" note otherwise, and
+        ``None`` when no reading passes."""
+        for radians, note in self.readings():
+            if test(radians):
+                return note
+        return None
 
     def means(self, radians: float, tol: float = TOLERANCE) -> bool:
-        """True when some reading of this angle is ``radians`` within ``tol`` (in radians)."""
-        return any(abs(candidate - radians) <= tol for candidate in self.candidates())
+        """True when a reading this rule allows is ``radians`` within ``tol`` (in radians)."""
+        return self.match(lambda reading: abs(reading - radians) <= tol) is not None
+
+
+def rotation_match(axis: np.ndarray, angle: Angle, q: Quaternion) -> str | None:
+    """Whether ``(axis, angle)`` is the rotation ``q`` (or ``-q``), the angle read by the
+    rule of :class:`Angle`: the note of the reading that matched, or ``None``.
+
+    The axis is normalised here (whether it had to be is the judge's business).
+
+    Examples
+    --------
+    >>> quarter_turn_z = Quaternion.from_axis_angle((0, 0, 1), math.pi / 2)
+    >>> rotation_match(np.array([0, 0, 2.0]), Angle(90.0, None), quarter_turn_z)
+    ''
+    >>> rotation_match(np.array([0, 0, 1.0]), Angle(90.0, "radians"), quarter_turn_z) is None
+    True
+    """
+    unit_axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    return angle.match(
+        lambda radians: same_up_to_sign(Quaternion.from_axis_angle(unit_axis, radians), q)
+    )
 
 
 _ANGLE_TEXT = re.compile(
@@ -608,8 +662,8 @@ _ANGLE_TEXT = re.compile(
 
 
 def read_angle(answer: object) -> Angle | Feedback:
-    """Read an angle: a number (degrees or radians), or text such as ``'90°'``,
-    ``'90 degrees'``, ``'pi/2'``, ``'π/2'`` or ``'1.57 rad'``.
+    """Read an angle: a number (degrees; radians only as :class:`Angle` says), or text
+    such as ``'90°'``, ``'−90°'``, ``'90 degrees'``, ``'pi/2'``, ``'π/2'`` or ``'1.57 rad'``.
 
     Examples
     --------
@@ -618,7 +672,7 @@ def read_angle(answer: object) -> Angle | Feedback:
     >>> read_angle(90)
     Angle(value=90.0, unit=None)
     """
-    what, example = "an angle", "90 (degrees), 1.5708 (radians) or 'pi/2'"
+    what, example = "an angle", "90 (degrees), '90°' or 'pi/2'"
     if isinstance(answer, str):
         return _parse_angle(answer, what, example)
     number = read_number(answer, what, example)
@@ -626,7 +680,7 @@ def read_angle(answer: object) -> Angle | Feedback:
 
 
 def _parse_angle(text: str, what: str, example: str) -> Angle | Feedback:
-    match = _ANGLE_TEXT.match(text)
+    match = _ANGLE_TEXT.match(text.replace("−", "-"))  # the typographic minus, as printed
     if not match or not (match["number"] or match["pi"]):
         return expected(what, example, text, "which does not read as an angle")
     number = float(match["number"]) if match["number"] else 1.0

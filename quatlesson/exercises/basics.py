@@ -21,6 +21,7 @@ import math
 import numpy as np
 
 from quatlesson.exercises.answers import (
+    ANGLE_RULE,
     close,
     expected,
     find_mistake,
@@ -32,6 +33,7 @@ from quatlesson.exercises.answers import (
     read_point2d,
     read_quaternion,
     read_vector3,
+    rotation_match,
     same_up_to_sign,
     verdict,
 )
@@ -431,8 +433,8 @@ SAMPLE_ANGLE = 2 * math.atan2(np.linalg.norm(SAMPLE_Q.vector), SAMPLE_Q.w)
 @exercise(
     "sample-question",
     task="What rotation does q = 0.707 + 0.707j represent? Give (axis, angle).",
-    accepts="((0, 1, 0), 90) with the angle in degrees or radians (pi/2), or any equal "
-    "rotation such as ((0, -1, 0), -90)",
+    accepts="((0, 1, 0), 90), the angle in degrees or as text such as 'pi/2', or any equal "
+    "rotation such as ((0, -1, 0), -90); " + ANGLE_RULE,
     mistakes="45°, the factor 2 forgotten; the axis (0, 0.707, 0) not normalised; the axis "
     "given as 4 numbers; a wrong axis",
 )
@@ -449,16 +451,20 @@ def judge_sample_question(answer: object) -> Feedback:
     if isinstance(reading, Feedback):
         return reading
     axis, angle = reading
-    if _is_rotation(axis / np.linalg.norm(axis), angle, SAMPLE_Q.normalized()):
+    note = rotation_match(axis, angle, SAMPLE_Q.normalized())
+    if note is not None:
         if not is_unit(axis):
             return _SAMPLE_NOT_NORMALISED
-        return Feedback(True, "A 90° turn about the y axis: θ = 2·atan2(|v|, w), axis = v / |v|.")
-    if is_unit(axis) and _is_rotation(
-        axis, angle, Quaternion.from_axis_angle(SAMPLE_AXIS, 45, degrees=True)
-    ):
+        return Feedback(
+            True, "A 90° turn about the y axis: θ = 2·atan2(|v|, w), axis = v / |v|." + note
+        )
+    half = Quaternion.from_axis_angle(SAMPLE_AXIS, 45, degrees=True)
+    note = rotation_match(axis, angle, half)
+    if is_unit(axis) and note is not None:
         return mistake(
             "the factor 2 forgotten",
-            "q = cos(θ/2) + sin(θ/2)(axis): the angle you read from w is θ/2, half the rotation.",
+            "q = cos(θ/2) + sin(θ/2)(axis): the angle you read from w is θ/2, half the rotation."
+            + note,
         )
     if not is_unit(axis):
         return _SAMPLE_NOT_NORMALISED
@@ -473,12 +479,3 @@ _SAMPLE_NOT_NORMALISED = mistake(
     "an axis not normalised",
     "The vector part is sin(θ/2) times the axis: divide it by its length to get a unit axis.",
 )
-
-
-def _is_rotation(axis: np.ndarray, angle, q: Quaternion) -> bool:
-    """True when (axis, angle), the angle read in either unit it allows, is the rotation q."""
-    unit_axis = axis / np.linalg.norm(axis)
-    return any(
-        same_up_to_sign(Quaternion.from_axis_angle(unit_axis, radians), q)
-        for radians in angle.candidates()
-    )

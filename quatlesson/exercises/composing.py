@@ -6,13 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from quatlesson.exercises.answers import (
-    Angle,
-    is_unit,
-    mistake,
-    read_axis_angle,
-    same_up_to_sign,
-)
+from quatlesson.exercises.answers import is_unit, mistake, read_axis_angle, rotation_match
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import exercise
 from quatlesson.exercises.rotating import Mistake, judge_quaternion
@@ -23,24 +17,13 @@ QUARTER_Y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
 QUARTER_Z = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
 
 
-def rotation_of(axis: object, angle: Angle) -> list[Quaternion]:
-    """The rotations an ``(axis, angle)`` answer may mean: the angle read in radians and,
-    when its unit was not said, in degrees too. The axis is normalised here.
-
-    Examples
-    --------
-    >>> [str(q) for q in rotation_of((0, 0, 2), Angle(180.0, "degrees"))]
-    ['k']
-    """
-    return [Quaternion.from_axis_angle(axis, radians) for radians in angle.candidates()]
-
-
 def judge_axis_angle(
     answer: object, right: Quaternion, praise: str, mistakes: Sequence[Mistake]
 ) -> Feedback:
     """Judge an ``(axis, angle)`` answer against the rotation ``right`` (any equivalent
     pair counts: ``(-axis, -angle)``, or the angle plus a whole turn), naming the
-    rotations that classic mistakes give. The axis must be a unit vector.
+    rotations that classic mistakes give. The axis must be a unit vector. A bare number
+    is degrees (radians only as :class:`~quatlesson.exercises.answers.Angle` says).
 
     Examples
     --------
@@ -48,23 +31,26 @@ def judge_axis_angle(
     True
     >>> judge_axis_angle(((0, 0, 1), -270), QUARTER_Z, "Right.", []).correct
     True
+    >>> print(judge_axis_angle(((0, 0, 1), 1.5708), QUARTER_Z, "Right.", []))
+    ✓ Correct. Right. (Read as radians: 1.5708 rad = 90°.)
     """
     read = read_axis_angle(answer)
     if isinstance(read, Feedback):
         return read
     axis, angle = read
-    meanings = rotation_of(axis, angle)
-    if any(same_up_to_sign(q, right) for q in meanings):
+    note = rotation_match(axis, angle, right)
+    if note is not None:
         if not is_unit(axis):
             return mistake(
                 "the axis not normalised",
                 "The direction and angle are right, but give the axis as a unit vector: "
                 "divide it by its length.",
             )
-        return Feedback(True, praise)
+        return Feedback(True, praise + note)
     for value, looks_like, how_to_think in mistakes:
-        if any(same_up_to_sign(q, value) for q in meanings):
-            return mistake(looks_like, how_to_think)
+        note = rotation_match(axis, angle, value)
+        if note is not None:
+            return mistake(looks_like, how_to_think + note)
     return Feedback(
         False,
         "That is a different rotation. Read the axis and angle off q: "

@@ -33,6 +33,7 @@ import numpy as np
 from quatlesson.alternatives import from_euler
 from quatlesson.animation import angle_between
 from quatlesson.exercises.answers import (
+    ANGLE_RULE,
     close,
     find_mistake,
     mistake,
@@ -551,7 +552,7 @@ def _roll_gives(roll_radians: float) -> Quaternion:
     task="Euler angles yaw, pitch, roll (intrinsic z-y'-x''). With pitch = 90°, yaw = 40° "
     "and roll = 0 give some orientation. Which roll, with yaw = 0 and pitch = 90°, gives "
     "the same orientation?",
-    accepts="an angle: a number (degrees or radians) or text such as '-40°' or '-2*pi/9'",
+    accepts="an angle: a number of degrees, or text such as '-40°' or '-2*pi/9'; " + ANGLE_RULE,
     mistakes="+40° (the sign); 0 (no roll can do it)",
 )
 def judge_gimbal_lock(answer: object) -> Feedback:
@@ -569,22 +570,23 @@ def judge_gimbal_lock(answer: object) -> Feedback:
     angle = read_angle(answer)
     if isinstance(angle, Feedback):
         return angle
-    rolls = angle.candidates()
-    if any(same_up_to_sign(_roll_gives(r), GIMBAL_TARGET) for r in rolls):
+    note = angle.match(lambda roll: same_up_to_sign(_roll_gives(roll), GIMBAL_TARGET))
+    if note is not None:
         return Feedback(
             True,
             "At pitch 90° the roll axis has been turned onto the yaw axis (pointing down it), "
             "so roll -40° does what yaw 40° does: yaw and roll are one degree of freedom "
-            "there. That is gimbal lock.",
+            "there. That is gimbal lock." + note,
         )
     opposite = from_euler(-GIMBAL_YAW, 90, 0, degrees=True)
-    if any(same_up_to_sign(_roll_gives(r), opposite) for r in rolls):
+    note = angle.match(lambda roll: same_up_to_sign(_roll_gives(roll), opposite))
+    if note is not None:
         return mistake(
             "the right size with the wrong sign",
             "At pitch +90° the roll axis (the object's x) points along -z, so a roll turns "
-            "it the other way round z from a yaw.",
+            "it the other way round z from a yaw." + note,
         )
-    if any(abs(math.remainder(r, 2 * math.pi)) < 1e-3 for r in rolls):
+    if angle.match(lambda roll: abs(math.remainder(roll, 2 * math.pi)) < 1e-3) is not None:
         return mistake(
             "no roll at all",
             "Roll 0 leaves the orientation of yaw 0, pitch 90°. Move the roll slider in the "

@@ -166,8 +166,9 @@ def judge_read_identity(answer: object) -> Feedback:
         angle = read[1]
     if isinstance(angle, Feedback):
         return angle
-    if _no_turn(angle):
-        return Feedback(True, praise)
+    note = _no_turn(angle)
+    if note is not None:
+        return Feedback(True, praise + note)
     return mistake(
         "a turn by something",
         "q = 1 has w = 1 = cos(θ/2) and v = 0 = sin(θ/2)·axis: what angle has sine 0 and cosine 1?",
@@ -182,13 +183,10 @@ def _no_axis(axis: object) -> bool:
     return not isinstance(numbers, Feedback) and not np.any(numbers)
 
 
-def _no_turn(angle: Angle) -> bool:
-    """True when the angle is a whole number of full turns, in some reading of its unit."""
-    for radians in angle.candidates():
-        turns = radians / (2 * math.pi)
-        if abs(turns - round(turns)) * 2 * math.pi <= 1e-3:
-            return True
-    return False
+def _no_turn(angle: Angle) -> str | None:
+    """The note of the reading (see :class:`Angle`) in which the angle is a whole number of
+    turns, or None if it is not."""
+    return angle.match(lambda radians: abs(math.remainder(radians, 2 * math.pi)) <= 1e-3)
 
 
 def quiz_ids() -> list[str]:
