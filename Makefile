@@ -10,7 +10,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Strict nbval needs stable output: a fixed hash seed, no outside matplotlib backend.
 RUN := env -u MPLBACKEND PYTHONHASHSEED=0
 
-.PHONY: lab test notebooks student slides handout venv clean
+.PHONY: lab test notebooks student slides handout grade venv clean
 
 venv: $(STAMP)
 
@@ -42,6 +42,10 @@ slides: $(STAMP)
 # One archive for students: the student notebooks, the package, the environment files.
 handout: student
 	$(BIN)/python tools/make_handout.py student handout
+
+# Grade handed-in notebooks: make grade SUBMISSIONS=folder [GRADES=grades] [GRADE_ARGS=--jobs=2]
+grade: $(STAMP)
+	$(RUN) $(BIN)/python -m quatlesson.course.grade $(SUBMISSIONS) --grades $(or $(GRADES),grades) $(GRADE_ARGS)
 
 clean:
 	rm -rf $(VENV) student slides handout

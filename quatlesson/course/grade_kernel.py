@@ -1,0 +1,206 @@
+"""Running one submitted notebook, top to bottom, in a fresh kernel with limits.
+
+The notebook is copied into a scratch folder of its own, which is the kernel's working
+folder, and deleted afterwards; nothing else is copied there. The kernel
+(:mod:`quatlesson.course.limited_kernel`) has a memory limit and a minimal environment (no
+tokens or passwords of the teacher's). From outside, the grader limits each cell's time,
+the whole notebook's time and the size of the output it may send. After each exercise cell
+that ran without an error, a probe cell (:mod:`quatlesson.course.grade_probe`) sends the
+answer's value as JSON. What the notebook prints is never believed, and stored outputs are
+never read: only errors, and the probe's JSON, are kept.
+
+Examples
+--------
+>>> limits = Limits(cell_seconds=5)
+>>> limits.cell_seconds, limits.memory_mb
+(5, 2048)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import queue
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from quatlesson.course.grade_probe import ANSWER_MIME, probe_code
+from quatlesson.course.grade_submissions import exercise_calls
+
+KERNEL_NAME = "quatlesson-grader"
+
+#: What the grader records when the probe sent no answer (the notebook broke the probe).
+NOTHING_SENT = json.dumps({"type": "other", "description": "no answer sent by the kernel"})
+
+#: The only variables of the teacher's environment the kernel gets.
+KEPT_ENVIRONMENT = ("PATH", "HOME", "LANG", "LC_ALL", "LC_CTYPE", "TZ")
+
+
+@dataclass(frozen=True)
+class Limits:
+    """How much one submission may take: time per cell and per notebook (seconds), memory
+    (MB of address space), output (MB sent by the kernel) and the size of a file it writes."""
+
+    cell_seconds: float = 60
+    notebook_seconds: float = 300
+    memory_mb: int = 2048
+    output_mb: float = 20
+    file_mb: int = 100
+
+
+@dataclass
+class Run:
+    """What running one notebook gave: per exercise id, the probe's JSON or the error its
+    cell raised; the notes on what went wrong; how long it took."""
+
+    answers: dict[str, str] = field(default_factory=dict)
+    errors: dict[str, str] = field(default_factory=dict)
+    notes: list[str] = field(default_factory=list)
+    stopped: str = ""
+    seconds: float = 0.0
+
+
+class Stopped(Exception):
+    """The notebook had to be stopped (time, output, a dead kernel); the message says why."""
+
+
+def write_kernel_spec(folder: Path, limits: Limits) -> Path:
+    """Write the kernel spec of the limited kernel into ``folder``; return ``folder``.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     spec = write_kernel_spec(Path(folder), Limits())
+    ...     "--memory-mb" in (spec / KERNEL_NAME / "kernel.json").read_text()
+    True
+    """
+    argv = [sys.executable, "-m", "quatlesson.course.limited_kernel"]
+    argv += ["--memory-mb", str(limits.memory_mb), "--file-mb", str(limits.file_mb)]
+    # CPU time as a last resort: the grader stops the notebook at its wall-clock limit.
+    argv += ["--cpu-seconds", str(int(limits.notebook_seconds) + 30), "-f", "{connection_file}"]
+    spec = {"argv": argv, "display_name": "quatlesson grader", "language": "python"}
+    (folder / KERNEL_NAME).mkdir(parents=True, exist_ok=True)
+    (folder / KERNEL_NAME / "kernel.json").write_text(json.dumps(spec, indent=1))
+    return folder
+
+
+def kernel_environment(scratch: Path) -> dict[str, str]:
+    """The environment of a grading kernel: a few of the teacher's variables, one thread
+    for numpy (kernels run side by side), a fixed hash seed, temporary files in scratch."""
+    kept = {name: os.environ[name] for name in KEPT_ENVIRONMENT if name in os.environ}
+    threads = {name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
+    return kept | threads | {"PYTHONHASHSEED": "0", "TMPDIR": str(scratch)}
+
+
+def run_notebook(path: Path, cells: list[str], limits: Limits, spec_folder: Path) -> Run:
+    """Run ``cells`` (the code cells of the notebook at ``path``) in a fresh limited kernel,
+    in a scratch copy of the notebook, and collect each exercise's answer or error."""
+    from jupyter_client.kernelspec import KernelSpecManager
+    from jupyter_client.manager import KernelManager
+
+    run = Run()
+    started = time.monotonic()
+    scratch = Path(tempfile.mkdtemp(prefix="quatlesson-grade-"))
+    manager = KernelManager(
+        kernel_name=KERNEL_NAME,
+        kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(spec_folder)]),
+    )
+    try:
+        shutil.copyfile(path, scratch / path.name)
+        # What the kernel writes to its own stdout and stderr (not to the notebook) is dropped.
+        manager.start_kernel(
+            cwd=str(scratch),
+            env=kernel_environment(scratch),
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        client = manager.client()
+        client.start_channels()
+        try:
+            client.wait_for_ready(timeout=60)
+            _run_cells(client, manager, cells, limits, run, started)
+        finally:
+            client.stop_channels()
+    except Stopped as reason:
+        run.stopped = str(reason)
+    except RuntimeError as error:  # the kernel did not start or died while starting
+        run.stopped = f"the kernel did not start ({error})"
+    finally:
+        manager.shutdown_kernel(now=True)  # kills its whole process group
+        shutil.rmtree(scratch, ignore_errors=True)  # the student may have emptied it already
+    run.seconds = time.monotonic() - started
+    return run
+
+
+def _run_cells(client, manager, cells, limits: Limits, run: Run, started: float) -> None:
+    budget = _OutputBudget(limits.output_mb)
+    notebook_deadline = started + limits.notebook_seconds
+    for number, code in enumerate(cells, start=1):
+        where = f"code cell {number}"
+        deadline = min(time.monotonic() + limits.cell_seconds, notebook_deadline)
+        try:
+            error, _ = _execute(client, manager, code, deadline, budget)
+            calls = exercise_calls(code)
+            for id, argument in calls:
+                # The last cell of an exercise counts, as the last one run in the notebook.
+                run.answers.pop(id, None), run.errors.pop(id, None)
+                if error:
+                    run.errors[id] = error
+                    continue
+                _, answer = _execute(client, manager, probe_code(argument), deadline, budget)
+                run.answers[id] = answer if isinstance(answer, str) else NOTHING_SENT
+            if error and not calls:
+                run.notes.append(f"{where}: {error}")
+        except Stopped as reason:
+            raise Stopped(f"stopped at {where}: {reason}") from None
+
+
+class _OutputBudget:
+    """Counts the characters of output a kernel sends; past the limit the notebook stops."""
+
+    def __init__(self, megabytes: float) -> None:
+        self.left = megabytes * 1_000_000
+        self.megabytes = megabytes
+
+    def spend(self, content: dict) -> None:
+        self.left -= sum(len(value) for value in _texts(content))
+        if self.left < 0:
+            raise Stopped(f"it printed more than {self.megabytes:g} MB of output")
+
+
+def _texts(content: dict) -> list[str]:
+    texts = [content.get("text", "")] + list(content.get("traceback", []))
+    texts += [str(value) for value in content.get("data", {}).values()]
+    return [text for text in texts if isinstance(text, str)]
+
+
+def _execute(client, manager, code: str, deadline: float, budget: _OutputBudget):
+    """Run ``code``; return (its error as "Name: message" or "", the probe's JSON or None)."""
+    message_id = client.execute(code, allow_stdin=False)
+    error, answer = "", None
+    while True:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            raise Stopped("it ran past the time limit")
+        try:
+            message = client.get_iopub_msg(timeout=min(left, 0.5))
+        except queue.Empty:
+            if not manager.is_alive():
+                raise Stopped("the kernel died (the code crashed or exited Python)") from None
+            continue
+        if message["parent_header"].get("msg_id") != message_id:
+            continue
+        kind, content = message["msg_type"], message["content"]
+        budget.spend(content)
+        if kind == "error":
+            error = f"{content.get('ename', 'Error')}: {content.get('evalue', '')}"[:300]
+        elif kind == "display_data" and ANSWER_MIME in content.get("data", {}):
+            answer = content["data"][ANSWER_MIME]
+        elif kind == "status" and content.get("execution_state") == "idle":
+            return error, answer

@@ -1,0 +1,254 @@
+"""What ``make grade`` writes: ``grades.csv``, ``report.html`` and the terminal's summary.
+
+* ``grades.csv``: one row per student: ``student``, one column per exercise (1 or 0),
+  ``total`` and ``notes`` (what went wrong with a submission, if anything);
+* ``report.html``: per exercise, the share of the class that got it right, with a bar
+  chart (inline SVG, so it opens offline), and the named mistakes counted
+  ("18 of 60: the order reversed"); per student, each verdict with the checker's message,
+  which is the feedback to send them.
+
+A file already there is never overwritten: the new ones then go into a folder named after
+the time, inside the grades folder, and the summary says where.
+
+Examples
+--------
+>>> print(spreadsheet_safe("=HYPERLINK()"))
+'=HYPERLINK()
+"""
+
+from __future__ import annotations
+
+import csv
+import html
+from collections import Counter
+from datetime import datetime
+from pathlib import Path
+
+from quatlesson.course.grade_verdicts import Graded, Verdict
+
+NOT_SUBMITTED = Verdict(False, "Not submitted.", "missing")
+
+
+# ----- one row per student ---------------------------------------------------------------
+
+
+def exercise_columns(graded: list[Graded], teacher: dict[str, list[str]]) -> list[str]:
+    """The exercise ids of every teacher's notebook some submission is a copy of, in order.
+
+    Examples
+    --------
+    >>> exercise_columns([Graded("ann", "ann.ipynb", "b.ipynb")], {"a.ipynb": ["x"],
+    ...                  "b.ipynb": ["y", "z"]})
+    ['y', 'z']
+    """
+    used = {one.notebook for one in graded}
+    return [id for notebook, ids in teacher.items() if notebook in used for id in ids]
+
+
+def by_student(graded: list[Graded], teacher: dict[str, list[str]]) -> dict[str, Graded]:
+    """The submissions of each student merged into one: all their verdicts and notes.
+
+    A notebook that others handed in and this student did not gets a note and 0s.
+    """
+    students: dict[str, Graded] = {}
+    for one in graded:
+        merged = students.setdefault(one.student, Graded(one.student, ""))
+        merged.verdicts.update(one.verdicts)
+        merged.notes += one.notes
+        merged.seconds += one.seconds
+    handed_in = [notebook for notebook in teacher if notebook in {g.notebook for g in graded}]
+    for student, merged in students.items():
+        theirs = {one.notebook for one in graded if one.student == student}
+        for notebook in handed_in:
+            if notebook not in theirs:
+                merged.notes.append(f"no submission of {notebook}")
+                merged.verdicts |= {id: NOT_SUBMITTED for id in teacher[notebook]}
+    return students
+
+
+def total(student: Graded) -> int:
+    """The number of exercises right."""
+    return sum(verdict.correct for verdict in student.verdicts.values())
+
+
+def spreadsheet_safe(text: str) -> str:
+    """Text for a CSV cell that a spreadsheet will not run as a formula (a file name
+    such as ``=cmd.ipynb`` is the student's choice)."""
+    return "'" + text if text[:1] in ("=", "+", "-", "@") else text
+
+
+def write_csv(path: Path, students: dict[str, Graded], columns: list[str]) -> None:
+    """Write ``grades.csv``: student, 1 or 0 per exercise, total, notes."""
+    with path.open("w", newline="", encoding="utf-8") as file:
+        writer = csv.writer(file)
+        writer.writerow(["student", *columns, "total", "notes"])
+        for name, student in students.items():
+            marks = [int(student.verdicts.get(id, NOT_SUBMITTED).correct) for id in columns]
+            notes = spreadsheet_safe("; ".join(student.notes))
+            writer.writerow([spreadsheet_safe(name), *marks, total(student), notes])
+
+
+# ----- the report ------------------------------------------------------------------------
+
+
+def mistake_counts(students: dict[str, Graded], exercise_id: str) -> list[tuple[str, int]]:
+    """How many students gave each kind of wrong answer to one exercise, most first:
+    each named mistake, then the unnamed kinds (not answered, an error, ...).
+
+    Examples
+    --------
+    >>> wrong = Verdict(False, "...", mistake="the order reversed")
+    >>> mistake_counts({"a": Graded("a", "", verdicts={"x": wrong})}, "x")
+    [('the order reversed', 1)]
+    """
+    kinds: Counter[str] = Counter()
+    for student in students.values():
+        verdict = student.verdicts.get(exercise_id, NOT_SUBMITTED)
+        if not verdict.correct:
+            kinds[verdict.mistake or _unnamed(verdict)] += 1
+    return kinds.most_common()
+
+
+def _unnamed(verdict: Verdict) -> str:
+    return {
+        "answered": "a wrong answer of no known kind",
+        "not answered": "(not answered)",
+        "error": "(the cell raised an error)",
+        "missing": "(no exercise cell, or not submitted)",
+        "not run": "(not run: the notebook was stopped)",
+        "unreadable": "(an answer the grader could not read)",
+    }.get(verdict.status, verdict.status)
+
+
+def bar_chart(shares: list[tuple[str, float]]) -> str:
+    """An inline SVG bar chart: one bar per exercise, the share of the class right.
+
+    Examples
+    --------
+    >>> bar_chart([("compose", 0.5)]).startswith("<svg")
+    True
+    """
+    row, label_width, bar_width = 22, 210, 300
+    height = row * len(shares) + 10
+    parts = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{label_width + bar_width + 60}" '
+        f'height="{height}" role="img" aria-label="share of the class right, per exercise">'
+    ]
+    for number, (label, share) in enumerate(shares):
+        y = 5 + number * row
+        parts += [
+            f'<text x="{label_width - 6}" y="{y + 15}" text-anchor="end" '
+            f'font-size="13">{html.escape(label)}</text>',
+            f'<rect x="{label_width}" y="{y + 3}" width="{bar_width}" height="15" fill="#eee"/>',
+            f'<rect x="{label_width}" y="{y + 3}" width="{bar_width * share:.1f}" height="15" '
+            'fill="#1a7f37"/>',
+            f'<text x="{label_width + bar_width + 6}" y="{y + 15}" font-size="13">'
+            f"{share:.0%}</text>",
+        ]
+    return "\n".join(parts + ["</svg>"])
+
+
+def report_html(students: dict[str, Graded], columns: list[str], tasks: dict[str, str]) -> str:
+    """The whole report, as one HTML page (everything the students wrote is escaped)."""
+    count = len(students)
+    right = {id: sum(s.verdicts.get(id, NOT_SUBMITTED).correct for s in students.values())
+             for id in columns}  # fmt: skip
+    page = [
+        "<!DOCTYPE html>",
+        '<html lang="en"><head><meta charset="utf-8"><title>Grades</title>',
+        "<style>body{font-family:sans-serif;max-width:60em;margin:auto}"
+        "td,th{padding:2px 8px;text-align:left;vertical-align:top}"
+        ".right{color:#1a7f37}.wrong{color:#cf222e}</style></head><body>",
+        f"<h1>Grades of {count} students</h1>",
+        f"<p>Written {datetime.now():%Y-%m-%d %H:%M}. "
+        f"Average {sum(map(total, students.values())) / max(count, 1):.1f} of {len(columns)} "
+        "exercises right.</p>",
+        "<h2>The class, exercise by exercise</h2>",
+        bar_chart([(id, right[id] / max(count, 1)) for id in columns]),
+    ]
+    for id in columns:
+        page += [
+            f"<h3><code>{html.escape(id)}</code>: {right[id]} of {count} right</h3>",
+            f"<p>{html.escape(tasks.get(id, ''))}</p><ul>",
+            *(
+                f"<li>{number} of {count}: {html.escape(kind)}</li>"
+                for kind, number in mistake_counts(students, id)
+            ),
+            "</ul>",
+        ]
+    page.append("<h2>Each student: the feedback to send</h2>")
+    for name, student in students.items():
+        page += _student_section(name, student, columns)
+    return "\n".join(page + ["</body></html>"]) + "\n"
+
+
+def _student_section(name: str, student: Graded, columns: list[str]) -> list[str]:
+    rows = []
+    for id in columns:
+        verdict = student.verdicts.get(id, NOT_SUBMITTED)
+        mark = '<td class="right">✓</td>' if verdict.correct else '<td class="wrong">✗</td>'
+        rows.append(f"<tr><td><code>{html.escape(id)}</code></td>{mark}"
+                    f"<td>{html.escape(verdict.message)}</td></tr>")  # fmt: skip
+    notes = "".join(f"<li>{html.escape(note)}</li>" for note in student.notes)
+    return [
+        f"<h3>{html.escape(name)}: {total(student)} of {len(columns)}</h3>",
+        f"<ul>{notes}</ul>" if notes else "",
+        "<table>",
+        *rows,
+        "</table>",
+    ]
+
+
+# ----- writing, never over a teacher's files ---------------------------------------------
+
+
+def output_folder(grades: Path, now: datetime | None = None) -> Path:
+    """``grades`` itself, or a new folder in it named after the time when ``grades.csv`` or
+    ``report.html`` is there already (so no earlier grading is lost).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     _ = (Path(folder) / "grades.csv").write_text("kept")
+    ...     output_folder(Path(folder), datetime(2026, 12, 16, 14, 5)).name
+    '2026-12-16T14-05-00'
+    """
+    if not any((grades / name).exists() for name in ("grades.csv", "report.html")):
+        return grades
+    stamp = f"{now or datetime.now():%Y-%m-%dT%H-%M-%S}"
+    folder, number = grades / stamp, 2
+    while folder.exists():
+        folder, number = grades / f"{stamp}-{number}", number + 1
+    return folder
+
+
+def write_reports(graded: list[Graded], teacher: dict[str, list[str]], grades: Path) -> Path:
+    """Write ``grades.csv`` and ``report.html``; return the folder they are in."""
+    from quatlesson.exercises import all_exercises
+
+    folder = output_folder(grades)
+    folder.mkdir(parents=True, exist_ok=True)
+    students = by_student(graded, teacher)
+    columns = exercise_columns(graded, teacher)
+    tasks = {found.id: found.task for found in all_exercises()}
+    write_csv(folder / "grades.csv", students, columns)
+    (folder / "report.html").write_text(report_html(students, columns, tasks), encoding="utf-8")
+    return folder
+
+
+def summary(graded: list[Graded], teacher: dict[str, list[str]], seconds: float,
+            folder: Path) -> str:  # fmt: skip
+    """The few lines printed at the end: who, how well, what went wrong, where it is."""
+    students = by_student(graded, teacher)
+    columns = exercise_columns(graded, teacher)
+    totals = [total(student) for student in students.values()]
+    troubled = [name for name, student in students.items() if student.notes]
+    lines = [
+        f"Graded {len(graded)} submissions of {len(students)} students in {seconds:.0f} s: "
+        f"average {sum(totals) / max(len(totals), 1):.1f} of {len(columns)} exercises right.",
+    ]
+    if troubled:
+        lines.append(f"With notes (see grades.csv): {', '.join(troubled)}.")
+    lines.append(f"Wrote {folder / 'grades.csv'} and {folder / 'report.html'}.")
+    return "\n".join(lines)
