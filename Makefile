@@ -10,7 +10,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Strict nbval needs stable output: a fixed hash seed, no outside matplotlib backend.
 RUN := env -u MPLBACKEND PYTHONHASHSEED=0
 
-.PHONY: lab test notebooks student slides handout grade venv clean
+.PHONY: lab teach test notebooks student slides handout grade venv clean
 
 venv: $(STAMP)
 
@@ -21,8 +21,14 @@ $(STAMP): pyproject.toml constraints.txt
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test,slides]'
 	touch $(STAMP)
 
+# The learner's edition, built (or updated, never over the learner's changes) in learn/.
 # LAB_ARGS adds JupyterLab options, e.g. make lab LAB_ARGS=--port=9999
 lab: $(STAMP)
+	$(BIN)/python -m quatlesson.course.editions learner notebooks learn
+	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) learn/00_start_here.ipynb
+
+# The teacher's edition: notebooks/ itself, with the solutions.
+teach: $(STAMP)
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) notebooks/00_start_here.ipynb
 
 test: $(STAMP)
@@ -31,9 +37,9 @@ test: $(STAMP)
 notebooks: $(STAMP)
 	$(RUN) $(BIN)/python tools/execute_notebooks.py notebooks/*.ipynb
 
-# The student version of every notebook: solutions removed, in student/.
+# The student's edition of every notebook: solutions removed, none on request, in student/.
 student: $(STAMP)
-	$(BIN)/python -m quatlesson.student_version notebooks student
+	$(BIN)/python -m quatlesson.course.editions student notebooks student
 
 # A static reveal.js deck per notebook, with outputs, in slides/ (works offline).
 slides: $(STAMP)

@@ -1,4 +1,5 @@
-"""Exercise checkers: ``check(exercise_id, answer)`` returns a ``Feedback``.
+"""Exercise checkers: ``check(exercise_id, answer)`` returns a ``Feedback``; ``hint(id)``,
+``solution(id)`` and ``progress()`` help a student working alone (see ``self_study``).
 
 Each part of the course registers its exercises in a module of its own here; importing
 this package imports them all.
@@ -21,6 +22,16 @@ from quatlesson.exercises import alternatives, problem_set  # noqa: F401  (noteb
 
 # isort: on
 from quatlesson.exercises.feedback import Feedback
-from quatlesson.exercises.registry import Exercise, all_exercises, check, exercise
+from quatlesson.exercises.registry import Exercise, all_exercises, exercise
+from quatlesson.exercises.self_study import check, hint, progress, solution
 
-__all__ = ["Exercise", "Feedback", "all_exercises", "check", "exercise"]
+__all__ = [
+    "Exercise",
+    "Feedback",
+    "all_exercises",
+    "check",
+    "exercise",
+    "hint",
+    "progress",
+    "solution",
+]

@@ -1,0 +1,619 @@
+"""The course's three editions, built from the one source in ``notebooks/``.
+
+- The **teacher's edition** is ``notebooks/`` itself: every exercise cell holds its
+  solution between nbgrader's markers, and the stored outputs show it checked::
+
+      ### BEGIN SOLUTION
+      answer = (1 + 2j) * 1j
+      ### END SOLUTION
+      check("rotate-2d", answer)
+
+- The **learner's edition** (``make lab``, in ``learn/``) and the **student's edition**
+  (``make student``, in ``student/``) have each solution region replaced, at the same
+  indentation, by::
+
+      # YOUR CODE HERE: replace ... by your answer
+      answer = ...
+      check("rotate-2d", answer)
+
+  and that cell's outputs cleared. ``check`` reads ``answer = ...`` as "not answered yet"
+  (a verdict, not an error), so Run All goes through every cell. The outputs of the cells
+  that show ``progress(...)`` are cleared too: the teacher's copy shows every exercise done.
+  Every other cell, and every other line of the file, is left as it was.
+
+Each edition folder holds ``.quatlesson/edition.json``, which says which edition it is and
+which exercises each notebook has. The learner's edition also keeps there the worked
+solutions (``solutions.json``, read by ``solution(id)``, never shown in a notebook) and
+what it last built (``built.json``). Its ``progress.json`` is the learner's own record of
+the exercises done; a build never touches it.
+
+**No learner's work is ever lost.** Building the learner's edition again (every
+``make lab``) compares each notebook's cells with those it last wrote there:
+
+- a notebook the learner never changed is refreshed when the course's version changed;
+- a notebook the learner changed is never overwritten; when the course's version changed
+  too, the new one is written beside it, as ``NAME.course-update.ipynb``, and one line says so;
+- a notebook new in the course is added, and one the learner deleted is restored;
+- only the cells count (their kind and text): running a notebook without editing it
+  leaves it "unchanged", since its outputs come back by running it again.
+
+Usage::
+
+    python -m quatlesson.course.editions learner notebooks learn
+    python -m quatlesson.course.editions student notebooks student
+
+Teachers who use nbgrader can import ``notebooks/`` as it is: the markers are nbgrader's.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+BEGIN = "### BEGIN SOLUTION"
+END = "### END SOLUTION"
+STUB = ("# YOUR CODE HERE: replace ... by your answer", "answer = ...")
+
+STATE_FOLDER = ".quatlesson"  # a dot folder: JupyterLab's file browser does not show it
+EDITION_FILE = "edition.json"
+SOLUTIONS_FILE = "solutions.json"
+BUILT_FILE = "built.json"
+PROGRESS_FILE = "progress.json"
+UPDATE_MARK = ".course-update"
+EDITIONS = ("learner", "student", "teacher")
+
+_BEGIN_LINE = re.compile(r"^(?P<indent>\s*)#+\s*BEGIN SOLUTION\s*$")
+_END_LINE = re.compile(r"^\s*#+\s*END SOLUTION\s*$")
+_CHECK_CALL = re.compile(r"""\bcheck\(\s*["'](?P<id>[^"']+)["']""")
+_PROGRESS_CALL = re.compile(r"\bprogress\(")
+
+
+class SolutionMarkerError(ValueError):
+    """The solution markers of a cell do not pair up, or a solution has no ``check`` call."""
+
+
+# ----- one cell ----------------------------------------------------------------------------
+
+
+def has_solution(source: str) -> bool:
+    """True when the code contains a solution marker (BEGIN or END).
+
+    Examples
+    --------
+    >>> has_solution("### BEGIN SOLUTION\\nx = 1\\n### END SOLUTION\\n")
+    True
+    >>> has_solution("print('### BEGIN SOLUTION')")
+    False
+    """
+    return any(_BEGIN_LINE.match(line) or _END_LINE.match(line) for line in source.splitlines())
+
+
+def _regions(source: str) -> list[tuple[str, str | None, str]]:
+    """Split one cell's code into (kind, indent, line) with kind "code", "begin" or "inside".
+
+    The END line itself is dropped. Raises SolutionMarkerError when markers do not pair up.
+    """
+    lines: list[tuple[str, str | None, str]] = []
+    opened_at = None  # line number of the BEGIN of the region we are in, if any
+    for number, line in enumerate(source.splitlines(keepends=True), start=1):
+        begin, end = _BEGIN_LINE.match(line), _END_LINE.match(line)
+        if begin and opened_at is not None:
+            raise SolutionMarkerError(
+                f"{BEGIN} at line {number} is inside the solution opened at line {opened_at}: "
+                "regions cannot be nested"
+            )
+        if begin:
+            opened_at = number
+            lines.append(("begin", begin["indent"], line))
+        elif end and opened_at is None:
+            raise SolutionMarkerError(f"{END} at line {number} has no {BEGIN} before it")
+        elif end:
+            opened_at = None
+        else:
+            lines.append(("inside" if opened_at is not None else "code", None, line))
+    if opened_at is not None:
+        raise SolutionMarkerError(f"{BEGIN} at line {opened_at} is never closed by {END}")
+    return lines
+
+
+def remove_solutions(source: str) -> str:
+    """Replace each solution region of one cell's code by the stub, keeping its indentation.
+
+    Parameters
+    ----------
+    source : str
+        The code of one cell.
+
+    Returns
+    -------
+    str
+        The code with every region from ``### BEGIN SOLUTION`` to ``### END SOLUTION``
+        (markers included) replaced by the two lines of :data:`STUB`.
+
+    Raises
+    ------
+    SolutionMarkerError
+        For a BEGIN inside a region, a BEGIN never closed, or an END without a BEGIN;
+        the message gives the line number within the cell.
+
+    Examples
+    --------
+    >>> code = "### BEGIN SOLUTION\\nanswer = 2 * 16\\n### END SOLUTION\\ncheck('a', answer)"
+    >>> print(remove_solutions(code))
+    # YOUR CODE HERE: replace ... by your answer
+    answer = ...
+    check('a', answer)
+    """
+    kept = []
+    for kind, indent, line in _regions(source):
+        if kind == "begin":
+            kept.extend(indent + stub_line + "\n" for stub_line in STUB)
+        elif kind == "code":
+            kept.append(line)
+    text = "".join(kept)
+    # A cell that ended with the END marker ends with the stub, with no newline after it.
+    ends_in_region = source.splitlines() and _END_LINE.match(source.splitlines()[-1])
+    return text.rstrip("\n") if ends_in_region and not source.endswith("\n") else text
+
+
+def solution_code(source: str) -> str:
+    """The code inside the solution regions of one cell, markers left out.
+
+    Examples
+    --------
+    >>> code = "### BEGIN SOLUTION\\nanswer = 32\\n### END SOLUTION\\ncheck('a', answer)"
+    >>> print(solution_code(code))
+    answer = 32
+    """
+    inside = [line for kind, _, line in _regions(source) if kind == "inside"]
+    return "".join(inside).rstrip("\n")
+
+
+def exercise_of(source: str) -> str | None:
+    """The exercise id of the first ``check("id", ...)`` call in a cell, or None.
+
+    Examples
+    --------
+    >>> exercise_of('answer = 1\\ncheck("dot-product", answer)')
+    'dot-product'
+    """
+    found = _CHECK_CALL.search(source)
+    return found["id"] if found else None
+
+
+# ----- one notebook ------------------------------------------------------------------------
+
+
+def _source_text(cell: dict) -> str:
+    source = cell.get("source", "")
+    return "".join(source) if isinstance(source, list) else source
+
+
+def _set_source(cell: dict, text: str) -> None:
+    """Store ``text`` the way the cell stored its source: one string or a list of lines."""
+    if isinstance(cell.get("source"), list):
+        cell["source"] = text.splitlines(keepends=True)
+    else:
+        cell["source"] = text
+
+
+def _code_cells(notebook: dict) -> list[tuple[int, dict, str]]:
+    cells = enumerate(notebook.get("cells", []))
+    return [(n, cell, _source_text(cell)) for n, cell in cells if cell.get("cell_type") == "code"]
+
+
+def solution_cells(notebook: dict) -> list[int]:
+    """The indices of the code cells that contain solution markers.
+
+    Examples
+    --------
+    >>> notebook = {"cells": [
+    ...     {"cell_type": "markdown", "source": "### BEGIN SOLUTION"},
+    ...     {"cell_type": "code", "source": "### BEGIN SOLUTION\\nx = 1\\n### END SOLUTION"},
+    ... ]}
+    >>> solution_cells(notebook)
+    [1]
+    """
+    return [index for index, _, source in _code_cells(notebook) if has_solution(source)]
+
+
+def exercise_cells(notebook: dict) -> dict[str, int]:
+    """{exercise id: cell index} of the exercise cells, in either form (solution or stub).
+
+    Examples
+    --------
+    >>> stub = "\\n".join(STUB) + '\\ncheck("dot-product", answer)'
+    >>> exercise_cells({"cells": [{"cell_type": "code", "source": stub}]})
+    {'dot-product': 0}
+    """
+    found = {}
+    for index, _, source in _code_cells(notebook):
+        if has_solution(source) or STUB[0] in source:
+            exercise = exercise_of(source)
+            if exercise is not None:
+                found.setdefault(exercise, index)
+    return found
+
+
+def make_edition_notebook(notebook: dict, name: str = "notebook") -> dict[str, str]:
+    """Make a notebook (a dict as read from its JSON) into its learner's or student's edition.
+
+    In place: each solution cell gets the stub, no outputs and no execution count, and so
+    does the output of each cell calling ``progress(``. Returns the solutions taken out,
+    {exercise id: solution code}. ``name`` is used in error messages.
+
+    Raises
+    ------
+    SolutionMarkerError
+        When the markers of a cell do not pair up, or a solution cell has no
+        ``check("id", ...)`` call; the message names the notebook, the cell and its first line.
+
+    Examples
+    --------
+    >>> notebook = {"cells": [{"cell_type": "code", "execution_count": 3, "outputs": ["x"],
+    ...     "metadata": {}, "source": "### BEGIN SOLUTION\\nanswer = 32\\n### END SOLUTION\\n"
+    ...     "check('dot-product', answer)"}]}
+    >>> make_edition_notebook(notebook)
+    {'dot-product': 'answer = 32'}
+    >>> cell = notebook["cells"][0]
+    >>> print(cell["source"])
+    # YOUR CODE HERE: replace ... by your answer
+    answer = ...
+    check('dot-product', answer)
+    >>> cell["outputs"], cell["execution_count"]
+    ([], None)
+    """
+    solutions = {}
+    for index, cell, source in _code_cells(notebook):
+        if has_solution(source):
+            try:
+                stubbed = remove_solutions(source)  # first: are the markers right?
+                exercise = exercise_of(source)
+                if exercise is None:
+                    raise SolutionMarkerError(
+                        'the cell has a solution but no check("exercise-id", answer) call'
+                    )
+                solutions[exercise] = solution_code(source)
+                _set_source(cell, stubbed)
+            except SolutionMarkerError as error:
+                first_line = source.splitlines()[0] if source.strip() else ""
+                raise SolutionMarkerError(
+                    f"{name}: cell {index} (first line {first_line!r}): {error}"
+                ) from None
+        elif not _PROGRESS_CALL.search(source):
+            continue
+        cell["outputs"] = []
+        cell["execution_count"] = None
+    return solutions
+
+
+def edition_text(text: str, name: str = "notebook") -> tuple[str, dict[str, str]]:
+    """The edition of a notebook file's text, in the same JSON layout, and its solutions.
+
+    A notebook with nothing to change comes back exactly as it was.
+
+    Examples
+    --------
+    >>> text = '{\\n "cells": [],\\n "nbformat": 4\\n}\\n'
+    >>> edition_text(text) == (text, {})
+    True
+    """
+    notebook = _parse(text, name)
+    original = json.dumps(notebook)
+    solutions = make_edition_notebook(notebook, name)
+    if json.dumps(notebook) == original:
+        return text, solutions
+    return _dump_like(notebook, text), solutions
+
+
+def _parse(text: str, name: str) -> dict:
+    try:
+        notebook = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise ValueError(f"{name} is not a notebook (not valid JSON: {error})") from None
+    if not isinstance(notebook, dict):
+        raise ValueError(f"{name} is not a notebook (its JSON is not an object)")
+    return notebook
+
+
+def _dump_like(notebook: dict, original: str) -> str:
+    """Write ``notebook`` as JSON with the indentation, escaping and final newline of
+    ``original`` (key order is the one read, so it is kept too)."""
+    second_line = original.split("\n", 2)[1] if original.count("\n") >= 2 else ""
+    indent = len(second_line) - len(second_line.lstrip(" ")) or 1
+    ascii_only = original.isascii() and "\\u" in original
+    text = json.dumps(notebook, indent=indent, ensure_ascii=ascii_only)
+    return text + "\n" if original.endswith("\n") else text
+
+
+def cells_digest(text: str) -> str | None:
+    """A fingerprint of a notebook's cells (kind and text), or None if it is not a notebook.
+
+    Outputs, execution counts and metadata do not count: running a notebook leaves it the
+    same, editing a cell does not.
+
+    Examples
+    --------
+    >>> ran = '{"cells": [{"cell_type": "code", "source": "1", "outputs": ["1"]}]}'
+    >>> cells_digest(ran) == cells_digest('{"cells": [{"cell_type": "code", "source": "1"}]}')
+    True
+    >>> cells_digest("not json") is None
+    True
+    """
+    try:
+        cells = json.loads(text)["cells"]
+        content = [[cell["cell_type"], _source_text(cell)] for cell in cells]
+    except (ValueError, KeyError, TypeError):
+        return None
+    return hashlib.sha256(json.dumps(content).encode("utf-8")).hexdigest()
+
+
+# ----- the course, read once ---------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class EditionNotebook:
+    """One notebook's edition: its file text, its solutions, its exercise ids in order."""
+
+    text: str
+    solutions: dict[str, str]
+    exercises: list[str]
+
+
+def read_course(source_dir: Path | str) -> dict[str, EditionNotebook]:
+    """The edition of every ``*.ipynb`` in ``source_dir``, by file name, all checked first.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     read_course(folder)
+    {}
+    """
+    source_dir = Path(source_dir)
+    if not source_dir.is_dir():
+        raise FileNotFoundError(f"no folder of notebooks at {source_dir}")
+    course = {}
+    for path in sorted(source_dir.glob("*.ipynb")):
+        text, solutions = edition_text(path.read_text(encoding="utf-8"), str(path))
+        exercises = list(exercise_cells(_parse(text, str(path))))
+        course[path.name] = EditionNotebook(text, solutions, exercises)
+    return course
+
+
+def _exercise_map(course: dict[str, EditionNotebook]) -> dict[str, list[str]]:
+    return {Path(name).stem: notebook.exercises for name, notebook in course.items()}
+
+
+def _write_json(path: Path, data: object) -> None:
+    """Write JSON through a temporary file, so a reader never sees half a file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(json.dumps(data, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+    partial.replace(path)
+
+
+def _check_target(source_dir: Path, target_dir: Path) -> None:
+    if target_dir.resolve() == source_dir.resolve():
+        raise ValueError(
+            f"an edition must go to a folder of its own, not over the solutions in {source_dir}"
+        )
+
+
+def _write_marker(target_dir: Path, edition: str, course: dict[str, EditionNotebook]) -> None:
+    marker = {"edition": edition, "exercises": _exercise_map(course)}
+    _write_json(target_dir / STATE_FOLDER / EDITION_FILE, marker)
+
+
+# ----- the student's edition ---------------------------------------------------------------
+
+
+def write_student_edition(source_dir: Path | str, target_dir: Path | str) -> list[Path]:
+    """Write the student's edition of every notebook of ``source_dir`` into ``target_dir``.
+
+    Every notebook is checked before anything is written, so a marker error leaves the
+    target folder as it was. The target is rewritten every time: it is for handing out,
+    not for working in. No solutions are written anywhere.
+
+    Returns
+    -------
+    list of Path
+        The notebooks written, in name order.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     write_student_edition(folder, Path(folder) / "student")
+    []
+    """
+    source_dir, target_dir = Path(source_dir), Path(target_dir)
+    course = read_course(source_dir)
+    _check_target(source_dir, target_dir)
+    written = []
+    for name, notebook in course.items():
+        target = target_dir / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_text(notebook.text, encoding="utf-8")
+        written.append(target)
+    _write_marker(target_dir, "student", course)
+    return written
+
+
+# ----- the learner's edition ---------------------------------------------------------------
+
+
+def build_learner_edition(source_dir: Path | str, target_dir: Path | str) -> list[str]:
+    """Build or update the learner's edition in ``target_dir``, never losing their work.
+
+    See the module's docstring for what happens to each notebook. The worked solutions go
+    to ``target_dir/.quatlesson/solutions.json``; ``progress.json`` is not touched.
+
+    Returns
+    -------
+    list of str
+        One line for each notebook that needs the learner's attention (a course update
+        written beside their own), then a one-line summary.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     summary = build_learner_edition(folder, Path(folder) / "learn")[-1]
+    >>> print(summary.split(": ", 1)[1])
+    the learner's edition, 0 notebooks (nothing changed)
+    """
+    source_dir, target_dir = Path(source_dir), Path(target_dir)
+    course = read_course(source_dir)
+    _check_target(source_dir, target_dir)
+    built = _read_built(target_dir)
+    lines, counts = [], {}
+    for name, notebook in course.items():
+        what, record, line = _update_one(target_dir, name, notebook.text, built.get(name))
+        built[name] = record
+        counts[what] = counts.get(what, 0) + 1
+        if line:
+            lines.append(line)
+    solutions = {
+        exercise: {"notebook": Path(name).stem, "code": code}
+        for name, notebook in course.items()
+        for exercise, code in notebook.solutions.items()
+    }
+    _write_json(target_dir / STATE_FOLDER / SOLUTIONS_FILE, solutions)
+    _write_json(target_dir / STATE_FOLDER / BUILT_FILE, built)
+    _write_marker(target_dir, "learner", course)
+    done = ", ".join(f"{n} {what}" for what, n in counts.items() if what != "kept")
+    summary = f"{len(course)} notebooks ({done or 'nothing changed'})"
+    lines.append(f"{target_dir}: the learner's edition, {summary}")
+    return lines
+
+
+def _read_built(target_dir: Path) -> dict[str, dict]:
+    """What the last build wrote: {name: {"written": digest, "course": digest}}.
+
+    A missing or unreadable record counts as "nothing known", which keeps every notebook
+    already there as the learner's own: the safe side.
+    """
+    try:
+        built = json.loads((target_dir / STATE_FOLDER / BUILT_FILE).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return built if isinstance(built, dict) else {}
+
+
+def _update_one(target_dir: Path, name: str, text: str, record: object) -> tuple[str, dict, str]:
+    """Bring one notebook of the learner's edition up to date.
+
+    Returns what happened ("added", "restored", "refreshed", "kept", "updated beside"), the
+    new record for built.json, and a line for the learner when they must know.
+    """
+    record = record if isinstance(record, dict) else {}
+    path = target_dir / name
+    new = cells_digest(text)
+    if not path.exists():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+        return ("restored" if record else "added"), {"written": new, "course": new}, ""
+    current = cells_digest(path.read_text(encoding="utf-8", errors="replace"))
+    changed_by_learner = current is None or current != record.get("written")
+    changed_by_course = new != record.get("course")
+    if not changed_by_learner:
+        if changed_by_course:
+            path.write_text(text, encoding="utf-8")
+            return "refreshed", {"written": new, "course": new}, ""
+        return "kept", record, ""
+    if not changed_by_course or current == new:
+        return "kept", {"written": record.get("written", current), "course": new}, ""
+    beside = _free_name(path)
+    beside.write_text(text, encoding="utf-8")
+    line = f"{path} has your changes, so the course's new version of it is beside it: {beside.name}"
+    return "updated beside", {"written": record.get("written"), "course": new}, line
+
+
+def _free_name(path: Path) -> Path:
+    """``NAME.course-update.ipynb``, or ``NAME.course-update-2.ipynb`` if that is taken..."""
+    number = 1
+    while True:
+        mark = UPDATE_MARK if number == 1 else f"{UPDATE_MARK}-{number}"
+        candidate = path.with_name(f"{path.stem}{mark}{path.suffix}")
+        if not candidate.exists():
+            return candidate
+        number += 1
+
+
+# ----- which edition a folder holds (used by hint, solution, progress) ---------------------
+
+
+@dataclass(frozen=True)
+class Edition:
+    """The edition a folder holds, and its exercises by notebook (file stem, in order)."""
+
+    kind: str
+    folder: Path
+    exercises: dict[str, list[str]]
+
+
+def read_edition(folder: Path | str) -> Edition:
+    """Which edition ``folder`` holds, from its ``.quatlesson/edition.json``.
+
+    Without that file (``notebooks/`` itself, or a hand-out's copy) the notebooks of the
+    folder are read: with solutions in them it is the teacher's edition, else the student's.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     read_edition(folder).kind
+    'student'
+    """
+    folder = Path(folder)
+    try:
+        marker = json.loads((folder / STATE_FOLDER / EDITION_FILE).read_text(encoding="utf-8"))
+        if marker["edition"] in EDITIONS and isinstance(marker["exercises"], dict):
+            return Edition(marker["edition"], folder, marker["exercises"])
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    exercises, solutions = {}, False
+    for path in sorted(folder.glob("*.ipynb")):
+        if UPDATE_MARK in path.name:
+            continue
+        try:
+            notebook = json.loads(path.read_text(encoding="utf-8"))
+            exercises[path.stem] = list(exercise_cells(notebook))
+            solutions = solutions or bool(solution_cells(notebook))
+        except (OSError, ValueError, AttributeError, TypeError):
+            continue  # not a notebook: it has no exercises
+    return Edition("teacher" if solutions else "student", folder, exercises)
+
+
+# ----- command line ------------------------------------------------------------------------
+
+USAGE = "usage: python -m quatlesson.course.editions {learner|student} SOURCE_DIR TARGET_DIR"
+
+
+def main(arguments: list[str] | None = None) -> int:
+    """Command line: ``python -m quatlesson.course.editions learner|student SOURCE TARGET``."""
+    arguments = sys.argv[1:] if arguments is None else arguments
+    if len(arguments) != 3 or arguments[0] not in ("learner", "student"):
+        print(USAGE, file=sys.stderr)
+        return 2
+    edition, source, target = arguments
+    try:
+        if edition == "learner":
+            lines = build_learner_edition(source, target)
+        else:
+            written = write_student_edition(source, target)
+            lines = [f"{target}: the student's edition, {len(written)} notebooks"]
+    except (ValueError, FileNotFoundError) as error:
+        print(f"editions: {error}", file=sys.stderr)
+        return 1
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

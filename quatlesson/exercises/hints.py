@@ -1,0 +1,204 @@
+"""The hints of every exercise, two or three steps each, in the order ``hint(id)`` gives them.
+
+A hint points the way and never gives the answer: a test reads every hint with its
+exercise's own checker and fails if any of them would pass.
+"""
+
+from __future__ import annotations
+
+HINTS: dict[str, tuple[str, ...]] = {
+    # ----- 00 start here
+    "dot-product": (
+        "Multiply the matching parts of u and v: first with first, second with second, "
+        "third with third.",
+        "Then add those three products: a dot product is one number, not a vector.",
+        "In code: np.dot(u, v), or sum(a * b for a, b in zip(u, v)).",
+    ),
+    "cross-product": (
+        "The cross product of two 3D vectors is a vector perpendicular to both.",
+        "Its x part is u_y v_z - u_z v_y; the y and z parts follow by turning the letters "
+        "x -> y -> z -> x.",
+        "In code: np.cross(u, v). The order matters: v × u is the opposite vector.",
+    ),
+    # ----- 01 complex numbers
+    "rotate-2d": (
+        "Write the point as a complex number: x + iy.",
+        "A turn by θ counterclockwise is a multiplication by e^(iθ). What number is e^(iθ) "
+        "for a quarter turn?",
+        "In code: cmath.exp(1j * math.radians(90)) is that number; multiply the point by it.",
+    ),
+    "turn-by-45": (
+        "Multiplying by e^(iθ) turns every point of the plane by θ.",
+        "cmath and math take angles in radians: math.radians converts degrees.",
+        "cmath.exp(1j * angle) gives e^(i·angle) as a Python complex number.",
+    ),
+    "undo-quarter-turn": (
+        "Undoing a turn by 90° is a turn by -90°, the other way round.",
+        "Or: you want the number z with i·z = 1, that is z = 1 / i.",
+        "In Python, i is written 1j.",
+    ),
+    # ----- 02 the i, j, k rules
+    "q1-plus-q2": (
+        "Quaternions add part by part, like vectors: w with w, i with i, j with j, k with k.",
+        "Write both as four numbers (w, x, y, z) and add the four pairs.",
+        "Do not copy the sum printed on the lecture page: check each part yourself.",
+    ),
+    "ij-products": (
+        "Hamilton's rules: i² = j² = k² = ijk = -1.",
+        "Along the cycle i -> j -> k -> i, the product of two neighbours is the third one, "
+        "with a plus sign; against the cycle, with a minus sign.",
+        'In code, with `from quatlesson import i, j, k`: a dict {"ij": i * j, ...} '
+        "with all six products.",
+    ),
+    "ijk-product": (
+        "Multiply from the left: first i times j, then that result times k.",
+        "Use the rule for i times j, then the rule for a unit times itself.",
+    ),
+    "inverse-q1": (
+        "The inverse satisfies q q⁻¹ = 1; for a quaternion, q⁻¹ = q* / |q|².",
+        "The conjugate q* flips the sign of the i, j and k parts; |q|² is the sum of the "
+        "squares of the four parts.",
+        "Divide each part of the conjugate by |q1|².",
+    ),
+    # ----- 03 rotating a point
+    "other-quaternion": (
+        "In p' = q p q*, q appears twice: what happens if both q's change sign?",
+        "Change the sign of all four parts of q.",
+    ),
+    "axis-angle-quaternion": (
+        "First make the axis a unit vector: divide it by its length.",
+        "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k): mind the half angle.",
+        "math.cos and math.sin take radians: use math.radians(90) / 2.",
+    ),
+    "rotate-point": (
+        "Write the point as a pure quaternion, p = x i + y j + z k (Quaternion.from_point).",
+        "Make q for 90° about z: Quaternion.from_axis_angle with degrees=True.",
+        "Compute q p q* (q first, its conjugate last); the vector part of the result is the "
+        "turned point.",
+    ),
+    "half-turn-x": (
+        "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k): use the half angle.",
+        "For θ = 180°, θ/2 = 90°. What are cos 90° and sin 90°?",
+        "The axis is x, so only the i part is there beside the w part.",
+    ),
+    "rotate-diagonal": (
+        "Make the axis (1, 1, 1) a unit vector first.",
+        "Build q from that axis and the angle (mind the half angle), then compute q p q* "
+        "with p = 1i + 2j + 3k.",
+        "Or in one line: Quaternion.from_axis_angle(axis, 120, degrees=True).rotate(point).",
+    ),
+    # ----- 04 composing rotations
+    "compose": (
+        "Write q_x and q_y, the quaternions of 90° about x and of 90° about y.",
+        "'First q1, then q2' is the single quaternion q2 q1: the one applied first stands "
+        "on the right.",
+        "Multiply them in that order.",
+    ),
+    "undo-composition": (
+        "'First q1, then q2' is one quaternion, q = q2 q1.",
+        "Undoing a rotation is its inverse; for a unit quaternion that is its conjugate.",
+        "The conjugate of a product reverses the order: (q2 q1)* = q1* q2*.",
+    ),
+    "composed-axis-angle": (
+        "Turning about z first, then about x, is the single quaternion q_x q_z (the first "
+        "one on the right).",
+        "Read the rotation off q: θ = 2·atan2(|v|, w) and the axis is v / |v|.",
+        "Or ask q itself: q.to_axis_angle(degrees=True).",
+    ),
+    # ----- 05 the sample question
+    "sample-question": (
+        "0.707 is √2/2 rounded, so |q| is not exactly 1: normalise q first.",
+        "The angle is θ = 2·atan2(|v|, w), where v is the vector part of q.",
+        "The axis is v / |v|. Give (axis, angle).",
+    ),
+    "read-identity": (
+        "q = 1 has no vector part: v is the zero vector.",
+        "θ = 2·atan2(|v|, w): what angle is that, and does the axis matter then?",
+        "If any axis will do, give None as the axis.",
+    ),
+    "read-half-turn": (
+        "Write q as w + xi + yj + zk: here w = 0.",
+        "θ = 2·atan2(|v|, w); w = 0 means cos(θ/2) = 0.",
+        "The axis is v / |v|.",
+    ),
+    "read-minus-q": (
+        "-q is the same rotation as q: you may read it with every sign flipped.",
+        "Normalise first (0.707 is rounded), then θ = 2·atan2(|v|, w) and axis = v / |v|.",
+    ),
+    "read-third-turn": (
+        "Here |q| = 1 already, and the vector part has three equal parts.",
+        "θ = 2·atan2(|v|, w), with |v| the length of the vector part.",
+        "The axis is v / |v|: a unit vector along the diagonal.",
+    ),
+    "read-not-unit": (
+        "|q| is not 1 here: normalise first (divide every part by |q|).",
+        "Then θ = 2·atan2(|v|, w) and the axis is v / |v|.",
+    ),
+    # ----- 06 animation and the alternatives
+    "alt-constant-speed": (
+        "Slerp turns at constant speed: every frame turns by the same angle.",
+        "Count the steps between the frames from t = 0 to t = 1.",
+        "Divide the whole angle by the number of steps.",
+    ),
+    "alt-euler-to-quaternion": (
+        "Intrinsic z-y'-x'' angles give the quaternion q_z(yaw) q_y(pitch) q_x(roll).",
+        "A pitch of 0 gives q_y = 1: only the yaw about z and the roll about x are left.",
+        "Build both with Quaternion.from_axis_angle and multiply them in that order.",
+    ),
+    "alt-repair-quaternion": (
+        "A rotation quaternion must have norm 1: compute |q| from its four parts.",
+        "Divide every part by |q| (q.normalized() does it).",
+    ),
+    # ----- 07 the problem set
+    "ps-complex-2d": (
+        "Write the point as a complex number x + yj.",
+        "Multiply by e^(iθ), with θ in radians (math.radians converts degrees).",
+        "The new point is the real and imaginary parts of the product.",
+    ),
+    "ps-inverse": (
+        "q⁻¹ = q* / |q|²: the conjugate, divided by the squared norm.",
+        "q* flips the sign of the i, j and k parts; |q|² is the sum of the four squares.",
+        "Check your answer: q times it must give 1.",
+    ),
+    "ps-vector-to-vector": (
+        "The smallest rotation turns about an axis perpendicular to both directions: u × v.",
+        "Its angle is the angle between u and v: cos θ = u·v / (|u| |v|).",
+        "Build q from that axis and that angle (Quaternion.from_axis_angle normalises the "
+        "axis for you).",
+    ),
+    "ps-composition-order": (
+        "First about x, then about y: one quaternion, q_y q_x (the first on the right).",
+        "Turn the point with it: q p q*, or q.rotate(point).",
+        "Check by hand: turn the point one step at a time and compare.",
+    ),
+    "ps-sequence-of-turns": (
+        "About fixed axes, each new turn multiplies on the left.",
+        "So three turns, first x, then y, then z, make q_z q_y q_x.",
+    ),
+    "ps-read-rotation": (
+        "Its w is negative: you may read -q instead, which is the same rotation.",
+        "θ = 2·atan2(|v|, w), with |v| the length of the vector part.",
+        "The axis is v / |v|. Give (axis, angle in degrees).",
+    ),
+    "ps-undo-rotation": (
+        "The point was turned by q: now = q before q*.",
+        "Undo it with the inverse rotation, q* now q.",
+        "q is a unit quaternion, so its inverse is its conjugate: q.conjugate().rotate(...).",
+    ),
+    "ps-slerp-halfway": (
+        "Normalise both quaternions first: 0.707 is rounded.",
+        "Shortest path: when q0·q1 < 0, use -q1 instead (the same orientation).",
+        "Halfway along the arc is slerp(q0, q1, 0.5).",
+    ),
+    "ps-gimbal-lock": (
+        "At pitch = 90°, yaw and roll turn about the same line: only a combination of "
+        "the two matters.",
+        "Try it: compare from_euler for the given angles with from_euler for yaw = 0 and "
+        "a few rolls (up to the sign of the quaternion).",
+        "Mind the sign: at pitch = +90° the yaw and the roll turn in opposite senses.",
+    ),
+    "ps-small-step": (
+        "Doing s sixty times is s to the power 60, which must be q.",
+        "So s = q ** (1 / 60); or build s from the same axis and a sixtieth of the angle.",
+    ),
+}

@@ -1,0 +1,278 @@
+"""Working alone: ``hint(id)``, ``solution(id)``, ``progress()``, and a ``check`` that keeps
+a record of what is done.
+
+Which edition of the course a notebook belongs to is read from the kernel's working
+folder, which is the notebook's own folder (see :func:`quatlesson.course.editions.read_edition`):
+
+- in the **learner's edition** (``learn/``), every ``check`` that says correct is recorded
+  in ``progress.json`` there, and ``solution(id)`` shows the worked solution;
+- in the **student's** and the **teacher's** edition nothing is written to disk:
+  ``progress()`` counts this kernel's correct checks, and ``solution(id)`` says the
+  solutions are not part of the edition (the teacher's edition has them in its cells).
+
+None of these functions raises on what a student types: a wrong id, a number or None
+gets a message saying what is expected.
+
+Examples
+--------
+>>> print(hint("dot-product"))  # doctest: +ELLIPSIS
+Hint 1 of 3 for 'dot-product': Multiply the matching parts of u and v...
+>>> print(hint(None))
+hint needs an exercise id, as text such as 'dot-product'; got None.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+from pathlib import Path
+
+from quatlesson.course.editions import (
+    PROGRESS_FILE,
+    SOLUTIONS_FILE,
+    STATE_FOLDER,
+    Edition,
+    read_edition,
+)
+from quatlesson.exercises import registry
+from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.hints import HINTS
+
+
+class Note:
+    """A message shown in a notebook as plain text (no quotes around it).
+
+    Examples
+    --------
+    >>> Note("Hint 1 of 2: look at the signs.")
+    Hint 1 of 2: look at the signs.
+    """
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+    def __str__(self) -> str:
+        return self.text
+
+    def __repr__(self) -> str:
+        return self.text
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Note) and other.text == self.text
+
+
+# What this kernel has seen: hints given, exercises checked correct, notes already said.
+_hints_given: dict[str, int] = {}
+_done_this_session: dict[str, None] = {}  # a dict keeps the order they were done in
+_said: set[str] = set()
+
+
+def _edition() -> Edition:
+    return read_edition(Path.cwd())
+
+
+def _known_id(exercise_id: object, asked_by: str) -> tuple[str | None, Note | None]:
+    """(the id, None) when it names an exercise, else (None, a message saying what is wrong)."""
+    known = [found.id for found in registry.all_exercises()]
+    if not isinstance(exercise_id, str):
+        return None, Note(
+            f"{asked_by} needs an exercise id, as text such as {known[0]!r}; got {exercise_id!r}."
+        )
+    if exercise_id in known:
+        return exercise_id, None
+    close = difflib.get_close_matches(exercise_id, known, n=3)
+    suggestion = f" Did you mean {' or '.join(map(repr, close))}?" if close else ""
+    return None, Note(
+        f"There is no exercise {exercise_id!r}.{suggestion} "
+        f"The id is the text in the exercise cell's check(...) line, e.g. {known[0]!r}."
+    )
+
+
+# ----- check, recording -------------------------------------------------------------------
+
+
+def check(exercise_id: str, answer: object) -> Feedback:
+    """Judge ``answer`` (see :func:`quatlesson.exercises.registry.check`) and, when it is
+    correct, record the exercise as done. Never raises.
+
+    Examples
+    --------
+    >>> check("dot-product", 32).correct
+    True
+    >>> print(check("dot-product", ...))  # doctest: +ELLIPSIS
+    … Not answered yet. ...
+    """
+    feedback = registry.check(exercise_id, answer)
+    if feedback.correct:
+        _done_this_session[exercise_id] = None
+        edition = _edition()
+        if edition.kind == "learner":
+            _record(edition.folder / PROGRESS_FILE, exercise_id)
+    return feedback
+
+
+def _say_once(text: str) -> None:
+    if text not in _said:
+        _said.add(text)
+        print(text)
+
+
+def _read_progress(path: Path) -> list[str]:
+    """The exercises recorded as done in ``path``; a missing or broken file gives [].
+
+    A file that cannot be read as ``{"done": [ids...]}`` is kept aside (renamed to
+    ``progress.unreadable.json``, so nothing is lost) and a note says so, once.
+    """
+    if not path.exists():
+        return []
+    try:
+        done = json.loads(path.read_text(encoding="utf-8"))["done"]
+        if isinstance(done, list) and all(isinstance(item, str) for item in done):
+            return done
+        problem = "its list of exercises done is not a list of exercise ids"
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        problem = f"{type(error).__name__}: {error}"
+    aside = path.with_name("progress.unreadable.json")
+    try:
+        path.replace(aside)
+        kept = f" It is kept as {aside.name}."
+    except OSError:
+        kept = ""
+    _say_once(
+        f"(Your progress file {path.name} could not be read ({problem}).{kept} "
+        "Starting a new record of your progress.)"
+    )
+    return []
+
+
+def _record(path: Path, exercise_id: str) -> None:
+    """Add ``exercise_id`` to the progress file; a file that cannot be written only says so."""
+    done = _read_progress(path)
+    if exercise_id in done:
+        return
+    try:
+        partial = path.with_name(path.name + ".partial")
+        text = json.dumps({"done": [*done, exercise_id]}, indent=1)
+        partial.write_text(text + "\n", encoding="utf-8")
+        partial.replace(path)
+    except OSError as error:
+        _say_once(f"(Your progress could not be saved in {path}: {error}.)")
+
+
+# ----- hint, solution ---------------------------------------------------------------------
+
+
+def hint(exercise_id: str) -> Note:
+    """The next hint for an exercise: each call gives one more, never the answer.
+
+    Examples
+    --------
+    >>> print(hint("other-quaternion"))  # doctest: +ELLIPSIS
+    Hint 1 of 2 for 'other-quaternion': In p' = q p q*, q appears twice...
+    >>> print(hint(3))
+    hint needs an exercise id, as text such as 'dot-product'; got 3.
+    """
+    exercise, problem = _known_id(exercise_id, "hint")
+    if problem:
+        return problem
+    steps = HINTS.get(exercise, ())
+    if not steps:
+        return Note(f"There are no hints for {exercise!r} yet.")
+    given = _hints_given.get(exercise, 0)
+    if given < len(steps):
+        _hints_given[exercise] = given + 1
+        return Note(f"Hint {given + 1} of {len(steps)} for {exercise!r}: {steps[given]}")
+    listed = "\n".join(f"{number}. {step}" for number, step in enumerate(steps, start=1))
+    more = (
+        f"\nsolution({exercise!r}) shows the worked solution."
+        if _edition().kind == "learner"
+        else ""
+    )
+    return Note(f"That was every hint for {exercise!r}:\n{listed}{more}")
+
+
+def solution(exercise_id: str) -> Note:
+    """The worked solution of an exercise, in the learner's edition only.
+
+    Examples
+    --------
+    >>> print(solution(None))
+    solution needs an exercise id, as text such as 'dot-product'; got None.
+    """
+    exercise, problem = _known_id(exercise_id, "solution")
+    if problem:
+        return problem
+    edition = _edition()
+    if edition.kind == "teacher":
+        return Note(
+            f"This is the teacher's edition: the solution of {exercise!r} is in its exercise "
+            "cell, between ### BEGIN SOLUTION and ### END SOLUTION."
+        )
+    if edition.kind != "learner":
+        return Note(
+            "Solutions are not part of this edition of the course (the student's edition). "
+            f"hint({exercise!r}) gives hints, one step at a time."
+        )
+    path = edition.folder / STATE_FOLDER / SOLUTIONS_FILE
+    try:
+        found = json.loads(path.read_text(encoding="utf-8"))[exercise]
+        code, notebook = found["code"], found["notebook"]
+    except KeyError:
+        return Note(f"This edition has no worked solution for {exercise!r}.")
+    except (OSError, ValueError, TypeError) as error:
+        return Note(
+            f"The solutions file {path} could not be read ({type(error).__name__}); "
+            "`make lab` builds it again."
+        )
+    task = {found.id: found for found in registry.all_exercises()}[exercise]
+    return Note(
+        f"Worked solution of {exercise!r} ({notebook}). {task.task}\n\n{code}\n\n"
+        f"The checker accepts {task.accepts}. Put this in the exercise cell and run it."
+    )
+
+
+# ----- progress ---------------------------------------------------------------------------
+
+
+def progress(notebook: str | None = None) -> Note:
+    """Which exercises are done: per notebook, or for one notebook (its name, no .ipynb).
+
+    Examples
+    --------
+    >>> print(progress(7))
+    progress takes a notebook's name, such as '03_rotating_a_point', or nothing; got 7.
+    """
+    edition = _edition()
+    done = set(_done_this_session)
+    if edition.kind == "learner":
+        done |= set(_read_progress(edition.folder / PROGRESS_FILE))
+    if notebook is None:
+        names = list(edition.exercises)
+    elif isinstance(notebook, str) and notebook.removesuffix(".ipynb") in edition.exercises:
+        names = [notebook.removesuffix(".ipynb")]
+    elif isinstance(notebook, str):
+        known = ", ".join(edition.exercises) or "none here"
+        return Note(f"There is no notebook {notebook!r} in this edition. Notebooks: {known}.")
+    else:
+        return Note(
+            "progress takes a notebook's name, such as '03_rotating_a_point', or nothing; "
+            f"got {notebook!r}."
+        )
+    lines = [_where(edition)]
+    lines += [_notebook_line(name, edition.exercises[name], done) for name in names]
+    return Note("\n".join(lines))
+
+
+def _where(edition: Edition) -> str:
+    if edition.kind == "learner":
+        return f"Your progress (recorded in {PROGRESS_FILE} beside your notebooks):"
+    return (
+        f"Exercises checked correct since the kernel started (the {edition.kind}'s edition "
+        "keeps no record on disk):"
+    )
+
+
+def _notebook_line(name: str, exercises: list[str], done: set[str]) -> str:
+    marks = "  ".join(("✓ " if exercise in done else "· ") + exercise for exercise in exercises)
+    count = sum(exercise in done for exercise in exercises)
+    return f"{name}: {count} of {len(exercises)} done   {marks}".rstrip()
