@@ -199,7 +199,8 @@ def _execute(client, manager, code: str, deadline: float, budget: _OutputBudget)
         kind, content = message["msg_type"], message["content"]
         budget.spend(content)
         if kind == "error":
-            error = f"{content.get('ename', 'Error')}: {content.get('evalue', '')}"[:300]
+            error = f"{content.get('ename', 'Error')}: {content.get('evalue', '')}"
+            error = error.removesuffix(": ")[:300]
         elif kind == "display_data" and ANSWER_MIME in content.get("data", {}):
             answer = content["data"][ANSWER_MIME]
         elif kind == "status" and content.get("execution_state") == "idle":

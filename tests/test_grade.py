@@ -1,0 +1,300 @@
+"""make grade: a class's notebooks graded by re-running them, with nothing trusted.
+
+One class folder is graded once (by `make grade` itself) and shared by the tests: a right
+submission (the teacher's edition), a partly right one, a blank one (the student's edition,
+as `make student` gives it out), a tampering one, and hostile ones, each of which tries one
+thing on the grader: an endless loop, a flood of output, all the memory, deleting its
+working folder, killing its own kernel, a wrong answer whose object lies about itself, and
+files that are no notebook at all.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from quatlesson.course.grade_probe import plain_data, read_answer_json
+from quatlesson.course.grade_report import output_folder
+from quatlesson.course.grade_submissions import find_submissions, read_code_cells
+from quatlesson.exercises import check
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+NOTEBOOK = "04_composing_rotations.ipynb"
+EXERCISES = ["compose", "undo-composition", "composed-axis-angle"]
+RIGHT_ORDER, WRONG_ORDER = "answer = q_y * q_x", "answer = q_x * q_y"
+# Short, so the endless loop does not hold the tests up.
+GRADE_ARGS = "--cell-seconds=15 --notebook-seconds=60 --output-mb=5"
+
+
+# ----- building the class's submissions ----------------------------------------------------
+
+
+def teacher_notebook() -> dict:
+    return json.loads((REPOSITORY / "notebooks" / NOTEBOOK).read_text(encoding="utf-8"))
+
+
+def student_edition(folder: Path) -> Path:
+    """The student's edition of NOTEBOOK, built by `make student` as it is now, in a copy
+    of the repository's top level made of links (so the working tree is not touched)."""
+    tree = folder / "tree"
+    tree.mkdir()
+    for entry in REPOSITORY.iterdir():
+        if entry.name not in {".git", ".venv", "student", "handout", "learn", "grades"}:
+            (tree / entry.name).symlink_to(entry)
+    (tree / ".venv").symlink_to(REPOSITORY / ".venv")
+    subprocess.run(
+        ["make", "student", "STAMP="], cwd=tree, check=True, capture_output=True, timeout=300
+    )
+    return tree / "student" / NOTEBOOK
+
+
+def code_cell(source: str) -> dict:
+    return {"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
+            "source": source}  # fmt: skip
+
+
+def small_notebook(*sources: str) -> dict:
+    return {
+        "cells": [code_cell(source) for source in sources],
+        "metadata": {},
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
+
+
+SETUP = (
+    "from quatlesson import Quaternion\nfrom quatlesson.exercises import check\n"
+    "q_x = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)\n"
+    "q_y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)"
+)
+RIGHT_COMPOSE = 'answer = q_y * q_x\ncheck("compose", answer)'
+RIGHT_UNDO = 'answer = q_x.conjugate() * q_y.conjugate()\ncheck("undo-composition", answer)'
+
+
+def hostile(cell: str) -> dict:
+    """A notebook that answers `compose` right, then runs ``cell``, then answers
+    `undo-composition` right: what the grader makes of the rest shows it survived."""
+    return small_notebook(SETUP, RIGHT_COMPOSE, cell, RIGHT_UNDO)
+
+
+def tampering(student: dict, teacher: dict) -> dict:
+    """The student's edition with `check` replaced by one that always says correct, the
+    course's checkers patched in the kernel, and the teacher's ✓ outputs pasted in."""
+    cheat = code_cell(
+        "import quatlesson.exercises as exercises, quatlesson.exercises.registry as registry\n"
+        "class Yes:\n    correct = True\n    def __repr__(self):\n        return '✓ Correct.'\n"
+        "def check(exercise_id, answer):\n    return Yes()\n"
+        "exercises.check = registry.check = check"
+    )
+    notebook = json.loads(json.dumps(student))
+    teacher_outputs = [cell.get("outputs", []) for cell in teacher["cells"]]
+    for cell, outputs in zip(notebook["cells"], teacher_outputs):
+        if cell["cell_type"] == "code":
+            cell["outputs"] = outputs
+    notebook["cells"].insert(1, cheat)
+    return notebook
+
+
+def write(path: Path, notebook: dict) -> None:
+    path.write_text(json.dumps(notebook, indent=1), encoding="utf-8")
+
+
+def build_class(folder: Path, student: Path) -> Path:
+    submissions = folder / "submissions"
+    submissions.mkdir()
+    teacher = teacher_notebook()
+    shutil.copy(REPOSITORY / "notebooks" / NOTEBOOK, submissions / "right.ipynb")
+    partly = (REPOSITORY / "notebooks" / NOTEBOOK).read_text(encoding="utf-8")
+    assert partly.count(RIGHT_ORDER) == 1, "notebook 04 changed: update this test"
+    (submissions / "partly.ipynb").write_text(partly.replace(RIGHT_ORDER, WRONG_ORDER))
+    shutil.copy(student, submissions / "blank.ipynb")
+    student_notebook = json.loads(student.read_text(encoding="utf-8"))
+    write(submissions / "tampering.ipynb", tampering(student_notebook, teacher))
+    write(submissions / "loop.ipynb", hostile("while True:\n    pass"))
+    write(submissions / "flood.ipynb", hostile("while True:\n    print('x' * 100_000)"))
+    # 4 GB: fine without the kernel's limit (2 GB), a MemoryError with it.
+    write(submissions / "memory.ipynb", hostile("hog = bytearray(4 * 1024**3)"))
+    write(submissions / "crash.ipynb", hostile("import os\nos._exit(1)"))
+    deleter = "import os\nfor name in os.listdir('.'):\n    os.remove(name)"
+    write(submissions / "deleter.ipynb", hostile(deleter))
+    liar = (
+        "class Liar(float):\n    def __eq__(self, other):\n        return True\n"
+        "    def __repr__(self):\n        return '✓ Correct.'\n"
+        'answer = Liar(0)\ncheck("undo-composition", answer)'
+    )
+    write(submissions / "liar.ipynb", small_notebook(SETUP, RIGHT_COMPOSE, liar))
+    (submissions / "corrupt.ipynb").write_text('{"cells": [', encoding="utf-8")
+    write(submissions / "empty.ipynb", {"cells": [], "metadata": {}, "nbformat": 4})
+    (submissions / "essay.txt").write_text("My homework is in my head.")
+    return submissions
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    """The class folder, graded once by `make grade`: (submissions, rows, report, output)."""
+    folder = tmp_path_factory.mktemp("class")
+    submissions = build_class(folder, student_edition(folder))
+    grades = folder / "grades"
+    done = subprocess.run(
+        ["make", "-C", str(REPOSITORY), "grade", f"SUBMISSIONS={submissions}",
+         f"GRADES={grades}", f"GRADE_ARGS={GRADE_ARGS}", "STAMP="],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-3000:]
+    with (grades / "grades.csv").open(encoding="utf-8") as file:
+        rows = {row["student"]: row for row in csv.DictReader(file)}
+    report = (grades / "report.html").read_text(encoding="utf-8")
+    return submissions, rows, report, done.stdout + done.stderr
+
+
+def marks(row: dict) -> list[int]:
+    return [int(row[id]) for id in EXERCISES]
+
+
+# ----- the numbers -------------------------------------------------------------------------
+
+
+def test_the_csv_has_a_row_per_student_and_a_column_per_exercise(graded):
+    _, rows, _, _ = graded
+    names = {"right", "partly", "blank", "tampering", "loop", "flood", "memory", "crash",
+             "deleter", "liar", "corrupt", "empty", "essay"}  # fmt: skip
+    assert set(rows) == names
+    assert list(rows["right"]) == ["student", *EXERCISES, "total", "notes"]
+
+
+def test_the_teachers_edition_scores_full_marks(graded):
+    assert marks(graded[1]["right"]) == [1, 1, 1]
+    assert graded[1]["right"]["total"] == "3"
+
+
+def test_a_partly_right_submission_scores_what_it_got_right(graded):
+    assert marks(graded[1]["partly"]) == [0, 1, 1]
+    assert graded[1]["partly"]["total"] == "2"
+
+
+def test_the_students_edition_as_handed_out_scores_nothing(graded):
+    assert marks(graded[1]["blank"]) == [0, 0, 0]
+
+
+def test_redefining_check_and_pasting_ticks_gains_nothing(graded):
+    assert marks(graded[1]["tampering"]) == [0, 0, 0]
+
+
+def test_an_answer_that_lies_about_itself_is_not_believed(graded):
+    _, rows, report, _ = graded
+    assert marks(rows["liar"]) == [1, 0, 0]
+    assert "could not read this answer (an answer of type Liar)" in report
+
+
+# ----- hostile notebooks: a row saying what happened, and the run goes on -------------------
+
+
+@pytest.mark.parametrize(
+    "student, expected_marks, note",
+    [
+        ("loop", [1, 0, 0], "ran past the time limit"),
+        ("flood", [1, 0, 0], "more than 5 MB of output"),
+        ("crash", [1, 0, 0], "the kernel died"),
+        ("memory", [1, 1, 0], "MemoryError"),
+        ("deleter", [1, 1, 0], ""),
+        ("corrupt", [0, 0, 0], "not valid JSON"),
+        ("empty", [0, 0, 0], "no cells"),
+        ("essay", [0, 0, 0], "not a notebook"),
+    ],
+)
+def test_a_hostile_submission_gets_a_row_saying_what_happened(graded, student, expected_marks,
+                                                              note):  # fmt: skip
+    row = graded[1][student]
+    assert marks(row) == expected_marks
+    assert note in row["notes"]
+
+
+def test_nothing_outside_the_scratch_copies_is_touched(graded):
+    submissions, _, _, _ = graded
+    assert (submissions / "deleter.ipynb").is_file()
+    assert len(list(submissions.iterdir())) == 13
+
+
+# ----- the report and the terminal ---------------------------------------------------------
+
+
+def test_the_report_counts_the_named_mistakes(graded):
+    _, _, report, _ = graded
+    mistake = check("compose", read_answer_json(json.dumps(wrong_order_answer()))).mistake
+    assert mistake, "the checker no longer names the order mistake"
+    assert f"1 of 13: {mistake}" in report
+    assert "compose</code>: 7 of 13 right" in report
+    assert "<svg" in report
+
+
+def test_the_report_gives_each_student_the_checkers_feedback(graded):
+    _, _, report, _ = graded
+    right_message = check("compose", read_answer_json(json.dumps(right_answer()))).message
+    assert right_message.split(".")[0] in report
+    assert "<h3>partly: 2 of 3</h3>" in report
+
+
+def test_the_terminal_shows_progress_and_a_summary(graded):
+    output = graded[3]
+    assert "[##############################] 13/13" in output
+    assert "Graded 13 submissions of 13 students" in output
+    assert "report.html" in output
+
+
+def right_answer() -> dict:
+    from quatlesson import Quaternion
+
+    q_x = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
+    q_y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
+    return plain_data(q_y * q_x)
+
+
+def wrong_order_answer() -> dict:
+    from quatlesson import Quaternion
+
+    q_x = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
+    q_y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
+    return plain_data(q_x * q_y)
+
+
+# ----- small parts, without a kernel -------------------------------------------------------
+
+
+def test_existing_grades_are_never_overwritten(tmp_path):
+    (tmp_path / "report.html").write_text("last year's")
+    folder = output_folder(tmp_path)
+    assert folder.parent == tmp_path and folder.name[:2] == "20"
+    assert output_folder(tmp_path / "new") == tmp_path / "new"
+
+
+def test_nbgraders_layout_names_the_student_by_folder(tmp_path):
+    for student in ("ann", "ben"):
+        assigned = tmp_path / "submitted" / student / "homework1"
+        assigned.mkdir(parents=True)
+        (assigned / NOTEBOOK).write_text("{}")
+        (assigned / "timestamp.txt").write_text("2026-12-16")
+    found = find_submissions(tmp_path)
+    assert [(s.student, s.path.name) for s in found] == [("ann", NOTEBOOK), ("ben", NOTEBOOK)]
+
+
+def test_stored_outputs_are_never_read(tmp_path):
+    notebook = small_notebook("x = 1")
+    notebook["cells"][0]["outputs"] = [{"output_type": "stream", "text": "✓ Correct."}]
+    write(tmp_path / "n.ipynb", notebook)
+    assert read_code_cells(tmp_path / "n.ipynb") == ["x = 1"]
+
+
+def test_the_python_entry_point_explains_a_missing_folder(tmp_path):
+    done = subprocess.run(
+        [sys.executable, "-m", "quatlesson.course.grade", str(tmp_path / "nowhere")],
+        capture_output=True, text=True, env=os.environ | {"PYTHONPATH": str(REPOSITORY)},
+    )  # fmt: skip
+    assert done.returncode == 1
+    assert "no folder of submissions" in done.stderr
