@@ -10,7 +10,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Strict nbval needs stable output: a fixed hash seed, no outside matplotlib backend.
 RUN := env -u MPLBACKEND PYTHONHASHSEED=0
 
-.PHONY: lab teach test notebooks student slides handout grade venv clean
+.PHONY: lab teach test notebooks student slides teacher-slides solutions handout grade venv clean
 
 venv: $(STAMP)
 
@@ -41,9 +41,18 @@ notebooks: $(STAMP)
 student: $(STAMP)
 	$(BIN)/python -m quatlesson.course.editions student notebooks student
 
-# A static reveal.js deck per notebook, with outputs, in slides/ (works offline).
-slides: $(STAMP)
-	$(RUN) $(BIN)/python tools/build_slides.py notebooks slides
+# The decks to post: a static reveal.js deck per notebook of the student's edition, so no
+# solution is on any slide, in slides/ (works offline).
+slides: student
+	$(RUN) $(BIN)/python tools/build_slides.py student slides
+
+# The teacher's decks, WITH the solutions: for the lecture hall only, never to post.
+teacher-slides: $(STAMP)
+	$(RUN) $(BIN)/python tools/build_slides.py notebooks slides-teacher
+
+# The worked solutions as web pages, in solutions/: to release after the deadline.
+solutions: $(STAMP)
+	$(RUN) $(BIN)/python tools/build_slides.py --solutions notebooks solutions
 
 # One archive for students: the student notebooks, the package, the environment files.
 handout: student
@@ -54,4 +63,4 @@ grade: $(STAMP)
 	$(RUN) $(BIN)/python -m quatlesson.course.grade $(SUBMISSIONS) --grades $(or $(GRADES),grades) $(GRADE_ARGS)
 
 clean:
-	rm -rf $(VENV) student slides handout
+	rm -rf $(VENV) student slides slides-teacher solutions handout

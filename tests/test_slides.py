@@ -184,7 +184,7 @@ def test_a_missing_asset_package_is_explained():
 
 def test_command_line_wants_sources_and_output(capsys):
     assert build_slides.main(["notebooks"]) == 2
-    assert "python tools/build_slides.py notebooks slides" in capsys.readouterr().err
+    assert "python tools/build_slides.py student slides" in capsys.readouterr().err
 
 
 def test_a_wrong_source_is_refused(tmp_path):

@@ -1,9 +1,9 @@
 """Build a static reveal.js slide deck for each notebook, one that works with no internet.
 
-Used by ``make slides``. Each notebook becomes ``<name>.slides.html``, with the outputs it
-was stored with (the notebooks are stored executed, so nothing is run here). The cells'
-``metadata.slideshow.slide_type`` decides what is a slide, a sub-slide, a fragment, a
-speaker note, or left out.
+Used by ``make slides``, ``make teacher-slides`` and ``make solutions``. Each notebook
+becomes ``<name>.slides.html``, with the outputs it was stored with (the notebooks are
+stored executed, so nothing is run here). The cells' ``metadata.slideshow.slide_type``
+decides what is a slide, a sub-slide, a fragment, a speaker note, or left out.
 
 nbconvert's own slides load reveal.js, require.js, jQuery and MathJax from the web; offline
 such a deck is unstyled text. Here every file a deck needs is copied from Python packages
@@ -15,8 +15,17 @@ folder can be copied to a USB stick or a course website and opened as it is:
 - a small nbconvert template, ``tools/slides_template/offline_reveal``, that loads reveal.js
   with plain script tags (so no require.js and no jQuery are needed).
 
-Usage: python tools/build_slides.py notebooks slides
-       python tools/build_slides.py notebooks/03_rotating_a_point.ipynb slides
+With ``--solutions`` it writes each notebook as one web page instead, ``<name>.html``, with
+its stored outputs, offline in the same way (``make solutions``: the teacher's worked
+solutions, to release after the deadline).
+
+Which notebooks: ``make slides`` builds the decks to post from the student's edition
+(``student/``), so no solution is on any slide; ``make teacher-slides`` builds the
+teacher's decks, solutions and all, from ``notebooks/`` into ``slides-teacher/``.
+
+Usage: python tools/build_slides.py student slides
+       python tools/build_slides.py notebooks/03_rotating_a_point.ipynb slides-teacher
+       python tools/build_slides.py --solutions notebooks solutions
 """
 
 from __future__ import annotations
@@ -27,7 +36,7 @@ import sys
 from pathlib import Path
 
 import nbformat
-from nbconvert import SlidesExporter
+from nbconvert import HTMLExporter, SlidesExporter
 from traitlets.config import Config
 
 ASSETS = "_assets"
@@ -102,25 +111,62 @@ def skip_unneeded(folder: str, names: list[str]) -> set[str]:
     return skipped | (set(names) & rule)
 
 
-def copy_assets(output: Path) -> Path:
-    """Copy reveal.js and MathJax into ``output/_assets`` (once) and return that folder."""
+def copy_assets(output: Path, reveal: bool = True) -> Path:
+    """Copy MathJax (and reveal.js, for decks) into ``output/_assets`` once; return that folder."""
     assets = output / ASSETS
-    for source, name in ((reveal_folder(), "reveal.js"), (mathjax_folder(), "mathjax")):
+    wanted = [(mathjax_folder(), "mathjax")] + ([(reveal_folder(), "reveal.js")] if reveal else [])
+    for source, name in wanted:
         target = assets / name
         if not target.is_dir():
             shutil.copytree(source, target, ignore=skip_unneeded)
     return assets
 
 
-def slides_exporter() -> SlidesExporter:
-    """An nbconvert slides exporter whose decks point at the local ``_assets`` folder."""
+def offline_config(template: str) -> Config:
+    """nbconvert settings for one of the course's templates, with MathJax from ``_assets``."""
     config = Config()
     config.TemplateExporter.extra_template_basedirs = [str(TEMPLATES)]
-    config.SlidesExporter.template_name = "offline_reveal"
+    # The pieces both templates include (the MathJax set-up) are found here.
+    config.TemplateExporter.extra_template_paths = [str(TEMPLATES / "shared")]
+    config.TemplateExporter.template_name = template
+    config.HTMLExporter.mathjax_url = MATHJAX_URL
+    return config
+
+
+def slides_exporter() -> SlidesExporter:
+    """An nbconvert slides exporter whose decks point at the local ``_assets`` folder."""
+    config = offline_config("offline_reveal")
     config.SlidesExporter.reveal_url_prefix = REVEAL_PREFIX
     config.SlidesExporter.reveal_theme = THEME
-    config.SlidesExporter.mathjax_url = MATHJAX_URL
     return SlidesExporter(config=config)
+
+
+def page_exporter() -> HTMLExporter:
+    """An nbconvert HTML exporter for whole notebooks as pages, offline like the decks."""
+    return HTMLExporter(config=offline_config("offline_page"))
+
+
+def build_solution_page(notebook: Path, output: Path, exporter: HTMLExporter | None = None) -> Path:
+    """Write the teacher's notebook, solutions and checked outputs, as ``output/<name>.html``.
+
+    These are the worked solutions a teacher releases after the deadline (``make
+    solutions``): the whole notebook, so each solution is read beside its question.
+
+    Example
+    -------
+    >>> build_solution_page(Path("notebooks/01_complex_numbers.ipynb"), Path("solutions"))
+    ... # doctest: +SKIP
+    PosixPath('solutions/01_complex_numbers.html')
+    """
+    exporter = exporter or page_exporter()
+    copy_assets(output, reveal=False)
+    node = nbformat.read(notebook, as_version=4)
+    mark_live_widgets(node)
+    node.metadata.pop("widgets", None)  # no widget state: nothing for a page to load
+    body, _ = exporter.from_notebook_node(node, resources={"metadata": {"name": notebook.stem}})
+    page = output / f"{notebook.stem}.html"
+    page.write_text(body, encoding="utf-8")
+    return page
 
 
 def mark_live_widgets(notebook: nbformat.NotebookNode) -> int:
@@ -218,15 +264,25 @@ def build_all(sources: list[Path], output: Path) -> list[Path]:
     return [build_deck(notebook, output, exporter) for notebook in notebooks_in(sources)]
 
 
+def build_solution_pages(sources: list[Path], output: Path) -> list[Path]:
+    """Build the solution page of every notebook in ``sources`` into ``output``."""
+    output.mkdir(parents=True, exist_ok=True)
+    exporter = page_exporter()
+    return [build_solution_page(notebook, output, exporter) for notebook in notebooks_in(sources)]
+
+
 def main(arguments: list[str]) -> int:
+    solutions = "--solutions" in arguments
+    arguments = [argument for argument in arguments if argument != "--solutions"]
     if len(arguments) < 2:
         print(__doc__.split("Usage:")[1].strip(), file=sys.stderr)
         return 2
     *sources, output = (Path(argument) for argument in arguments)
-    decks = build_all(sources, output)
-    for deck in decks:
-        print(f"wrote {deck}")
-    print(f"{len(decks)} decks in {output}/ (open them in a browser; no internet needed)")
+    built = (build_solution_pages if solutions else build_all)(sources, output)
+    for path in built:
+        print(f"wrote {path}")
+    what = "solution pages" if solutions else "decks"
+    print(f"{len(built)} {what} in {output}/ (open them in a browser; no internet needed)")
     return 0
 
 

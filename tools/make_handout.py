@@ -37,7 +37,16 @@ HANDOUT_FILES = Path(__file__).resolve().parent / "handout_files"
 ARCHIVE = "quatlesson-handout.zip"
 TOP = "quatlesson-handout"
 SETUP_FILES = ("pyproject.toml", "constraints.txt", "environment.yml", "postBuild", "README.md")
-TEACHER_TARGETS = ("notebooks", "student", "slides", "handout")
+TEACHER_TARGETS = (
+    "teach",
+    "notebooks",
+    "student",
+    "slides",
+    "teacher-slides",
+    "solutions",
+    "handout",
+    "grade",
+)
 # Test files of the teacher's copy that need what the hand-out leaves out: the teacher's
 # notebooks, tools/ or docs/. Every other tests/test_*.py tests the package and is shipped.
 NEEDS_TEACHER_FILES = re.compile(r"notebooks|tools|docs")
