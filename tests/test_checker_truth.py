@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
+from quatlesson import Quaternion
 from quatlesson.exercises import check
 
 TWO_PI = 2 * math.pi
@@ -100,3 +102,136 @@ def test_the_typographic_minus_reads_in_an_angle():
     assert check("ps-gimbal-lock", "−40°").correct
     assert check("ps-gimbal-lock", "−40").correct
     assert check("sample-question", ((0, -1, 0), "−90°")).correct
+
+
+# ----- 2. answers a student would reasonably type --------------------------------------
+
+H = math.sqrt(2) / 2
+C30, S30 = math.cos(math.radians(30)), math.sin(math.radians(30))
+
+#: The right answer of every exercise whose answer is numbers, derived by hand here.
+EXACT_ANSWERS = {
+    "dot-product": 32,
+    "cross-product": (-3, 6, -3),
+    "rotate-2d": (-2, 1),
+    "q1-plus-q2": (4, 2, 4, 0),
+    "axis-angle-quaternion": (H, 0, 0, H),
+    "rotate-point": (0, 1, 2),
+    "compose": (0.5, 0.5, 0.5, -0.5),
+    "turn-by-45": (H, H),
+    "undo-quarter-turn": (0, -1),
+    "ijk-product": -1,
+    "inverse-q1": (0.2, -0.4, 0, 0),
+    "half-turn-x": (0, 1, 0, 0),
+    "other-quaternion": (-0.5, -0.5, -0.5, -0.5),
+    "rotate-diagonal": (3, 1, 2),
+    "undo-composition": (0.5, -0.5, -0.5, 0.5),
+    "ps-complex-2d": (-1.5 - math.sqrt(3) / 2, 1.5 * math.sqrt(3) - 0.5),
+    "ps-inverse": (0.04, -0.08, -0.08, -0.16),
+    "ps-vector-to-vector": (C30, S30 * S3, -S30 * S3, S30 * S3),
+    "ps-composition-order": (2, -3, -1),
+    "ps-sequence-of-turns": (H, 0, H, 0),
+    "ps-undo-rotation": (2, 3, 1),
+    "ps-slerp-halfway": (2 / math.sqrt(6), 1 / math.sqrt(6), 1 / math.sqrt(6), 0),
+    "ps-small-step": (math.cos(math.radians(1)), 0, 0, math.sin(math.radians(1))),
+    "alt-euler-to-quaternion": (0.5, 0.5, 0.5, 0.5),
+    "alt-repair-quaternion": (0.6, 0, 0, 0.8),
+}
+
+#: The exercises whose answer is a rotation quaternion (where -q is right too).
+ROTATIONS = [
+    "axis-angle-quaternion",
+    "compose",
+    "half-turn-x",
+    "undo-composition",
+    "ps-vector-to-vector",
+    "ps-sequence-of-turns",
+    "ps-slerp-halfway",
+    "ps-small-step",
+    "alt-euler-to-quaternion",
+    "alt-repair-quaternion",
+]
+
+
+def _as_text(numbers) -> str:
+    """Numbers as a student copies them from the notebook: '(0.5, −0.5, 0)', with U+2212."""
+    if isinstance(numbers, (int, float)):
+        return f"{numbers:g}".replace("-", "−")
+    return "(" + ", ".join(f"{v:g}".replace("-", "−") for v in numbers) + ")"
+
+
+@pytest.mark.parametrize("exercise_id", EXACT_ANSWERS)
+def test_the_right_answer_passes_exact_as_text_and_rounded(exercise_id):
+    right = EXACT_ANSWERS[exercise_id]
+    assert check(exercise_id, right).correct
+    assert check(exercise_id, _as_text(right)).correct, _as_text(right)
+    if not isinstance(right, (int, float)):
+        items = [_as_text(v) for v in right]
+        assert check(exercise_id, items).correct, items
+    for decimals in (3, 4):
+        rounded = np.round(right, decimals)
+        assert check(exercise_id, rounded).correct, rounded
+        assert check(exercise_id, _as_text(rounded.tolist())).correct
+
+
+@pytest.mark.parametrize("exercise_id", ROTATIONS)
+def test_minus_q_is_the_same_rotation(exercise_id):
+    assert check(exercise_id, tuple(-np.array(EXACT_ANSWERS[exercise_id]))).correct
+
+
+def test_text_that_students_type():
+    assert check("dot-product", " 32 ").correct
+    assert check("ijk-product", "−1").correct
+    assert check("rotate-2d", "−2 + i").correct
+    assert check("inverse-q1", "0.2 − 0.4i").correct
+    assert check("rotate-point", "j + 2k").correct
+    assert check("ps-complex-2d", "−2.366 + 2.098i").correct
+
+
+def _rounded_q(axis, degrees) -> Quaternion:
+    """The quaternion of (axis, angle) with each component rounded to 3 decimals, as a
+    student computes it from the notebook's printed 0.707, 0.866, 0.577."""
+    return Quaternion(
+        *np.round(Quaternion.from_axis_angle(axis, degrees, degrees=True).to_array(), 3)
+    )
+
+
+def _rounded_rotation(q: Quaternion, point) -> tuple:
+    """q p q* with q as given (not normalised): what a student's own sandwich gives."""
+    return (q * Quaternion.from_point(point) * q.conjugate()).vector
+
+
+def test_points_turned_with_a_rounded_quaternion_pass():
+    q_x, q_y = _rounded_q((1, 0, 0), 90), _rounded_q((0, 1, 0), 90)
+    cases = {
+        "rotate-point": _rounded_rotation(_rounded_q((0, 0, 1), 90), (1, 0, 2)),
+        "rotate-diagonal": _rounded_rotation(_rounded_q((1, 1, 1), 120), (1, 2, 3)),
+        "ps-composition-order": _rounded_rotation(q_y * q_x, (1, 2, 3)),
+        "ps-undo-rotation": _rounded_rotation(
+            Quaternion(0.5, 0.5, 0.5, 0.5).conjugate(), (1, 2, 3)
+        ),
+    }
+    for exercise_id, point in cases.items():
+        assert check(exercise_id, point).correct, (exercise_id, point)
+    # Products of rounded quaternions are rotations close enough to pass too.
+    assert check("compose", q_y * q_x).correct
+    q_z = _rounded_q((0, 0, 1), 90)
+    assert check("ps-sequence-of-turns", q_z * q_y * q_x).correct
+    assert check("alt-euler-to-quaternion", q_z * q_x).correct
+
+
+@pytest.mark.parametrize("exercise_id", ROTATIONS)
+@pytest.mark.parametrize("scale", [2.0, math.sqrt(2), 0.5])
+def test_a_right_rotation_not_of_norm_one_gets_the_one_message(exercise_id, scale):
+    scaled = Quaternion(*EXACT_ANSWERS[exercise_id]) * scale
+    feedback = check(exercise_id, scaled)
+    assert not feedback.correct
+    assert feedback.mistake == "the right rotation, but not of norm 1"
+    assert f"|q| = {scale:.4g}:" in feedback.message
+    assert "a rotation quaternion has norm 1" in feedback.message
+
+
+def test_the_unnormalised_quarter_turn_about_z():
+    feedback = check("axis-angle-quaternion", (1, 0, 0, 1))
+    assert feedback.mistake == "the right rotation, but not of norm 1"
+    assert "|q| = 1.414:" in feedback.message

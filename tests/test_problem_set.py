@@ -253,5 +253,7 @@ def test_euler_to_quaternion_against_scipy():
 
 def test_repair_quaternion_refuses_q_as_it_is():
     feedback = check("alt-repair-quaternion", alt.DRIFTED)
-    assert not feedback.correct and "as it is" in feedback.message
+    # The one message of every rotation checker for the right rotation not of norm 1.
+    assert not feedback.correct and feedback.mistake == "the right rotation, but not of norm 1"
+    assert "|q| = 1.01" in feedback.message and "divide by its norm" in feedback.message
     assert alt.DRIFTED.norm() == pytest.approx(1.01)

@@ -253,7 +253,7 @@ def test_half_turn_x_names_the_mistakes(answer, named):
 
 def test_half_turn_x_says_the_norm_of_a_non_unit_answer():
     correct, message = verdict("half-turn-x", 2 * i)
-    assert not correct and "norm is 2" in message
+    assert not correct and "|q| = 2:" in message and "not of norm 1" in message
 
 
 def test_other_quaternion_accepts_only_minus_q():

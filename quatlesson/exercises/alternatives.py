@@ -10,15 +10,13 @@ from quatlesson.alternatives import from_euler
 from quatlesson.exercises.answers import (
     ANGLE_RULE,
     Angle,
-    close,
     find_mistake,
     read_angle,
-    read_quaternion,
 )
 from quatlesson.exercises.feedback import Feedback
-from quatlesson.exercises.problem_set import QUATERNION_ACCEPTS, judge_rotation, named_mistakes
+from quatlesson.exercises.problem_set import QUATERNION_ACCEPTS
 from quatlesson.exercises.registry import exercise
-from quatlesson.exercises.rotating import Mistake
+from quatlesson.exercises.rotating import Mistake, judge_quaternion, named_mistakes
 from quatlesson.quaternion import Quaternion
 
 QUARTER_X = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
@@ -63,7 +61,7 @@ def judge_euler_to_quaternion(answer: object) -> Feedback:
     >>> judge_euler_to_quaternion(QUARTER_X * QUARTER_Z).correct
     False
     """
-    return judge_rotation(
+    return judge_quaternion(
         answer,
         EULER_ANSWER,
         "q = q_z(90°) q_y(0°) q_x(90°) = (0.707 + 0.707k)(0.707 + 0.707i) = "
@@ -168,13 +166,7 @@ def judge_repair_quaternion(answer: object) -> Feedback:
     >>> judge_repair_quaternion(DRIFTED).correct
     False
     """
-    q = read_quaternion(answer)
-    if not isinstance(q, Feedback) and close(q, DRIFTED):
-        return Feedback(
-            False,
-            f"That is q as it is: |q| = {DRIFTED.norm():.4g}, not 1. Divide by the norm.",
-        )
-    return judge_rotation(
+    return judge_quaternion(
         answer,
         REPAIRED,
         f"|q| = {DRIFTED.norm():.4g}, so q / |q| = 0.6 + 0.8k. Any non-zero quaternion "

@@ -232,6 +232,73 @@ def verdict(
     return find_mistake(value, known_mistakes, same, otherwise=Feedback(False, hint))
 
 
+def not_of_norm_one(q: Quaternion) -> Feedback:
+    """The verdict, the same in every rotation checker, on the right rotation given by a
+    quaternion whose norm is not 1 (such as ``2 q``, or ``1 + k`` for 90° about z).
+
+    Examples
+    --------
+    >>> print(not_of_norm_one(Quaternion(1, 0, 0, 1)))  # doctest: +ELLIPSIS
+    ✗ Not yet. This looks like the right rotation, but not of norm 1. |q| = 1.414: a ...
+    """
+    return mistake("the right rotation, but not of norm 1", _norm_one_advice(q))
+
+
+def _norm_one_advice(q: Quaternion) -> str:
+    return (
+        f"|q| = {q.norm():.4g}: a rotation quaternion has norm 1 (otherwise q p q* also "
+        "scales every point by |q|²), so divide by its norm: q / |q|, or q.normalized()."
+    )
+
+
+def rotation_verdict(
+    q: Quaternion,
+    right: Quaternion,
+    praise: str,
+    known_mistakes: list[tuple[object, Feedback]],
+    hint: str,
+) -> Feedback:
+    """:func:`verdict` for an answer that is a rotation: ``right`` or ``-right`` is correct,
+    and a quaternion not of norm 1 is judged by its direction ``q / |q|`` too.
+
+    The order: correct (``-q`` counts); a named mistake; the right rotation but not of
+    norm 1 (:func:`not_of_norm_one`); a named mistake not of norm 1 (its message then also
+    says to normalise); the identity, which turns nothing; else the hint.
+
+    Examples
+    --------
+    >>> quarter_z = Quaternion.from_axis_angle((0, 0, 1), math.pi / 2)
+    >>> rotation_verdict(-quarter_z, quarter_z, "Yes.", [], "No.").correct
+    True
+    >>> rotation_verdict(2 * quarter_z, quarter_z, "Yes.", [], "No.").mistake
+    'the right rotation, but not of norm 1'
+    >>> print(rotation_verdict(Quaternion(1), quarter_z, "Yes.", [], "No."))  # doctest: +ELLIPSIS
+    ✗ Not yet. This looks like the identity (no turn at all). ...
+    """
+    if same_up_to_sign(q, right):
+        return Feedback(True, praise)
+    known = find_mistake(q, known_mistakes, same_up_to_sign)
+    if known is not None:  # a Feedback of a mistake is falsy: compare with None
+        return known
+    norm = q.norm()
+    unit = q / norm if norm > 0 else q
+    if abs(norm - 1) > TOLERANCE and norm > 0:
+        if same_up_to_sign(unit, right):
+            return not_of_norm_one(q)
+        known = find_mistake(unit, known_mistakes, same_up_to_sign)
+        if known is not None:
+            return Feedback(False, f"{known.message} Also, {_norm_one_advice(q)}", known.mistake)
+    if same_up_to_sign(unit, Quaternion(1)):
+        return mistake(
+            "the identity (no turn at all)",
+            "±1 leaves every point where it is. (cos θ/2 = ±1 comes from a whole number of "
+            "turns, such as the full angle 360° put where half of it belongs.) " + hint,
+        )
+    if abs(norm - 1) > TOLERANCE:
+        hint += f" (Your quaternion's norm is {norm:.4g}; a rotation quaternion has norm 1.)"
+    return Feedback(False, hint)
+
+
 # ----- numbers ------------------------------------------------------------------------------
 
 
@@ -262,8 +329,11 @@ def read_numbers(answer: object, count: int, what: str, example: str) -> np.ndar
     """
     if isinstance(answer, np.ndarray) and answer.dtype.kind in "iuf" and answer.ndim == 1:
         values = [float(v) for v in answer]
+    elif isinstance(answer, str) and _numbers_from_text(answer) is not None:
+        values = _numbers_from_text(answer)
     elif _is_sequence(answer):
-        values = [item for item in answer]
+        # Text items such as '−0.5' are numbers too (copied from the notebook's prose).
+        values = [_number_or_item(item) for item in answer]
         if not all(_is_real(item) for item in values):
             return expected(what, example, answer, _why_not_numbers(values))
         values = [float(v) for v in values]
@@ -274,6 +344,13 @@ def read_numbers(answer: object, count: int, what: str, example: str) -> np.ndar
     if not all(math.isfinite(v) for v in values):
         return expected(what, example, answer, "which contains NaN or infinity")
     return np.array(values, dtype=float)
+
+
+def _number_or_item(item: object) -> object:
+    """The number a text item such as ``'−2'`` stands for, or the item unchanged."""
+    if isinstance(item, str) and parse_number(item) is not None:
+        return parse_number(item)
+    return item
 
 
 def _why_not_numbers(items: list) -> str:
@@ -289,18 +366,52 @@ def _why_not_numbers(items: list) -> str:
 
 
 def read_number(answer: object, what: str = "a number", example: str = "1.5") -> float | Feedback:
-    """Read one finite real number.
+    """Read one finite real number, or text of one: ``'32'``, ``'−2'`` (the typographic
+    minus, as the notebooks print it), ``'1/5'``.
 
     Examples
     --------
     >>> read_number(3)
     3.0
+    >>> read_number("−2")
+    -2.0
     >>> print(read_number(float("nan")))
     ✗ Not yet. Expected a number, e.g. 1.5; got NaN (not a number).
     """
-    if _is_real(answer) and math.isfinite(answer):
-        return float(answer)
+    number = parse_number(answer) if isinstance(answer, str) else answer
+    if _is_real(number) and math.isfinite(number):
+        return float(number)
     return expected(what, example, answer)
+
+
+_NUMBER_TEXT = re.compile(r"^\s*([+-]?[\d.]+(?:[eE][+-]?\d+)?)\s*(?:/\s*([\d.]+)\s*)?$")
+
+
+def parse_number(text: str) -> float | None:
+    """Read text such as ``'32'``, ``' -0.707 '``, ``'−2'`` or ``'1/5'``; ``None`` if it is
+    not one number.
+
+    Examples
+    --------
+    >>> parse_number("−0.5"), parse_number("1/4"), parse_number("two")
+    (-0.5, 0.25, None)
+    """
+    match = _NUMBER_TEXT.match(text.replace("−", "-"))
+    if not match:
+        return None
+    try:
+        value = float(match[1]) / float(match[2] or 1)
+    except (ValueError, ZeroDivisionError):
+        return None
+    return value if math.isfinite(value) else None
+
+
+def _numbers_from_text(text: str) -> list[float] | None:
+    """The numbers of text such as ``'(0, 1, 2)'``, ``'[−2, 1]'`` or ``'0 1 2'``."""
+    inside = text.strip().strip("()[]")
+    parts = inside.split(",") if "," in inside else inside.split()
+    numbers = [parse_number(part) for part in parts]
+    return None if not numbers or None in numbers else numbers
 
 
 # ----- quaternions -------------------------------------------------------------------------
@@ -366,6 +477,8 @@ def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | 
     --------
     >>> print(read_quaternion((0, 0, 0, -1)))
     -k
+    >>> print(read_quaternion("(0.5, −0.5, 0, 0)"))
+    0.5 - 0.5i
     >>> print(read_quaternion(0.707 + 0.707j))  # doctest: +ELLIPSIS
     ✗ Not yet. Expected a quaternion, ... Python's j is the complex unit, ...
     """
@@ -376,6 +489,9 @@ def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | 
         return Quaternion(*values)
     if isinstance(answer, str):
         parsed = parse_quaternion(answer)
+        numbers = _numbers_from_text(answer)
+        if parsed is None and numbers is not None and len(numbers) == 4:
+            return Quaternion(*numbers)  # text such as '(0.707, 0, 0, 0.707)'
         if parsed is None:
             return expected(
                 what, _EXAMPLE_QUATERNION, answer, "which does not read as a quaternion"
@@ -439,6 +555,34 @@ def close(a: object, b: object, tol: float = TOLERANCE) -> bool:
     return bool(np.all(np.abs(_components(a) - _components(b)) <= tol))
 
 
+def point_tolerance(right: object) -> float:
+    """How far a rotated point may be from ``right`` and still count: ``TOLERANCE`` times
+    3 times its length (at least ``TOLERANCE``).
+
+    Why it grows with the length: a student who turns a point with the quaternion printed to
+    3 decimals (0.707, 0.866, 0.577) has a ``q`` whose norm is off by up to about 0.2 %, and
+    ``q p q*`` scales the point by ``|q|²``; the rounded angle turns it a little too. Both
+    errors are a fraction of the point's length.
+
+    Examples
+    --------
+    >>> point_tolerance((0, 0, 0.2)), round(point_tolerance((1, 2, 3)), 4)
+    (0.001, 0.0112)
+    """
+    return TOLERANCE * max(1.0, 3 * float(np.linalg.norm(_components(right))))
+
+
+def close_point(a: object, b: object) -> bool:
+    """:func:`close` for rotated points, within :func:`point_tolerance` of ``b``.
+
+    Examples
+    --------
+    >>> close_point((1.9988, -2.9982, -0.9994), (2, -3, -1))  # turned with 0.707s
+    True
+    """
+    return close(a, b, point_tolerance(b))
+
+
 def _components(value: object) -> np.ndarray:
     if isinstance(value, Quaternion):
         return value.to_array()
@@ -463,6 +607,8 @@ def read_vector3(
     >>> from quatlesson import i, k
     >>> read_vector3(i + 2 * k)
     array([1., 0., 2.])
+    >>> read_vector3("(0, −1, 2)")
+    array([ 0., -1.,  2.])
     >>> print(read_vector3(Quaternion(1, 1, 0, 2)))  # doctest: +ELLIPSIS
     ✗ Not yet. Expected a point (x, y, z), ... its scalar part is 1, not 0: ...
     """
@@ -476,6 +622,10 @@ def read_vector3(
                 "xi + yj + zk",
             )
         return read_numbers(list(answer)[1:], 3, what, example)
+    if isinstance(answer, str) and _numbers_from_text(answer) is None:
+        parsed = parse_quaternion(answer)  # text such as 'j + 2k'
+        if parsed is not None:
+            return read_vector3(parsed, what, example)
     return read_numbers(answer, 3, what, example)
 
 
@@ -546,7 +696,10 @@ def read_point2d(answer: object) -> complex | Feedback:
     if _is_real(answer):
         number = read_number(answer, what, example)
         return number if isinstance(number, Feedback) else complex(number, 0)
-    if isinstance(answer, str):
+    numbers = _numbers_from_text(answer) if isinstance(answer, str) else None
+    if numbers is not None and len(numbers) > 1:
+        answer = numbers  # text such as '(−2, 1)'
+    elif isinstance(answer, str):
         return _parse_complex(answer, what, example)
     if isinstance(answer, Quaternion):
         return expected(what, example, answer, "but a point of the plane has 2 coordinates")

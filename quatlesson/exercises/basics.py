@@ -23,8 +23,8 @@ import numpy as np
 from quatlesson.exercises.answers import (
     ANGLE_RULE,
     close,
+    close_point,
     expected,
-    find_mistake,
     is_unit,
     looks_like_quaternion,
     mistake,
@@ -34,7 +34,7 @@ from quatlesson.exercises.answers import (
     read_quaternion,
     read_vector3,
     rotation_match,
-    same_up_to_sign,
+    rotation_verdict,
     verdict,
 )
 from quatlesson.exercises.feedback import Feedback
@@ -293,21 +293,15 @@ def judge_axis_angle_quaternion(answer: object) -> Feedback:
     q = read_quaternion(answer)
     if isinstance(q, Feedback):
         return q
-    if close(q, Q_Z90):
-        return Feedback(True, "cos 45° + sin 45° k: the half angle, about the unit axis z.")
-    if close(q, -Q_Z90):
-        return Feedback(
-            True, "That is -q, the same rotation as q: q and -q turn every point the same way."
-        )
-    return find_mistake(
+    sign_note = " (You gave -q: the same rotation, q and -q turn every point the same way.)"
+    return rotation_verdict(
         q,
+        Q_Z90,
+        "cos 45° + sin 45° k: the half angle, about the unit axis z."
+        + (sign_note if close(q, -Q_Z90) else ""),
         MISTAKES_AXIS_ANGLE,
-        same_up_to_sign,
-        otherwise=Feedback(
-            False,
-            "Not this rotation. Normalise the axis, halve the angle, and use "
-            "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k).",
-        ),
+        "Not this rotation. Normalise the axis, halve the angle, and use "
+        "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k).",
     )
 
 
@@ -354,7 +348,8 @@ MISTAKES_ROTATE_POINT = [
 )
 def judge_rotate_point(answer: object) -> Feedback:
     """Judge the rotated 3D point."""
-    if looks_like_quaternion(answer) or isinstance(answer, str):
+    as_point = read_vector3(answer) if isinstance(answer, str) else None
+    if looks_like_quaternion(answer) or isinstance(as_point, Feedback):
         q = read_quaternion(answer, "the rotated point, as (x, y, z) or a pure quaternion")
         if isinstance(q, Feedback):
             return q
@@ -372,6 +367,7 @@ def judge_rotate_point(answer: object) -> Feedback:
         MISTAKES_ROTATE_POINT,
         "Not the rotated point. Build q for 90° about z (half angle, unit axis), write the point "
         "as the pure quaternion p = p_x i + p_y j + p_z k, and compute q p q*.",
+        close_point,
     )
 
 
@@ -412,14 +408,13 @@ def judge_compose(answer: object) -> Feedback:
     if isinstance(q, Feedback):
         return q
     sign_note = " (You gave -q: the same rotation.)" if close(q, -(Q_Y90 * Q_X90)) else ""
-    return verdict(
+    return rotation_verdict(
         q,
         Q_Y90 * Q_X90,
         "First q_x, then q_y: the product q_y q_x, applied as q p q*." + sign_note,
         MISTAKES_COMPOSE,
         "Not this rotation. Build the two quaternions (90° about x, 90° about y, half angles) "
         "and multiply them, in the order that makes the x rotation act first in q p q*.",
-        same_up_to_sign,
     )
 
 

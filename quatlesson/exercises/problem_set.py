@@ -45,7 +45,7 @@ from quatlesson.exercises.answers import (
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.reading import judge_reading
 from quatlesson.exercises.registry import exercise
-from quatlesson.exercises.rotating import Mistake, judge_point, judge_quaternion
+from quatlesson.exercises.rotating import Mistake, judge_point, judge_quaternion, named_mistakes
 from quatlesson.quaternion import Quaternion, slerp
 
 QUATERNION_ACCEPTS = "a Quaternion, 4 numbers (w, x, y, z), or text such as '1 + 2i'"
@@ -61,54 +61,6 @@ def _slip_quaternion(axis: object, half_angle: float) -> Quaternion:
     unnormalised, or pass degrees, or the full angle, as ``h``)."""
     a = np.asarray(axis, dtype=float)
     return Quaternion(math.cos(half_angle), *(math.sin(half_angle) * a))
-
-
-def judge_rotation(
-    answer: object, right: Quaternion, praise: str, mistakes: list[Mistake]
-) -> Feedback:
-    """Judge a rotation given as a quaternion: ``right`` or ``-right`` is correct.
-
-    Like :func:`~quatlesson.exercises.rotating.judge_quaternion` (which it uses first),
-    and then, for a quaternion not of norm 1, it looks at its direction ``q / |q|``: if
-    that is the right rotation, or a named mistake, it says so, and says to normalise.
-
-    Examples
-    --------
-    >>> judge_rotation(-QUARTER_X, QUARTER_X, "Yes.", []).correct
-    True
-    >>> print(judge_rotation(QUARTER_X * 2, QUARTER_X, "Yes.", []))  # doctest: +ELLIPSIS
-    ✗ Not yet. This looks like the right rotation, but not of norm 1. ...
-    """
-    verdict = judge_quaternion(answer, right, praise, mistakes)
-    q = read_quaternion(answer)
-    if verdict.correct or isinstance(q, Feedback) or q.norm() == 0:
-        return verdict
-    if abs(q.norm() - 1) <= 1e-3 or verdict.message.startswith("This looks like"):
-        return verdict
-    normalise = (
-        f"Also, |q| = {q.norm():.4g}: a rotation quaternion has norm 1 (otherwise q p q* "
-        "also scales by |q|²); divide by the norm, q.normalized()."
-    )
-    direction = q.normalized()
-    if same_up_to_sign(direction, right):
-        return mistake("the right rotation, but not of norm 1", normalise.removeprefix("Also, "))
-    known = named_mistakes(mistakes, also=normalise)
-    return find_mistake(direction, known, same_up_to_sign, otherwise=verdict)
-
-
-def named_mistakes(mistakes: list[Mistake], also: str = "") -> list[tuple[object, Feedback]]:
-    """Turn ``(value, looks like, how to think)`` triples into the ``(value, Feedback)``
-    pairs of :func:`~quatlesson.exercises.answers.find_mistake`, adding ``also`` to each
-    message.
-
-    Examples
-    --------
-    >>> [(value, str(f)) for value, f in named_mistakes([(2, "two", "Halve it.")])]
-    [(2, '✗ Not yet. This looks like two. Halve it.')]
-    """
-    return [
-        (value, mistake(looks_like, f"{how} {also}".strip())) for value, looks_like, how in mistakes
-    ]
 
 
 # ----- 1. a 2D rotation with a complex number (notebook 01) ------------------------------
@@ -306,7 +258,7 @@ def judge_vector_to_vector(answer: object) -> Feedback:
                 f"Your q does take u to v, but it turns by {turned:.4g}°: the smallest turn "
                 "is about the axis perpendicular to both, u × v, by the angle between them.",
             )
-    return judge_rotation(
+    return judge_quaternion(
         answer,
         VECTOR_ANSWER,
         "The axis is u × v = (1, -1, 1), normalised to (1, -1, 1)/√3; the angle is "
@@ -401,7 +353,7 @@ def judge_sequence_of_turns(answer: object) -> Feedback:
     >>> judge_sequence_of_turns(QUARTER_X * QUARTER_Y * QUARTER_Z).correct
     False
     """
-    return judge_rotation(
+    return judge_quaternion(
         answer,
         SEQUENCE_ANSWER,
         "q = q_z q_y q_x = 0.707 + 0.707j: the three quarter turns together are one "
@@ -527,7 +479,7 @@ def judge_slerp_halfway(answer: object) -> Feedback:
     True
     """
     angle = angle_between(SLERP_FROM, SLERP_TO, degrees=True)
-    return judge_rotation(
+    return judge_quaternion(
         answer,
         SLERP_ANSWER,
         f"The two orientations are {angle:.4g}° apart. q0 · q1 < 0, so slerp heads for "
@@ -644,7 +596,7 @@ def judge_small_step(answer: object) -> Feedback:
     >>> judge_small_step(STEP_TURN / 60).correct
     False
     """
-    return judge_rotation(
+    return judge_quaternion(
         answer,
         STEP_ANSWER,
         "s = q^(1/60) = cos 1° + sin 1° k ≈ 0.99985 + 0.017452k, a 2° turn: 60 of them "

@@ -16,10 +16,13 @@ import numpy as np
 
 from quatlesson.exercises.answers import (
     close,
+    close_point,
     mistake,
+    point_tolerance,
     pure_quaternion_note,
     read_quaternion,
     read_vector3,
+    rotation_verdict,
     same_up_to_sign,
 )
 from quatlesson.exercises.feedback import Feedback
@@ -33,8 +36,10 @@ Mistake = tuple[object, str, str]
 def judge_quaternion(
     answer: object, right: Quaternion, praise: str, mistakes: Sequence[Mistake] = ()
 ) -> Feedback:
-    """Judge a quaternion answer: ``right`` or ``-right`` is correct, and each mistake's
-    quaternion (or its negative) is named.
+    """Judge a rotation given as a quaternion: ``right`` or ``-right`` is correct, each
+    mistake's quaternion (or its negative) is named, and a quaternion not of norm 1 is
+    judged by its direction as well (see
+    :func:`~quatlesson.exercises.answers.rotation_verdict`).
 
     Examples
     --------
@@ -43,23 +48,29 @@ def judge_quaternion(
     True
     >>> print(judge_quaternion(-1, i, "", [(Quaternion(-1), "the full angle", "Halve it.")]))
     ✗ Not yet. This looks like the full angle. Halve it.
+    >>> judge_quaternion(2 * i, i, "Half a turn about x.").mistake
+    'the right rotation, but not of norm 1'
     """
     q = read_quaternion(answer)
     if isinstance(q, Feedback):
         return q
-    if same_up_to_sign(q, right):
-        return Feedback(True, praise)
-    for value, looks_like, how_to_think in mistakes:
-        if same_up_to_sign(q, value):
-            return mistake(looks_like, how_to_think)
-    return Feedback(False, f"{q} is not the quaternion asked for. {_norm_hint(q)}".strip())
+    hint = (
+        f"{q} is not the quaternion asked for. Build it as cos(θ/2) + sin(θ/2)(a_x i + a_y j "
+        "+ a_z k), with a unit axis."
+    )
+    return rotation_verdict(q, right, praise, named_mistakes(mistakes), hint)
 
 
-def _norm_hint(q: Quaternion) -> str:
-    norm = q.norm()
-    if abs(norm - 1) > 1e-3:
-        return f"Its norm is {norm:.4g}; a rotation quaternion has norm 1."
-    return "Build it as cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k) with a unit axis."
+def named_mistakes(mistakes: Sequence[Mistake]) -> list[tuple[object, Feedback]]:
+    """Turn ``(value, looks like, how to think)`` triples into the ``(value, Feedback)``
+    pairs of :func:`~quatlesson.exercises.answers.find_mistake`.
+
+    Examples
+    --------
+    >>> [(value, str(f)) for value, f in named_mistakes([(2, "two", "Halve it.")])]
+    [(2, '✗ Not yet. This looks like two. Halve it.')]
+    """
+    return [(value, mistake(looks_like, how)) for value, looks_like, how in mistakes]
 
 
 def judge_point(
@@ -78,13 +89,13 @@ def judge_point(
     point = read_vector3(answer)
     if isinstance(point, Feedback):
         return point
-    if close(point, right):
+    if close_point(point, right):
         return Feedback(True, praise + pure_quaternion_note(answer))
     for value, looks_like, how_to_think in mistakes:
-        if close(point, value):
+        if close_point(point, value):
             return mistake(looks_like, how_to_think)
     length, expected_length = np.linalg.norm(point), np.linalg.norm(right)
-    if abs(length - expected_length) > 1e-3:
+    if abs(length - expected_length) > point_tolerance(right):
         return Feedback(
             False,
             f"Your point has length {length:.4g}, but a rotation keeps lengths: the answer "
