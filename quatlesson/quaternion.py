@@ -15,6 +15,7 @@ your back: where a unit quaternion is needed, a non-unit one is refused with a m
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Iterator, Sequence
 from fractions import Fraction
 from numbers import Rational, Real
@@ -153,6 +154,16 @@ class Quaternion:
         """
         return np.array([self.x, self.y, self.z], dtype=float)
 
+    def is_zero(self) -> bool:
+        """True only for the zero quaternion ``0 + 0i + 0j + 0k``, not for tiny ones.
+
+        Examples
+        --------
+        >>> Quaternion(0, 0, 0, 0).is_zero(), Quaternion(1e-200, 0, 0, 0).is_zero()
+        (True, False)
+        """
+        return self.w == 0 and self.x == 0 and self.y == 0 and self.z == 0
+
     def is_pure(self) -> bool:
         """True when the scalar part is zero, as for a quaternion that stands for a point."""
         return self.w == 0
@@ -241,9 +252,25 @@ class Quaternion:
     def __pow__(self, t: object) -> Quaternion:
         """``q ** t``: for a unit quaternion, the same axis and ``t`` times the angle.
 
-        An integer ``t`` is the repeated product ``q * q * ... * q`` (its inverse when
+        An integer ``t`` is the product ``q * q * ... * q`` (of the inverse when
         ``t < 0``), exact for exact components and defined for any ``q``: ``i ** 2 == -1``.
-        Any other ``t`` needs a unit quaternion.
+        It is computed by repeated squaring (``q¹⁰ = (q⁴ q)²`` and so on), so
+        ``q ** 1_000_000`` takes about 30 products, not a million.
+
+        Any other ``t`` needs a unit quaternion ``q = cos(θ/2) + sin(θ/2) a`` with
+        ``θ = 2·atan2(|v|, w)`` in [0°, 360°]: then ``q ** t`` turns by ``t θ`` about ``a``.
+        This is the principal power, and it is "t of the way to q" along the *short* way
+        only when ``w >= 0``. For ``w < 0``, θ is over 180° and ``q ** t`` goes the long way
+        round; ``-q`` is the same orientation with ``w > 0``, so for an animation use
+        ``(-q) ** t`` (:func:`quatlesson.animation.power_frames` does).
+
+        Raises
+        ------
+        ValueError
+            For a non-integer ``t`` when ``q`` is not a unit quaternion, and when ``q`` is
+            ``-1``: -1 is a full turn (360°) about *every* axis, so a fraction of it has no
+            single answer. As an orientation -1 is no turn at all, the same as 1, and
+            ``1 ** t`` is 1.
 
         Examples
         --------
@@ -254,6 +281,9 @@ class Quaternion:
         >>> axis, angle = (q ** 0.5).to_axis_angle(degrees=True)
         >>> round(angle, 6)
         45.0
+        >>> axis, angle = ((-q) ** 0.5).to_axis_angle(degrees=True)  # half of 270°
+        >>> round(angle, 6)
+        135.0
         """
         if not _is_real(t):
             return NotImplemented
@@ -263,26 +293,43 @@ class Quaternion:
         return self._power(float(t))
 
     def _integer_power(self, n: int) -> Quaternion:
-        """``q * q * ... * q`` (n factors), by repeated multiplication so it stays exact."""
+        """``q * q * ... * q`` (n factors) by repeated squaring, exact for exact components.
+
+        Reading n in binary, q^n is the product of the squares q, q², q⁴, q⁸, ... for the
+        binary digits that are 1: about 2 log₂(n) products instead of n.
+        """
         if n < 0:
             return self.inverse()._integer_power(-n)
         result = Quaternion._make(1, 0, 0, 0)
-        for _ in range(n):
-            result = result * self
+        square = self  # q to the power 2^k, for the binary digit k being read
+        while n > 0:
+            if n % 2 == 1:
+                result = result * square  # powers of one q commute: the order is free
+            n //= 2
+            if n > 0:
+                square = square * square
         return result
 
     def _power(self, t: float) -> Quaternion:
         """``cos(t θ/2) + sin(t θ/2) (axis)`` for ``q = cos(θ/2) + sin(θ/2) (axis)``.
 
-        No norm check: callers check first. A quaternion with no vector part (1 or -1)
-        has no axis of its own; the x axis is used, as in :meth:`to_axis_angle`.
+        No norm check: callers check first. The identity 1 has no axis and needs none.
+        -1 has no axis either, but its fractional powers would need one: refused.
         """
         length = math.hypot(self.x, self.y, self.z)
         half_angle = math.atan2(length, self.w)
         if length == 0:
-            axis = (1.0, 0.0, 0.0)
-        else:
-            axis = (self.x / length, self.y / length, self.z / length)
+            if self.w > 0:
+                return Quaternion._make(1.0, 0.0, 0.0, 0.0)
+            if float(t).is_integer():
+                return Quaternion._make(1.0 if t % 2 == 0 else -1.0, 0.0, 0.0, 0.0)
+            raise ValueError(
+                f"(-1) ** {t:g} has no single answer: -1 is a full turn of 360 degrees about "
+                "every axis, so a fraction of it could turn about any axis. As an "
+                "orientation -1 is no turn at all, the same as 1: use 1 (or -q instead of "
+                "q, so that w >= 0) for an animation."
+            )
+        axis = (self.x / length, self.y / length, self.z / length)
         new_half = t * half_angle
         s = math.sin(new_half)
         return Quaternion._make(
@@ -317,14 +364,20 @@ class Quaternion:
         return self.w * self.w + self.x * self.x + self.y * self.y + self.z * self.z
 
     def norm(self) -> float:
-        """``|q| = sqrt(w² + x² + y² + z²)``.
+        """``|q| = sqrt(w² + x² + y² + z²)``, without overflow or underflow.
+
+        Squaring 1e200 gives 1e400, which overflows to infinity, and squaring 1e-200
+        underflows to 0. ``math.hypot`` divides by the largest component before squaring
+        and multiplies back after the square root, so neither happens.
 
         Examples
         --------
         >>> Quaternion(0, 3, 4, 0).norm()
         5.0
+        >>> f"{Quaternion(1e200, 1e200, 0, 0).norm():.4g}"  # not inf
+        '1.414e+200'
         """
-        return math.sqrt(self.norm_squared())
+        return math.hypot(self.w, self.x, self.y, self.z)
 
     def __abs__(self) -> float:
         return self.norm()
@@ -332,15 +385,23 @@ class Quaternion:
     def normalized(self) -> Quaternion:
         """A new quaternion ``q / |q|`` of norm 1 (``q`` itself is unchanged).
 
+        Any non-zero ``q`` can be normalized, however large or small its components.
+
+        Raises
+        ------
+        ValueError
+            For the zero quaternion, which has no direction.
+
         Examples
         --------
         >>> print(Quaternion(0.707, 0, 0.707, 0).normalized())
         0.707107 + 0.707107j
+        >>> print(Quaternion(1e-200, 0, 1e-200, 0).normalized())
+        0.707107 + 0.707107j
         """
-        n = self.norm()
-        if n == 0:
+        if self.is_zero():
             raise ValueError("the zero quaternion has no direction: it cannot be normalized")
-        return Quaternion._make(self.w / n, self.x / n, self.y / n, self.z / n)
+        return Quaternion._make(*_unit_vector(self))
 
     def inverse(self) -> Quaternion:
         """``q⁻¹ = q* / |q|²``, so that ``q * q.inverse() == 1``.
@@ -350,9 +411,14 @@ class Quaternion:
         >>> print(Quaternion(1, 2, 3, 4).inverse())
         1/30 - (1/15)i - (1/10)j - (2/15)k
         """
-        n2 = self.norm_squared()
-        if n2 == 0:
+        if self.is_zero():
             raise ValueError("the zero quaternion 0 + 0i + 0j + 0k has no inverse")
+        n2 = self.norm_squared()
+        if isinstance(n2, float) and not sys.float_info.min <= n2 <= sys.float_info.max:
+            # |q|² underflowed or overflowed (components like 1e-200 or 1e200), although
+            # q⁻¹ itself may be an ordinary number: divide by |q| twice instead.
+            n = self.norm()
+            return (self.conjugate() / n) / n
         return self.conjugate() / n2
 
     # ----- printing ---------------------------------------------------------------------
@@ -450,7 +516,7 @@ class Quaternion:
         >>> axis, round(angle, 6)
         (array([0., 1., 0.]), 90.0)
         """
-        if self.norm_squared() == 0:
+        if self.is_zero():
             raise ValueError("the zero quaternion is not a rotation: it has no axis or angle")
         q = -self if self.w < 0 else self
         v = q.vector
@@ -470,9 +536,12 @@ class Quaternion:
     def _require_unit(self, action: str) -> None:
         n = self.norm()
         if abs(n - 1) > UNIT_TOLERANCE:
+            squared = n * n
+            # For |q| = 1e-200, |q|² underflows to 0: write it as a square rather than 0.
+            squared_text = _format_norm(squared) if 0 < squared < math.inf else f"{n:.6g}²"
             raise ValueError(
                 f"{action} needs a unit quaternion, but |q| = {_format_norm(n)}. A non-unit "
-                f"q would also scale every point by |q|² = {_format_norm(n * n)}. Call "
+                f"q would also scale every point by |q|² = {squared_text}. Call "
                 f"q.normalized() first (the tolerance is |q| within {UNIT_TOLERANCE:g} of 1)."
             )
 
@@ -586,12 +655,24 @@ def _vector3(values: object, name: str) -> tuple[float, float, float]:
     return float(array[0]), float(array[1]), float(array[2])
 
 
+def _unit_vector(values: Sequence[Real]) -> list[float]:
+    """``values / |values|`` for non-zero numbers, however large or small they are."""
+    components = [float(c) for c in values]
+    # First scale by the power of two nearest the largest component. That is exact (only
+    # the exponents change) and brings every component into [-1, 1], so that even
+    # components as small as 1e-320, whose norm hypot cannot resolve, come out right.
+    exponent = math.frexp(max(abs(c) for c in components))[1]
+    scaled = [math.ldexp(c, -exponent) for c in components]
+    length = math.hypot(*scaled)
+    return [c / length for c in scaled]
+
+
 def _unit_axis(axis: object) -> tuple[float, float, float]:
     x, y, z = _vector3(axis, "axis")
-    length = math.hypot(x, y, z)
-    if length == 0:
+    if x == 0 and y == 0 and z == 0:
         raise ValueError("the axis (0, 0, 0) has no direction: give a non-zero axis")
-    return x / length, y / length, z / length
+    x, y, z = _unit_vector((x, y, z))
+    return x, y, z
 
 
 def _points_array(points: object) -> np.ndarray:
@@ -682,6 +763,17 @@ def slerp(q0: Quaternion, q1: Quaternion, t: Real) -> Quaternion:
     It turns at constant angular speed along the shortest path: when ``q0 · q1 < 0`` it
     heads for ``-q1``, the same orientation as ``q1`` but the shorter way round. It is
     ``q0 (q0⁻¹ q1)^t``, with the sign of ``q1`` chosen first.
+
+    Three consequences of the shortest-path rule:
+
+    * Orientations 180° apart (``q0 · q1 = 0``) have *two* shortest paths, one each way
+      round. Which one slerp takes follows the sign of ``q0 · q1``, so round-off noise
+      in the keys can flip the animation from one way to the other.
+    * slerp never turns by more than 180°: a deliberate spin of 270°, or of several full
+      turns, cannot be given as two keys. Step the angle instead (``from_axis_angle``
+      with a growing angle), or put keys less than 180° apart.
+    * In a chain of keyframes, choose the sign of each key against the previous key
+      (as chosen), not against the first: :func:`quatlesson.animation.align_signs`.
 
     Examples
     --------

@@ -235,11 +235,13 @@ def test_a_fractional_power_is_t_times_the_angle():
 
 def test_a_fractional_power_of_the_identity_and_of_minus_one():
     assert Quaternion(1.0, 0.0, 0.0, 0.0) ** 0.3 == Quaternion(1.0, 0.0, 0.0, 0.0)
-    # −1 is a turn by 360° (about any axis); its square root is a 180° turn, a unit
-    # quaternion (not the zero quaternion), about the x axis as in to_axis_angle.
-    root = Quaternion(-1.0, 0.0, 0.0, 0.0) ** 0.5
-    assert math.isclose(root.norm(), 1.0)
-    assert isclose(root, i, 1e-15)
+    # −1 is a turn by 360° about every axis: a fraction of it has no single answer (a
+    # square root of it is any 180° turn), so it is refused rather than given an axis.
+    with pytest.raises(ValueError, match=r"\(-1\) \*\* 0.5 has no single answer.*no turn"):
+        Quaternion(-1.0, 0.0, 0.0, 0.0) ** 0.5
+    # Whole powers of -1 are unique, also with a float t.
+    assert Quaternion(-1.0, 0.0, 0.0, 0.0) ** 2.0 == Quaternion(1.0, 0.0, 0.0, 0.0)
+    assert Quaternion(-1.0, 0.0, 0.0, 0.0) ** 3.0 == Quaternion(-1.0, 0.0, 0.0, 0.0)
 
 
 def test_a_fractional_power_of_a_non_unit_quaternion_is_refused():
