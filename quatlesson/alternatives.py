@@ -39,8 +39,11 @@ X_AXIS = (1.0, 0.0, 0.0)
 Y_AXIS = (0.0, 1.0, 0.0)
 Z_AXIS = (0.0, 0.0, 1.0)
 
-#: How close |sin(pitch)| may come to 1 before ``to_euler`` treats it as gimbal lock.
-GIMBAL_LOCK_TOLERANCE = 1e-9
+#: How close, in radians, pitch may come to ±90° before :func:`to_euler` treats it as
+#: gimbal lock and sets roll to 0. Only round-off is that close: from_euler(30, 90, 10)
+#: computes a pitch about 1e-16 from 90°. Setting roll to 0 there changes the rotation
+#: by less than this angle, so the round trip stays at round-off.
+GIMBAL_LOCK_TOLERANCE = 1e-12
 
 
 # ----- Euler angles ---------------------------------------------------------------------
@@ -74,12 +77,24 @@ def from_euler(yaw: float, pitch: float, roll: float, degrees: bool = False) -> 
 def to_euler(q: Quaternion, degrees: bool = False) -> tuple[float, float, float]:
     """The yaw, pitch, roll (intrinsic z-y'-x'') of a unit quaternion.
 
-    Read off the matrix ``R = Rz(yaw) Ry(pitch) Rx(roll)``: its bottom-left entry is
-    ``-sin(pitch)``, and the rest of its first column and last row give yaw and roll.
-    Yaw and roll come back in (-180°, 180°], pitch in [-90°, 90°].
+    Yaw and roll come back in (-180°, 180°], pitch in [-90°, 90°]. Multiplying out
+    ``q = q_z(yaw) q_y(pitch) q_x(roll)`` and taking sums and differences of its
+    components gives, with ``c = cos(pitch/2) + sin(pitch/2)`` and
+    ``d = cos(pitch/2) - sin(pitch/2)``::
 
-    At gimbal lock (pitch = ±90°) only ``yaw - roll`` (pitch +90°) or ``yaw + roll``
-    (pitch -90°) is fixed by the rotation: then roll is set to 0 and yaw carries it all.
+        w + y = c cos((yaw - roll)/2)        z - x = c sin((yaw - roll)/2)
+        w - y = d cos((yaw + roll)/2)        z + x = d sin((yaw + roll)/2)
+
+    So ``yaw - roll`` and ``yaw + roll`` are each twice an ``atan2``, and pitch comes
+    from ``d / c = tan(45° - pitch/2)``. Every step is an ``atan2``, accurate for every
+    pitch; ``asin`` of the matrix entry ``-sin(pitch)`` would lose half the digits of
+    pitch near ±90°, where the sine is flat.
+
+    At gimbal lock (pitch = ±90°) ``d`` or ``c`` is 0, and only ``yaw - roll``
+    (pitch +90°) or ``yaw + roll`` (pitch -90°) is fixed by the rotation: then roll is
+    set to 0 and yaw carries it all. That happens only within
+    :data:`GIMBAL_LOCK_TOLERANCE` of ±90°; near it the angles are sensitive to
+    round-off, but the rotation they give is right to round-off.
 
     Examples
     --------
@@ -92,20 +107,34 @@ def to_euler(q: Quaternion, degrees: bool = False) -> tuple[float, float, float]
     """
     if not isinstance(q, Quaternion):
         raise TypeError(f"to_euler needs a Quaternion, got {type(q).__name__}")
-    R = q.to_matrix()
-    sin_pitch = float(np.clip(-R[2, 0], -1.0, 1.0))
-    if abs(sin_pitch) > 1 - GIMBAL_LOCK_TOLERANCE:
-        pitch = math.copysign(math.pi / 2, sin_pitch)
-        roll = 0.0
-        yaw = math.atan2(-R[0, 1], R[1, 1])
+    q._require_unit("to_euler")
+    w, x, y, z = (float(component) for component in q)
+    c = math.hypot(w + y, z - x)  # cos(pitch/2) + sin(pitch/2), never negative
+    d = math.hypot(w - y, z + x)  # cos(pitch/2) - sin(pitch/2)
+    to_plus_90 = 2 * math.atan2(d, c)  # 90° - pitch
+    to_minus_90 = 2 * math.atan2(c, d)  # pitch + 90°
+    difference = 2 * math.atan2(z - x, w + y)  # yaw - roll
+    total = 2 * math.atan2(z + x, w - y)  # yaw + roll
+    if to_plus_90 < GIMBAL_LOCK_TOLERANCE:
+        yaw, pitch, roll = difference, math.pi / 2, 0.0
+    elif to_minus_90 < GIMBAL_LOCK_TOLERANCE:
+        yaw, pitch, roll = total, -math.pi / 2, 0.0
     else:
-        pitch = math.asin(sin_pitch)
-        yaw = math.atan2(R[1, 0], R[0, 0])
-        roll = math.atan2(R[2, 1], R[2, 2])
-    angles = (yaw, pitch, roll)
+        yaw, pitch, roll = (
+            (total + difference) / 2,
+            math.pi / 2 - to_plus_90,
+            (total - difference) / 2,
+        )
+    angles = (_wrap_angle(yaw), pitch, _wrap_angle(roll))
     if degrees:
         angles = tuple(math.degrees(angle) for angle in angles)
     return angles
+
+
+def _wrap_angle(angle: float) -> float:
+    """The same angle in (-π, π]: adding 2π to yaw or roll does not change the rotation."""
+    wrapped = math.remainder(angle, 2 * math.pi)
+    return math.pi if wrapped == -math.pi else wrapped
 
 
 def euler_path(
@@ -354,8 +383,8 @@ def axes_angle_degrees(M: object) -> float:
     """
     A = as_matrix3(M)
     x, y = A[:, 0], A[:, 1]
-    cosine = x @ y / (np.linalg.norm(x) * np.linalg.norm(y))
-    return math.degrees(math.acos(float(np.clip(cosine, -1.0, 1.0))))
+    # atan2(|x × y|, x · y) rather than acos of the cosine: accurate near 0° and 180° too.
+    return math.degrees(math.atan2(float(np.linalg.norm(np.cross(x, y))), float(x @ y)))
 
 
 # ----- printing a comparison ------------------------------------------------------------

@@ -29,6 +29,11 @@ PRODUCT_MULTIPLICATIONS = 16
 #: Multiplications to rotate one point by ``q p q*``: two Hamilton products.
 ROTATION_MULTIPLICATIONS = 2 * PRODUCT_MULTIPLICATIONS
 
+#: Below this size of ``M - Mᵀ`` (that is, of ``2 sin θ``) :func:`axis_from_matrix` takes
+#: the turn to be 180° exactly: the skew part is then round-off, too small to give the
+#: axis its sign.
+HALF_TURN_TOLERANCE = 1e-12
+
 
 def hamilton_products(left: np.ndarray, right: np.ndarray) -> np.ndarray:
     """The Hamilton products of quaternions stored as rows ``[w, x, y, z]``.
@@ -178,11 +183,19 @@ def axis_from_matrix(matrix: object, degrees: bool = False) -> tuple[np.ndarray,
     """The axis and angle of a rotation matrix, found the linear-algebra way.
 
     The axis is the direction the rotation leaves fixed, ``M a = a``: an eigenvector of
-    eigenvalue 1 (``numpy.linalg.eig``). The angle comes from the trace,
-    ``tr M = 1 + 2 cos θ``. The eigenvector's sign is free, so it is chosen to make the
-    turn about it positive (right-hand rule), using ``M - Mᵀ = 2 sin θ [a]×``. The answer
-    follows ``Quaternion.to_axis_angle``: angle in [0, π], the x axis for the identity,
-    and at 180° the axis whose first non-zero component is positive.
+    eigenvalue 1 (``numpy.linalg.eig``). The angle comes from two parts of ``M``: its
+    trace, ``tr M = 1 + 2 cos θ``, and its skew part, ``M - Mᵀ = 2 sin θ [a]×``, whose
+    three distinct entries form the vector ``2 sin θ a``. So
+    ``θ = atan2(|2 sin θ a|, tr M - 1)``. (``acos((tr M - 1) / 2)`` says the same in
+    exact arithmetic but loses the angle near 0° and 180°, where the cosine is flat:
+    for θ = 1e-8 it gives 0.) The eigenvector's sign is free, so it is chosen to make the
+    turn about it positive (right-hand rule), again from ``2 sin θ a``. The answer follows
+    ``Quaternion.to_axis_angle``: angle in [0, π], the x axis for the identity, and at
+    180° the axis whose first non-zero component is positive.
+
+    The eigenvector itself is ill-conditioned for tiny angles, where all three
+    eigenvalues crowd near 1: at θ = 1e-8 it is good to about 1e-8 only. Reading the
+    axis off a quaternion has no such trouble.
 
     Examples
     --------
@@ -192,16 +205,17 @@ def axis_from_matrix(matrix: object, degrees: bool = False) -> tuple[np.ndarray,
     (array([0., 0., 1.]), 90.0)
     """
     M = _rotation_matrix(matrix)
+    twice_sine_axis = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
+    twice_sine = math.hypot(*twice_sine_axis)
+    angle = math.atan2(twice_sine, np.trace(M) - 1)
+    if angle == 0:
+        return np.array([1.0, 0.0, 0.0]), 0.0
     values, vectors = np.linalg.eig(M)
     fixed = int(np.argmin(np.abs(values - 1)))
     axis = np.real(vectors[:, fixed])
     axis = axis / np.linalg.norm(axis)
-    cos_angle = min(max((np.trace(M) - 1) / 2, -1.0), 1.0)
-    angle = math.acos(cos_angle)
-    if angle < 1e-12:
-        return np.array([1.0, 0.0, 0.0]), 0.0
-    twice_sine_axis = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
-    if abs(math.pi - angle) < 1e-9:
+    if twice_sine < HALF_TURN_TOLERANCE:
+        # 180 degrees, up to round-off: a and -a give the same turn, so pick by a fixed rule.
         first = axis[np.argmax(np.abs(axis) > 1e-9)]
         if first < 0:
             axis = -axis
