@@ -1,8 +1,13 @@
 """Animating rotations: frames, and how far each step turns.
 
 An animation is a list of orientations (unit quaternions), one per frame. This module
-makes such lists (by stepping an angle, or by slerp between two orientations) and
-measures them: the angle between successive frames, and the total angle travelled.
+makes such lists (by stepping an angle, by powers ``q ** t``, by slerp between two
+orientations or through a chain of keyframes) and measures them: the angle between
+successive frames, and the total angle travelled. Every helper goes the short way round
+(``q`` and ``-q`` are one orientation: the sign is chosen so that neighbours have a
+positive dot product), except ``slerp_frames(..., shortest=False)``, which shows the long
+way on purpose. :func:`repeat_step` is the loop an engine runs, frame after frame, with
+the renormalisation it needs.
 
 Examples
 --------
@@ -22,7 +27,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from quatlesson.alternatives import euler_path, from_euler
+from quatlesson.alternatives import euler_path, from_euler, to_float32
 from quatlesson.quaternion import Quaternion, slerp
 
 
@@ -55,16 +60,27 @@ def angle_frames(
 
 
 def power_frames(q: Quaternion, ts: Sequence[float]) -> list[Quaternion]:
-    """One frame per time t: ``q ** t``, the rotation ``q`` done a fraction t of the way.
+    """One frame per time t: the turn to orientation ``q`` done a fraction t of the way,
+    the short way round.
+
+    Each frame is ``q ** t`` with the sign of ``q`` chosen first so that ``w >= 0``:
+    ``q`` and ``-q`` are the same orientation, but for ``w < 0`` the power ``q ** t``
+    itself turns the long way round (its angle is over 180°). So -1, which is no turn at
+    all, gives the identity in every frame, not a spin.
 
     Examples
     --------
     >>> q = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
     >>> print(power_frames(q, [0, 0.5, 1])[1])
     0.92388 + 0.382683k
+    >>> print(power_frames(-q, [0, 0.5, 1])[1])  # the same frames: -q is q's orientation
+    0.92388 + 0.382683k
+    >>> print(power_frames(Quaternion(-1.0, 0.0, 0.0, 0.0), [0, 0.5, 1])[1])
+    1
     """
     _require_quaternion(q, "q")
-    return [q**t for t in _times(ts)]
+    short = -q if q.w < 0 else q
+    return [short**t for t in _times(ts)]
 
 
 def slerp_frames(
@@ -113,7 +129,7 @@ def angle_between(q0: Quaternion, q1: Quaternion, degrees: bool = False) -> floa
     _require_quaternion(q0, "q0")
     _require_quaternion(q1, "q1")
     r = q1 * q0.conjugate()
-    angle = 2 * math.atan2(float(np.linalg.norm(r.vector)), abs(float(r.w)))
+    angle = 2 * math.atan2(math.hypot(r.x, r.y, r.z), abs(float(r.w)))
     return math.degrees(angle) if degrees else angle
 
 
@@ -147,6 +163,123 @@ def total_angle(frames: Sequence[Quaternion], degrees: bool = False) -> float:
     120.0
     """
     return float(np.sum(successive_angles(frames, degrees=degrees)))
+
+
+def align_signs(keys: Sequence[Quaternion]) -> list[Quaternion]:
+    """The keyframes with each sign chosen against the previous key, as chosen.
+
+    ``q`` and ``-q`` are the same orientation, so each key may be given either way. An
+    animation through the keys wants neighbours close as quaternions (``dot >= 0``):
+    then a step from each key to the next is the short way, and the frames do not jump
+    from ``q`` to ``-q`` at a key. Choosing every sign against the *first* key is not
+    the same: keys 0°, 120°, 240° about z have ``w`` = 1, 0.5, -0.5; the last one is
+    close to the 120° key (dot 0.5) although its dot with the first key is negative.
+
+    Examples
+    --------
+    >>> keys = [Quaternion.from_axis_angle((0, 0, 1), a, degrees=True) for a in (0, 120, 240)]
+    >>> keys[1] = -keys[1]  # the same orientation, given with the other sign
+    >>> [round(float(q.w), 3) for q in keys]
+    [1.0, -0.5, -0.5]
+    >>> [round(float(q.w), 3) for q in align_signs(keys)]
+    [1.0, 0.5, -0.5]
+    """
+    aligned: list[Quaternion] = []
+    for index, q in enumerate(keys):
+        _require_quaternion(q, f"key {index}")
+        if aligned and _dot(aligned[-1], q) < 0:
+            q = -q
+        aligned.append(q)
+    return aligned
+
+
+def keyframe_frames(keys: Sequence[Quaternion], steps: int) -> list[Quaternion]:
+    """The frames of an animation through ``keys``: ``steps`` slerp frames from each key
+    to the next, then the last key.
+
+    The signs are chosen first by :func:`align_signs`, so each step is the short way and
+    the frames are continuous as quaternions too. Each step between keys is at most
+    180°: for a longer spin, put more keys in (see :func:`quatlesson.slerp`).
+
+    Examples
+    --------
+    >>> keys = [Quaternion.from_axis_angle((0, 0, 1), a, degrees=True) for a in (0, 120, 240)]
+    >>> frames = keyframe_frames(keys, 4)
+    >>> len(frames), round(total_angle(frames, degrees=True), 6)
+    (9, 240.0)
+    """
+    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
+        raise ValueError(f"steps must be a whole number >= 1, got {steps!r}")
+    aligned = align_signs(keys)
+    if not aligned:
+        raise ValueError("keyframe_frames needs at least one key")
+    ts = np.arange(steps) / steps
+    frames = [slerp(a, b, t) for a, b in zip(aligned[:-1], aligned[1:]) for t in ts]
+    return frames + [aligned[-1]]
+
+
+def _dot(p: Quaternion, q: Quaternion) -> float:
+    return float(p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z)
+
+
+def repeat_step(
+    step: Quaternion, n_steps: int, renormalise: bool = True, float32: bool = True
+) -> Quaternion:
+    """The orientation after ``n_steps`` frames of the animation loop ``q ← step q``.
+
+    This is the loop a game engine runs, in 32-bit floats by default::
+
+        q = Quaternion(1.0, 0.0, 0.0, 0.0)
+        for _ in range(n_steps):
+            q = step * q
+            q = q.normalized()                          # the cheap repair: q / |q|
+            q = Quaternion(*to_float32(q.to_array()))   # stored as 32-bit floats
+
+    Without the ``normalized()`` line (``renormalise=False``) round-off makes ``|q|``
+    drift away from 1, and after a thousand steps or so ``q.rotate`` refuses ``q``.
+    With it, ``|q|`` stays within about 1e-7 of 1 however many steps are taken.
+
+    Parameters
+    ----------
+    step : Quaternion
+        The rotation of one frame (a unit quaternion).
+    n_steps : int
+        How many frames.
+    renormalise : bool
+        Divide by ``|q|`` after every product.
+    float32 : bool
+        Round ``step`` and every ``q`` to 32-bit floats, as a graphics card keeps them.
+
+    Examples
+    --------
+    >>> step = Quaternion.from_axis_angle((1, 2, 3), 0.01)
+    >>> q = repeat_step(step, 5000)
+    >>> abs(q.norm() - 1) < 1e-6
+    True
+    >>> abs(repeat_step(step, 5000, renormalise=False).norm() - 1) > 1e-6
+    True
+    """
+    _require_quaternion(step, "step")
+    step._require_unit("repeat_step")
+    if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 0:
+        raise ValueError(f"n_steps must be a whole number >= 0, got {n_steps!r}")
+    keep = _float32 if float32 else _same
+    step = keep(step)
+    q = Quaternion(1.0, 0.0, 0.0, 0.0)
+    for _ in range(n_steps):
+        q = step * q
+        if renormalise:
+            q = q.normalized()
+        q = keep(q)
+    return q
+
+
+def _float32(q: Quaternion) -> Quaternion:
+    return Quaternion(*to_float32(q.to_array()))
+
+
+def _same(q: Quaternion) -> Quaternion:
+    return q
 
 
 #: The three ways notebook 06 moves between two orientations given by Euler angles.
