@@ -572,7 +572,8 @@ class RotationAxisArrow:
 
     A dashed line continues it through the origin, since an axis is a whole line. The
     identity has no axis: then the arrow is hidden. Made by :func:`draw_rotation_axis`;
-    :meth:`set_rotation` moves it in place.
+    :meth:`set_rotation` moves it in place to the axis read off q (angle in [0°, 180°]),
+    :meth:`set_axis_angle` to an axis and angle as a student set them.
     """
 
     def __init__(self, ax: Axes3D, q: Quaternion, length: float = 1.3) -> None:
@@ -583,15 +584,32 @@ class RotationAxisArrow:
 
     def set_rotation(self, q: Quaternion) -> None:
         """Point the arrow along ``q``'s axis and write its angle in degrees."""
-        axis, angle = _axis_angle_or_none(q)
+        self.set_axis_angle(*_axis_angle_or_none(q))
+
+    def set_axis_angle(self, axis: object, angle_degrees: float | None) -> None:
+        """Point the arrow along ``axis`` and write ``angle_degrees`` at its tip, as given.
+
+        A view whose sliders set an axis and an angle draws those, so that a turn of -90°
+        about a is drawn as -90° about a, as its readout says, and not as the same
+        rotation read back off q, 90° about -a. ``axis=None`` hides the arrow.
+
+        Examples
+        --------
+        >>> from quatlesson import Quaternion
+        >>> axis_arrow = draw_rotation_axis(space_axes(), Quaternion(1.0, 0.0, 0.0, 0.0))
+        >>> axis_arrow.set_axis_angle((0, 0, 1), -90)
+        >>> axis_arrow.axis.tolist(), axis_arrow.arrow.text.get_text()
+        ([0.0, 0.0, 1.0], ' axis, -90°')
+        >>> plt.close("all")
+        """
         visible = axis is not None
         self.arrow.set_visible(visible)
         self.line.set_visible(visible)
-        self.axis = axis
-        self.angle_degrees = 0.0 if angle is None else angle
+        self.axis = None if axis is None else np.asarray(axis, dtype=float)
+        self.angle_degrees = 0.0 if angle_degrees is None else float(angle_degrees)
         if not visible:
             return
-        tip = self.length * axis
+        tip = self.length * self.axis
         self.arrow.set_vector(tip)
         self.line.set_data_3d(*np.column_stack([-tip, np.zeros(3)]))
         self.arrow.text.set_text(f" axis, {self.angle_degrees:.0f}°")
@@ -785,6 +803,9 @@ class RotationScene:
         The rotation axis (None when made with ``show_axis=False``).
     original_artist : SolidArtist or None
         A faint copy of the unturned object (when made with ``show_original=True``).
+    shown_axis_angle : tuple
+        The axis and the angle in degrees that the arrow and the title show (None, None
+        for no turn).
     """
 
     def __init__(
@@ -808,14 +829,26 @@ class RotationScene:
         self.solid_artist = draw_solid(self.ax, self.solid, q)
         self.axis_arrow = draw_rotation_axis(self.ax, q, length=limit) if show_axis else None
         self.q = q
+        self.shown_axis_angle = _axis_angle_or_none(q)
         self._set_title()
 
-    def update(self, q: Quaternion) -> None:
-        """Turn the picture to the rotation ``q``, moving the artists in place."""
+    def update(self, q: Quaternion, axis_angle: tuple[object, float] | None = None) -> None:
+        """Turn the picture to the rotation ``q``, moving the artists in place.
+
+        The axis arrow and the title show the axis and angle read off ``q`` (an angle in
+        [0°, 180°]), or ``axis_angle = (axis, angle in degrees)`` when given: a view
+        whose sliders set an axis and an angle passes them, so that the picture says what
+        the readout says (-90° about a, not 90° about -a).
+        """
         self.solid_artist.set_rotation(q)
-        if self.axis_arrow is not None:
-            self.axis_arrow.set_rotation(q)
         self.q = q
+        if axis_angle is None:
+            self.shown_axis_angle = _axis_angle_or_none(q)
+        else:
+            axis, angle = axis_angle
+            self.shown_axis_angle = (np.asarray(axis, dtype=float), float(angle))
+        if self.axis_arrow is not None:
+            self.axis_arrow.set_axis_angle(*self.shown_axis_angle)
         self._set_title()
 
     @property
@@ -827,7 +860,7 @@ class RotationScene:
         if self.fixed_title is not None:
             self.ax.set_title(self.fixed_title)
             return
-        axis, angle = _axis_angle_or_none(self.q)
+        axis, angle = self.shown_axis_angle
         if axis is None:
             self.ax.set_title("No rotation (q = 1)")
         else:

@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import ipywidgets as widgets
+import numpy as np
 from mpl_toolkits.mplot3d import Axes3D
 
 from quatlesson.plotting import RotationScene, new_figure
@@ -129,7 +130,9 @@ class CompositionView(FrameView):
         self.q2 = Quaternion.from_axis_angle(_read_axis(axis2), angle2, degrees=True)
         self.angles = (float(angle1), float(angle2))
         self.q = self.q2 * self.q1
-        self.first.update(self.q1)
+        # The left panel draws q1's axis and angle as set (-90° about x stays so).
+        axis = np.asarray(_read_axis(axis1), dtype=float)
+        self.first.update(self.q1, axis_angle=(axis / np.linalg.norm(axis), self.angles[0]))
         self.both.update(self.q)
         self.first.ax.set_title(f"first q1: {angle1:.0f}° about {self.names[0]}")
         self.both.ax.set_title(f"then q2: together q2 q1 =\n{axis_and_angle_text(self.q)}")

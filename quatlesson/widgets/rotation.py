@@ -194,7 +194,9 @@ class AxisAngleView(FrameView):
         self.q = Quaternion.from_axis_angle(self.axis, angle, degrees=True)
         self.rotated_point = self.q.rotate(self.point)
         self.path = path_of_point(self.axis, angle, self.point)
-        self.scene.update(self.q)
+        # Draw the axis and angle as set, as the readout gives them: for a negative angle
+        # q's own reading would be the same rotation about -a, the arrow flipped.
+        self.scene.update(self.q, axis_angle=(self.axis, self.angle_degrees))
         self.rotated_arrow.set_vector(self.rotated_point)
         self.path_line.set_data_3d(self.path[:, 0], self.path[:, 1], self.path[:, 2])
         self.ax.set_title(f"θ = {self.angle_degrees:.0f}° about a = {format_point(self.axis, 2)}")
@@ -275,7 +277,7 @@ def read_rotation(q: Quaternion) -> tuple[np.ndarray | None, float]:
     """
     if not isinstance(q, Quaternion):
         raise TypeError(f"expected a Quaternion, got {type(q).__name__}")
-    if q.norm_squared() == 0:
+    if q.is_zero():
         raise ValueError("the zero quaternion 0 is not a rotation: it has no axis or angle")
     v = q.vector
     length = float(np.linalg.norm(v))
@@ -323,7 +325,9 @@ class ReadingView(FrameView):
         self.axis, self.angle_degrees = read_rotation(q)
         self.q = q
         self.unit = q.normalized()
-        self.scene.update(self.unit)
+        # Draw the reading the readout gives (v/|v| and up to 360°), not q's own in [0, 180°].
+        shown = None if self.axis is None else (self.axis, self.angle_degrees)
+        self.scene.update(self.unit, axis_angle=shown)
 
     def readout(self) -> str:
         """q, its norm, θ = 2·atan2(|v|, w), the axis v/|v|, and the same rotation with an
