@@ -113,9 +113,11 @@ def plot_angular_speed(paths: Mapping[str, Sequence[Quaternion]], axis: Sequence
     speed_ax.set_ylabel("angle since the last frame (°)")
     swing_ax.set_title("which way: the turn's axis")
     swing_ax.set_ylabel("angle from the direct turn's axis (°)")
+    speed_ax.set_ylim(bottom=0)  # speeds on an honest scale, from standing still
+    # Below 0 on purpose: a path that keeps its axis draws its line at 0, above the frame.
+    swing_ax.set_ylim(bottom=-0.05 * max(swing_ax.get_ylim()[1], 1.0))
     for ax in (speed_ax, swing_ax):
         ax.set_xlabel("frame")
-        ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
     speed_ax.legend(loc="best")
     figure.tight_layout()

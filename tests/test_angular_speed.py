@@ -68,3 +68,10 @@ def test_the_figure_plots_each_paths_speed_and_swing_frame_by_frame():
 def test_too_many_paths_for_one_figure():
     with pytest.raises(ValueError, match="at most 3"):
         plot_angular_speed({str(n): [Q0, Q1] for n in range(4)}, (0, 0, 1))
+
+
+def test_a_path_that_keeps_its_axis_draws_its_line_inside_the_frame():
+    figure = plot_angular_speed({"slerp": slerp_frames(Q0, Q1, TS)}, DIRECT_AXIS)
+    bottom, top = figure.axes[1].get_ylim()
+    assert bottom < 0 < top and figure.axes[0].get_ylim()[0] == 0
+    plt.close(figure)
