@@ -80,8 +80,8 @@ def _known_id(exercise_id: object, asked_by: str) -> tuple[str | None, Note | No
         )
     if exercise_id in known:
         return exercise_id, None
-    close = difflib.get_close_matches(exercise_id, known, n=3)
-    suggestion = f" Did you mean {' or '.join(map(repr, close))}?" if close else ""
+    close = difflib.get_close_matches(exercise_id, known, n=1)
+    suggestion = f" Did you mean {close[0]!r}?" if close else ""
     return None, Note(
         f"There is no exercise {exercise_id!r}.{suggestion} "
         f"The id is the text in the exercise cell's check(...) line, e.g. {known[0]!r}."
