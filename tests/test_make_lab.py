@@ -1,8 +1,10 @@
 """`make lab` itself: it serves the course on localhost, with a token, also as root.
 
 The test runs the README's command (on a free port, so it never meets a teacher's own
-server), reads the address with its token from the server's log as a user would, asks
-the server for notebook 00, and stops it.
+server) in a fresh copy of the repository, reads the address with its token from the
+server's log as a user would, asks the server for notebook 00, and stops it.
+`make lab` opens the learner's edition (learn/, built on the first run); a second
+`make lab` keeps what the learner changed. `make teach` opens notebooks/.
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import signal
 import socket
 import subprocess
@@ -43,22 +46,56 @@ def get_json(url: str) -> dict:
         return json.loads(response.read())
 
 
-def test_make_lab_serves_the_course_on_localhost_with_a_token(tmp_path):
+def fresh_copy(target: Path) -> Path:
+    """The repository's files as a fresh clone has them (tracked, and new but not ignored),
+    with its already built .venv linked in, so `make` does not set it up again."""
+    listed = subprocess.run(
+        ["git", "ls-files", "--cached", "--others", "--exclude-standard", "-z"],
+        cwd=ROOT,
+        capture_output=True,
+        check=True,
+        text=True,
+    ).stdout.split("\0")
+    for name in filter(None, listed):
+        if (ROOT / name).is_file():
+            (target / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, target / name)  # keeps times: the venv stays current
+    (target / ".venv").symlink_to(ROOT / ".venv")
+    return target
+
+
+def start(target: str, folder: Path, log: Path) -> tuple[subprocess.Popen, int, str]:
+    """Run `make <target>` in ``folder``; return the server, its port and its token."""
     port = free_port()
-    log = tmp_path / "lab.log"
-    environment = dict(os.environ, JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"))
+    environment = dict(os.environ, JUPYTER_RUNTIME_DIR=str(log.parent / "runtime"))
     with log.open("w") as output:
         server = subprocess.Popen(
-            ["make", "--no-print-directory", "lab", f"LAB_ARGS=--port={port} --no-browser"],
-            cwd=ROOT,
+            ["make", "--no-print-directory", target, f"LAB_ARGS=--port={port} --no-browser"],
+            cwd=folder,
             env=environment,
             stdout=output,
             stderr=subprocess.STDOUT,
             start_new_session=True,
         )
+    served_port, token = wait_for_address(log, server)
+    assert served_port == port
+    return server, port, token
+
+
+def stop(server: subprocess.Popen) -> None:
+    os.killpg(server.pid, signal.SIGTERM)
+    server.wait(timeout=60)
+
+
+def served_folder(log: Path) -> str:
+    return log.read_text().split("Serving notebooks from local directory:")[1].split()[0]
+
+
+def test_make_lab_serves_the_learners_edition_on_localhost_with_a_token(tmp_path):
+    clone = fresh_copy(tmp_path / "clone")
+    log = tmp_path / "lab.log"
+    server, port, token = start("lab", clone, log)
     try:
-        served_port, token = wait_for_address(log, server)
-        assert served_port == port
         base = f"http://127.0.0.1:{port}"
         notebook = get_json(f"{base}/api/contents/00_start_here.ipynb?content=0&token={token}")
         assert notebook["type"] == "notebook"
@@ -71,9 +108,48 @@ def test_make_lab_serves_the_course_on_localhost_with_a_token(tmp_path):
         except urllib.error.HTTPError as error:
             refused = error.code == 403
         assert refused
-        text = log.read_text()
-        assert "Serving notebooks from local directory" in text
-        assert "notebooks" in text.split("Serving notebooks from local directory:")[1].split()[0]
+        assert "learn: the learner's edition, " in log.read_text()
+        assert Path(served_folder(log)).resolve() == (clone / "learn").resolve()
+        # the learner's edition: an exercise cell holds no solution
+        opened = get_json(f"{base}/api/contents/00_start_here.ipynb?token={token}")
+        sources = ["".join(cell["source"]) for cell in opened["content"]["cells"]]
+        assert any("answer = ..." in source for source in sources)
+        assert not any("### BEGIN SOLUTION" in source for source in sources)
     finally:
-        os.killpg(server.pid, signal.SIGTERM)
-        server.wait(timeout=60)
+        stop(server)
+
+
+def test_a_second_make_lab_keeps_the_learners_edit_and_puts_the_course_update_beside(
+    tmp_path,
+):
+    clone = fresh_copy(tmp_path / "clone")
+    server, *_ = start("lab", clone, tmp_path / "first.log")
+    stop(server)
+    mine = clone / "learn" / "00_start_here.ipynb"
+    notebook = json.loads(mine.read_text(encoding="utf-8"))
+    notebook["cells"][0]["source"] = "My own notes, not to be lost."
+    mine.write_text(json.dumps(notebook), encoding="utf-8")
+    course = clone / "notebooks" / "00_start_here.ipynb"
+    changed = json.loads(course.read_text(encoding="utf-8"))  # a `git pull` changes it too
+    changed["cells"].append({"cell_type": "markdown", "metadata": {}, "source": "New."})
+    course.write_text(json.dumps(changed), encoding="utf-8")
+    log = tmp_path / "second.log"
+    server, *_ = start("lab", clone, log)
+    stop(server)
+    assert json.loads(mine.read_text(encoding="utf-8")) == notebook
+    assert "beside it: 00_start_here.course-update.ipynb" in log.read_text()
+    assert (clone / "learn" / "00_start_here.course-update.ipynb").exists()
+
+
+def test_make_teach_serves_the_teachers_edition(tmp_path):
+    clone = fresh_copy(tmp_path / "clone")
+    log = tmp_path / "teach.log"
+    server, port, token = start("teach", clone, log)
+    try:
+        opened = get_json(f"http://127.0.0.1:{port}/api/contents/00_start_here.ipynb?token={token}")
+        assert Path(served_folder(log)).resolve() == (clone / "notebooks").resolve()
+        sources = ["".join(cell["source"]) for cell in opened["content"]["cells"]]
+        assert any("### BEGIN SOLUTION" in source for source in sources)
+        assert not (clone / "learn").exists()
+    finally:
+        stop(server)
