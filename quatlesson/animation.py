@@ -48,7 +48,7 @@ def angle_frames(
 ) -> list[Quaternion]:
     """One frame per angle: the rotation by that angle about ``axis``.
 
-    This is the seed's "animating a large rotation in small steps, by varying the angle".
+    This is the lecture page's "animating a large rotation in small steps, by varying the angle".
 
     Examples
     --------

@@ -3,7 +3,7 @@ matrix route to the axis of a rotation (an eigenvector), to set beside the quate
 
 Used by notebook 04. Three ideas:
 
-* :func:`rotate_with_products` computes ``q p q*`` for N points exactly as the seed page
+* :func:`rotate_with_products` computes ``q p q*`` for N points exactly as the lecture page
   writes it, two Hamilton products per point, with numpy doing all N points at once;
 * :func:`multiplication_count` says how many multiplications of two numbers rotating N
   points takes, one rotation after another or composed first, and
@@ -64,7 +64,7 @@ def rotate_with_products(q: Quaternion, points: object) -> np.ndarray:
     """Rotate points by computing ``q p q*`` literally: two Hamilton products per point.
 
     ``Quaternion.rotate`` gives the same result through the rotation matrix; this
-    function keeps to the seed page's formula, so that its cost can be counted (see
+    function keeps to the lecture page's formula, so that its cost can be counted (see
     :func:`multiplication_count`). Nothing is normalised: a non-unit ``q`` also scales
     every point by ``|q|²``, exactly as the formula says.
 
@@ -94,41 +94,122 @@ def rotate_with_products(q: Quaternion, points: object) -> np.ndarray:
     return rotated[..., 1:]
 
 
-def multiplication_count(n_points: int, n_rotations: int = 2, compose_first: bool = False) -> int:
+#: The ways of rotating one point that :func:`multiplication_count` knows, and what each
+#: costs in multiplications of two numbers:
+#:
+#: * ``"products"``: ``q p q*`` as the lecture page writes it, two full Hamilton products
+#:   (16 each), 32;
+#: * ``"fast"``: the same rotation written out for a unit ``q = (w, u)`` and a pure ``p = v``,
+#:   ``t = 2 (u × v)``, ``v' = v + w t + u × t``: two cross products (6 each), 2 t (3) and
+#:   w t (3), 18. Real code that rotates one point with a quaternion uses this form;
+#: * ``"matrix"``: the rotation matrix of ``q``, made once (9 multiplications, see
+#:   :func:`matrix_of`), then 3 rows times 3 numbers, 9 a point. This is why programs that
+#:   rotate many vertices convert the quaternion to a matrix first.
+POINT_MULTIPLICATIONS = {"products": ROTATION_MULTIPLICATIONS, "fast": 18, "matrix": 9}
+
+#: Multiplications to make the rotation matrix of a quaternion (see :func:`matrix_of`).
+MATRIX_MULTIPLICATIONS = 9
+
+
+def multiplication_count(
+    n_points: int, n_rotations: int = 2, compose_first: bool = False, method: str = "products"
+) -> int:
     """Multiplications of two numbers needed to rotate ``n_points`` points by several
-    rotations, one after another, with ``q p q*`` as two Hamilton products per point.
+    rotations, one after another, each point rotated by ``method`` (see
+    ``POINT_MULTIPLICATIONS``: ``"products"``, ``"fast"`` or ``"matrix"``).
 
     * One after another: every point goes through every rotation,
-      ``n_rotations × n_points × 32``.
+      ``n_rotations × n_points × (cost a point)``.
     * Composed first: ``n_rotations - 1`` products make the single quaternion
       ``q = q_n … q_2 q_1`` (16 each), then each point is rotated once:
-      ``(n_rotations - 1) × 16 + n_points × 32``.
+      ``(n_rotations - 1) × 16 + n_points × (cost a point)``.
+
+    With ``"matrix"``, each quaternion used is first turned into its matrix (9 more).
 
     Examples
     --------
     >>> multiplication_count(10, 2), multiplication_count(10, 2, compose_first=True)
     (640, 336)
+    >>> multiplication_count(10, 2, method="fast"), multiplication_count(10, 2, method="matrix")
+    (360, 198)
     """
     for name, value in (("n_points", n_points), ("n_rotations", n_rotations)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
             raise ValueError(f"{name} must be a whole number >= 0, got {value!r}")
+    if method not in POINT_MULTIPLICATIONS:
+        known = ", ".join(repr(name) for name in POINT_MULTIPLICATIONS)
+        raise ValueError(f"method must be one of {known}, got {method!r}")
     if n_rotations == 0:
         return 0
+    per_point = POINT_MULTIPLICATIONS[method]
+    setup = MATRIX_MULTIPLICATIONS if method == "matrix" else 0
     if compose_first:
         composing = (n_rotations - 1) * PRODUCT_MULTIPLICATIONS
-        return composing + n_points * ROTATION_MULTIPLICATIONS
-    return n_rotations * n_points * ROTATION_MULTIPLICATIONS
+        return composing + setup + n_points * per_point
+    return n_rotations * (setup + n_points * per_point)
+
+
+def rotate_fast(q: Quaternion, point: Sequence[float]) -> tuple:
+    """Rotate one point by the unit quaternion ``q`` = (w, u) with 18 multiplications:
+    ``t = 2 (u × v)``, then ``v' = v + w t + u × t``.
+
+    It is ``q p q*`` multiplied out for a pure ``p``; plain arithmetic, so that
+    :func:`count_multiplications` can count it.
+
+    Examples
+    --------
+    >>> q = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
+    >>> [round(c, 6) + 0.0 for c in rotate_fast(q, (1, 0, 2))]
+    [2.0, 0.0, -1.0]
+    """
+    w, u = q.w, (q.x, q.y, q.z)
+    t = tuple(2 * c for c in _cross(u, point))
+    u_cross_t = _cross(u, t)
+    return tuple(v + w * t_c + c for v, t_c, c in zip(point, t, u_cross_t))
+
+
+def _cross(a: Sequence, b: Sequence) -> tuple:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def matrix_of(q: Quaternion) -> tuple:
+    """The rotation matrix of the unit quaternion ``q``, as rows, with 9 multiplications.
+
+    Plain arithmetic (``Quaternion.to_matrix`` returns the same matrix as a numpy array),
+    so that :func:`count_multiplications` can count it.
+
+    Examples
+    --------
+    >>> q = Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)
+    >>> [[round(c, 6) + 0.0 for c in row] for row in matrix_of(q)]
+    [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+    """
+    w, x, y, z = q
+    x2, y2, z2 = x + x, y + y, z + z
+    xx, yy, zz, xy, xz, yz = x * x2, y * y2, z * z2, x * y2, x * z2, y * z2
+    wx, wy, wz = w * x2, w * y2, w * z2
+    return (
+        (1 - (yy + zz), xy - wz, xz + wy),
+        (xy + wz, 1 - (xx + zz), yz - wx),
+        (xz - wy, yz + wx, 1 - (xx + yy)),
+    )
 
 
 def count_multiplications(
-    rotations: Sequence[Quaternion], points: object, compose_first: bool = False
+    rotations: Sequence[Quaternion],
+    points: object,
+    compose_first: bool = False,
+    method: str = "products",
 ) -> int:
-    """Rotate ``points`` by ``rotations`` (first ``rotations[0]``, then the next, …) with
-    the ``Quaternion`` class itself, and count every multiplication of two numbers.
+    """Rotate ``points`` by ``rotations`` (first ``rotations[0]``, then the next, …) and
+    count every multiplication of two numbers.
 
-    The components are wrapped in a counting number, so this measures what the code
-    really does; it agrees with :func:`multiplication_count`. It is slow (plain Python):
-    use it for a few thousand points at most.
+    ``method`` is how each point is rotated: ``"products"`` (the ``Quaternion`` class
+    itself, ``q * p * q.conjugate()``), ``"fast"`` (:func:`rotate_fast`) or ``"matrix"``
+    (:func:`matrix_of` once per quaternion, then a matrix times each point). The numbers
+    are wrapped in a counting number, so this measures what the code really does; it
+    agrees with :func:`multiplication_count`. It is slow (plain Python): use it for a few
+    thousand points at most.
 
     Examples
     --------
@@ -136,7 +217,10 @@ def count_multiplications(
     >>> qy = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
     >>> count_multiplications([qx, qy], [(1, 0, 2)] * 10)
     640
+    >>> count_multiplications([qx, qy], [(1, 0, 2)] * 10, compose_first=True, method="fast")
+    196
     """
+    multiplication_count(0, len(rotations), method=method)  # refuses an unknown method
     tally = [0]
     counted = [_counting_quaternion(q, tally) for q in rotations]
     p = _points_array(points).reshape(-1, 3)
@@ -145,10 +229,17 @@ def count_multiplications(
         for q in counted[1:]:
             single = q * single  # first single, then q
         counted = [single]
+    matrices = [matrix_of(q) for q in counted] if method == "matrix" else []
     for point in p:
         rotated = _counting_quaternion(Quaternion(0, *point), tally)
-        for q in counted:
-            rotated = q * rotated * q.conjugate()
+        vector = tuple(rotated)[1:]
+        for n, q in enumerate(counted):
+            if method == "products":
+                rotated = q * rotated * q.conjugate()
+            elif method == "fast":
+                vector = rotate_fast(q, vector)
+            else:
+                vector = tuple(sum(m * v for m, v in zip(row, vector)) for row in matrices[n])
     return tally[0]
 
 

@@ -567,3 +567,31 @@ def test_reading_widget_follows_its_sliders_and_refuses_zero():
     assert "zero quaternion" in box.children[2].value
     z.value = 1.0
     assert np.allclose(box.view.axis, (0, 0, 1)) and math.isclose(box.view.angle_degrees, 180)
+
+
+@pytest.mark.parametrize("method", ["products", "fast", "matrix"])
+@pytest.mark.parametrize("compose_first", [False, True])
+def test_each_way_of_rotating_is_counted_as_its_formula_says(method, compose_first):
+    rotations = [Quaternion.from_axis_angle(axis, 0.7) for axis in ((1, 0, 0), (0, 1, 1))]
+    points = np.random.default_rng(3).normal(size=(7, 3))
+    counted = count_multiplications(rotations, points, compose_first, method=method)
+    assert counted == multiplication_count(7, 2, compose_first, method=method)
+
+
+def test_the_honest_costs_of_one_point():
+    """The sandwich as written is 32; the form real code uses, 18; a matrix, 9."""
+    assert [multiplication_count(1, 1, method=m) for m in ("products", "fast")] == [32, 18]
+    assert multiplication_count(1000, 1, method="matrix") == 9 + 1000 * 9
+    with pytest.raises(ValueError, match="method must be one of"):
+        multiplication_count(1, 1, method="magic")
+
+
+def test_the_fast_form_and_the_matrix_rotate_as_q_p_q_star():
+    from quatlesson.composition import matrix_of, rotate_fast
+
+    rng = np.random.default_rng(4)
+    for _ in range(50):
+        q = Quaternion(*rng.normal(size=4)).normalized()
+        point = rng.normal(size=3)
+        assert np.allclose(rotate_fast(q, point), q.rotate(point))
+        assert np.allclose(np.array(matrix_of(q)) @ point, q.rotate(point))

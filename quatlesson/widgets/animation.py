@@ -2,7 +2,7 @@
 
 Two views, each a plain frame function (testable, printable) and a thin widget:
 
-* :func:`step_angle_frame` / :func:`step_angle_widget`: the seed's "animating a large
+* :func:`step_angle_frame` / :func:`step_angle_widget`: the lecture page's "animating a large
   rotation in small steps, by varying the angle": frame n shows the F turned by n times a
   small angle about a fixed axis.
 * :func:`path_frame` / :func:`path_widget`: from one orientation to another by slerp,

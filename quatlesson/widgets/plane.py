@@ -54,7 +54,7 @@ class PlaneRotationView(FrameView):
     degrees : bool
         Read ``angle`` (here and in :meth:`update`) in degrees.
     point : complex
-        The point to follow (the seed's 1 + 2i by default).
+        The point to follow (the lecture page's 1 + 2i by default).
 
     Attributes
     ----------

@@ -29,7 +29,7 @@ from quatlesson.plotting import (
 from quatlesson.quaternion import Quaternion
 from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view, number_slider
 
-#: The point the view follows: the seed page's (1, 0, 2).
+#: The point the view follows: the lecture page's (1, 0, 2).
 SEED_POINT = (1.0, 0.0, 2.0)
 
 #: How far the axes of the 3D views reach: far enough for the point (1, 0, 2), |p| = 2.24.
@@ -132,7 +132,7 @@ class AxisAngleView(FrameView):
     angle : float
         The angle θ in degrees (positive: counterclockwise seen from the axis tip).
     point : three numbers
-        The point to follow (the seed's (1, 0, 2) by default).
+        The point to follow (the lecture page's (1, 0, 2) by default).
 
     Attributes
     ----------
