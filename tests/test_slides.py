@@ -190,3 +190,40 @@ def test_command_line_wants_sources_and_output(capsys):
 def test_a_wrong_source_is_refused(tmp_path):
     with pytest.raises(ValueError, match="expected a notebook or a folder of notebooks"):
         build_slides.notebooks_in([tmp_path / "notes.txt"])
+
+
+# --- what a deck must not show: install paths, whole tracebacks ------------------------
+
+INSTALL_PATH_TEXT = re.compile(r"/work/|/root/|/home/|site-packages")
+
+
+def test_no_deck_names_an_install_path(course_decks):
+    for deck in course_decks:
+        found = INSTALL_PATH_TEXT.findall(html.unescape(deck.read_text(encoding="utf-8")))
+        assert found == [], deck.name
+
+
+def test_a_traceback_shown_on_purpose_is_cut_to_its_error_line(tmp_path):
+    failing = slide_cell("code", "slide", "import nowhere")
+    failing.metadata["tags"] = ["raises-exception"]
+    failing.execution_count = 1
+    frame = '  File "/home/ann/.venv/lib/python3.11/site-packages/x.py", line 3, in <module>'
+    failing.outputs = [
+        nbformat.v4.new_output(
+            "error",
+            ename="ModuleNotFoundError",
+            evalue="No module named 'nowhere'",
+            traceback=["Traceback (most recent call last):", frame, "ModuleNotFoundError: ..."],
+        ),
+        nbformat.v4.new_output(
+            "stream", name="stderr", text="/root/.venv/lib/site-packages/np/core.py:7: Warning"
+        ),
+    ]
+    notebook = nbformat.v4.new_notebook(cells=[failing], metadata={"rise": {"theme": "white"}})
+    nbformat.write(notebook, tmp_path / "error.ipynb")
+    [deck] = build_slides.build_all([tmp_path / "error.ipynb"], tmp_path / "slides")
+    text = html.unescape(re.sub(r"<[^>]+>", "", deck.read_text(encoding="utf-8")))
+    assert "ModuleNotFoundError: No module named 'nowhere'" in text
+    assert "Traceback" not in text and "line 3" not in text
+    assert "core.py:7: Warning" in text
+    assert INSTALL_PATH_TEXT.findall(text) == []
