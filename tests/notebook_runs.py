@@ -3,7 +3,7 @@ the editions (test_student_version.py, test_editions.py)."""
 
 from __future__ import annotations
 
-import copy
+import json
 from pathlib import Path
 
 import nbformat
@@ -20,7 +20,8 @@ CORRECT = "✓ Correct"
 
 def run_notebook(notebook: dict, folder: Path) -> dict:
     """Run every cell in a fresh kernel working in ``folder``; errors are recorded, not raised."""
-    node = nbformat.from_dict(copy.deepcopy(notebook))
+    # reads() also joins a source stored as a list of lines, which nbclient needs as text
+    node = nbformat.reads(json.dumps(notebook), as_version=4)
     NotebookClient(
         node,
         timeout=300,
