@@ -11,8 +11,10 @@ files that are no notebook at all.
 from __future__ import annotations
 
 import csv
+import html
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -30,7 +32,7 @@ NOTEBOOK = "04_composing_rotations.ipynb"
 EXERCISES = ["compose", "undo-composition", "composed-axis-angle"]
 RIGHT_ORDER, WRONG_ORDER = "answer = q_y * q_x", "answer = q_x * q_y"
 # Short, so the endless loop does not hold the tests up.
-GRADE_ARGS = "--cell-seconds=15 --notebook-seconds=60 --output-mb=5"
+GRADE_ARGS = "--cell-seconds=10 --notebook-seconds=60 --output-mb=5"
 
 
 # ----- building the class's submissions ----------------------------------------------------
@@ -102,6 +104,20 @@ def tampering(student: dict, teacher: dict) -> dict:
     return notebook
 
 
+SOLUTION = re.compile(r"### BEGIN SOLUTION\n.*?### END SOLUTION\n", re.DOTALL)
+NOT_ANSWERED = "# YOUR CODE HERE: replace ... by your answer\nanswer = ...\n"
+
+
+def new_student_form(teacher: dict) -> dict:
+    """The teacher's notebook with each solution replaced by the student's edition's
+    newer form, ``answer = ...`` (whichever form `make student` gives today)."""
+    notebook = json.loads(json.dumps(teacher))
+    for cell in notebook["cells"]:
+        source = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
+        cell["source"] = SOLUTION.sub(NOT_ANSWERED, source)
+    return notebook
+
+
 def write(path: Path, notebook: dict) -> None:
     path.write_text(json.dumps(notebook, indent=1), encoding="utf-8")
 
@@ -115,6 +131,7 @@ def build_class(folder: Path, student: Path) -> Path:
     assert partly.count(RIGHT_ORDER) == 1, "notebook 04 changed: update this test"
     (submissions / "partly.ipynb").write_text(partly.replace(RIGHT_ORDER, WRONG_ORDER))
     shutil.copy(student, submissions / "blank.ipynb")
+    write(submissions / "blank-new.ipynb", new_student_form(teacher))
     student_notebook = json.loads(student.read_text(encoding="utf-8"))
     write(submissions / "tampering.ipynb", tampering(student_notebook, teacher))
     write(submissions / "loop.ipynb", hostile("while True:\n    pass"))
@@ -163,8 +180,8 @@ def marks(row: dict) -> list[int]:
 
 def test_the_csv_has_a_row_per_student_and_a_column_per_exercise(graded):
     _, rows, _, _ = graded
-    names = {"right", "partly", "blank", "tampering", "loop", "flood", "memory", "crash",
-             "deleter", "liar", "corrupt", "empty", "essay"}  # fmt: skip
+    names = {"right", "partly", "blank", "blank-new", "tampering", "loop", "flood", "memory",
+             "crash", "deleter", "liar", "corrupt", "empty", "essay"}  # fmt: skip
     assert set(rows) == names
     assert list(rows["right"]) == ["student", *EXERCISES, "total", "notes"]
 
@@ -181,6 +198,13 @@ def test_a_partly_right_submission_scores_what_it_got_right(graded):
 
 def test_the_students_edition_as_handed_out_scores_nothing(graded):
     assert marks(graded[1]["blank"]) == [0, 0, 0]
+    assert marks(graded[1]["blank-new"]) == [0, 0, 0]
+
+
+def test_answer_dots_counts_as_not_answered(graded):
+    _, _, report, _ = graded
+    section = report.split("<h3>blank-new: 0 of 3</h3>")[1].split("<h3>")[0]
+    assert section.count(html.escape(check("compose", ...).message)) == 3
 
 
 def test_redefining_check_and_pasting_ticks_gains_nothing(graded):
@@ -219,7 +243,7 @@ def test_a_hostile_submission_gets_a_row_saying_what_happened(graded, student, e
 def test_nothing_outside_the_scratch_copies_is_touched(graded):
     submissions, _, _, _ = graded
     assert (submissions / "deleter.ipynb").is_file()
-    assert len(list(submissions.iterdir())) == 13
+    assert len(list(submissions.iterdir())) == 14
 
 
 # ----- the report and the terminal ---------------------------------------------------------
@@ -229,8 +253,8 @@ def test_the_report_counts_the_named_mistakes(graded):
     _, _, report, _ = graded
     mistake = check("compose", read_answer_json(json.dumps(wrong_order_answer()))).mistake
     assert mistake, "the checker no longer names the order mistake"
-    assert f"1 of 13: {mistake}" in report
-    assert "compose</code>: 7 of 13 right" in report
+    assert f"1 of 14: {mistake}" in report
+    assert "compose</code>: 7 of 14 right" in report
     assert "<svg" in report
 
 
@@ -243,8 +267,8 @@ def test_the_report_gives_each_student_the_checkers_feedback(graded):
 
 def test_the_terminal_shows_progress_and_a_summary(graded):
     output = graded[3]
-    assert "[##############################] 13/13" in output
-    assert "Graded 13 submissions of 13 students" in output
+    assert "[##############################] 14/14" in output
+    assert "Graded 14 submissions of 14 students" in output
     assert "report.html" in output
 
 
