@@ -235,3 +235,263 @@ def test_the_unnormalised_quarter_turn_about_z():
     feedback = check("axis-angle-quaternion", (1, 0, 0, 1))
     assert feedback.mistake == "the right rotation, but not of norm 1"
     assert "|q| = 1.414:" in feedback.message
+
+
+# ----- 3. every exercise names the mistakes students make --------------------------------
+
+
+def _q(axis, degrees) -> Quaternion:
+    return Quaternion.from_axis_angle(axis, degrees, degrees=True)
+
+
+def _slip(axis, half_angle) -> Quaternion:
+    """cos(h) + sin(h)(axis), the axis as given and h in radians: the slips' quaternion."""
+    return Quaternion(math.cos(half_angle), *(math.sin(half_angle) * np.asarray(axis, float)))
+
+
+def _jpl(p: Quaternion, q: Quaternion) -> Quaternion:
+    """The product p q under ij = -k (the JPL convention): Hamilton's q p."""
+    return q * p
+
+
+def _turn(q: Quaternion, point) -> tuple:
+    return tuple((q * Quaternion.from_point(point) * q.conjugate()).vector)
+
+
+QX, QY, QZ = _q((1, 0, 0), 90), _q((0, 1, 0), 90), _q((0, 0, 1), 90)
+UI, UJ, UK = (Quaternion(0, *row) for row in np.eye(3))
+CYC = Quaternion(0.5, 0.5, 0.5, 0.5)
+UNIT_111 = (S3, S3, S3)
+
+#: For every exercise: wrong answers a student gives, and a phrase its verdict must name.
+WRONG_ANSWERS = {
+    "dot-product": [
+        ((4, 10, 18), "part by part"),
+        ((-3, 6, -3), "cross product"),
+        ((5, 7, 9), "the sum u + v"),
+    ],
+    "cross-product": [
+        ((3, -6, 3), "v × u"),
+        ((4, 10, 18), "part by part"),
+        (32, "single number"),
+        ((-3, -6, -3), "middle component"),
+    ],
+    "rotate-2d": [
+        ((2, -1), "wrong way"),
+        ((1, 2), "not rotated"),
+        ((-1, -2), "half turn"),
+        ((2, 1), "swapped"),
+        ((1 + 2j) * complex(math.cos(90), math.sin(90)), "radians"),
+    ],
+    "q1-plus-q2": [
+        ((4, 0, 4, 0), "i-component dropped"),
+        (Quaternion(1, 2, 0, 0) * Quaternion(3, 0, 4, 0), "a product"),
+        ((-2, 2, -4, 0), "a difference"),
+    ],
+    "ij-products": [
+        ([UK, UK, UI, UI, UJ, UJ], "ij = ji"),
+        ([-UK, UK, -UI, UI, -UJ, UJ], "JPL"),
+    ],
+    "axis-angle-quaternion": [
+        ((0, 0, 0, 1), "full angle"),
+        (_slip((0, 0, 2), math.pi / 4), "not normalised"),
+        (_slip((0, 0, 1), 45), "degrees"),
+        ((0, 0, H, H), "scalar written last"),
+        ((H, 0, 0, -H), "the other way"),
+        (QX, "about x"),
+        ((1, 0, 0, 0), "identity"),
+    ],
+    "rotate-point": [
+        ((0, -1, 2), "inverse rotation"),
+        ((0, -1, 2), "JPL"),
+        ((1, 0, 2), "not rotated"),
+        ((-1, 0, 2), "full angle"),
+        (_turn(_slip((0, 0, 1), 45), (1, 0, 2)), "degrees"),
+        (QZ * Quaternion.from_point((1, 0, 2)), "one side only"),
+    ],
+    "compose": [
+        (QX * QY, "reversed order"),
+        (_jpl(QY, QX), "JPL"),
+        (QX + QY, "added"),
+        (UJ * UI, "full angles"),
+        ((1, 0, 0, 0), "identity"),
+    ],
+    "sample-question": [
+        (((0, 1, 0), 45), "factor 2 forgotten"),
+        (((0, 1, 0), math.pi / 4), "factor 2 forgotten"),
+        (((0, 0.707, 0), 90), "not normalised"),
+        (((0, -1, 0), 90), "the other way"),
+        (((1, 0, 0), 90), "another axis"),
+        ((0.707, 0, 0.707, 0), "quaternion"),
+        (((0, 0, 0.707, 0), 90), "4 numbers"),
+    ],
+    "turn-by-45": [
+        (1 + 1j, "length is √2"),
+        (complex(math.cos(45), math.sin(45)), "radians"),
+        ((H, -H), "clockwise"),
+        ((math.cos(math.pi / 8), math.sin(math.pi / 8)), "half the angle"),
+        (1j, "quarter turn"),
+    ],
+    "undo-quarter-turn": [
+        (1j, "same quarter turn"),
+        (-1, "half turn"),
+        (1, "no turn"),
+    ],
+    "ijk-product": [
+        (1, "JPL"),
+        (UK, "i j alone"),
+        (-UK, "sign flipped"),
+        (0, "zero"),
+    ],
+    "inverse-q1": [
+        ((1, -2, 0, 0), "conjugate q1*"),
+        ((1 / math.sqrt(5), -2 / math.sqrt(5), 0, 0), "divided by |q1|"),
+        ((0.2, 0.4, 0, 0), "q1 divided by |q1|²"),
+        ((1, 0.5, 0, 0), "one over each component"),
+        ((-1, -2, 0, 0), "-q1"),
+    ],
+    "half-turn-x": [
+        (-1, "full angle"),
+        (-1, "identity"),
+        ((math.cos(90), math.sin(90), 0, 0), "degrees"),
+        (UJ, "about y"),
+        (UK, "about z"),
+        (1, "identity"),
+    ],
+    "other-quaternion": [
+        (CYC, "q itself"),
+        (CYC.conjugate(), "conjugate"),
+        (2 * CYC, "multiple of q"),
+        (-2 * CYC, "not of norm 1"),
+    ],
+    "rotate-diagonal": [
+        ((2, 3, 1), "other way"),
+        ((2, 3, 1), "q* p q"),
+        (_turn(_slip((1, 1, 1), math.radians(60)), (1, 2, 3)), "not normalised"),
+        (_turn(_slip(UNIT_111, 60), (1, 2, 3)), "degrees"),
+        ((1, 2, 3), "not rotated"),
+    ],
+    "composed-axis-angle": [
+        (((S3, S3, S3), 120), "order reversed"),
+        (((S3, -S3, S3), 60), "half the angle"),
+        (((1, -1, 1), 120), "not normalised"),
+        (((-S3, S3, -S3), 120), "the other way"),
+    ],
+    "undo-composition": [
+        (QY.conjugate() * QX.conjugate(), "q2* q1*"),
+        (QY * QX, "q2 q1 itself"),
+        (QX * QY, "q1 q2"),
+        ((1, 0, 0, 0), "identity"),
+    ],
+    "read-half-turn": [
+        (((0, 0, 1), 90), "half the angle"),
+        (((0, 0, 2), 180), "not normalised"),
+    ],
+    "read-minus-q": [
+        (((1, 0, 0), 45), "half the angle"),
+        (((1, 0, 0), 270), "the other way"),
+        (((-1, 0, 0), 90), "the other way"),
+    ],
+    "read-third-turn": [
+        (((S3, S3, S3), 60), "half the angle"),
+        (((1, 1, 1), 120), "not normalised"),
+        (((-S3, -S3, -S3), 120), "the other way"),
+    ],
+    "read-not-unit": [
+        (((0, 0, 1), 45), "half the angle"),
+        (((0, 0, 1), 0), "not normalised"),
+        (((0, 0, -1), 90), "the other way"),
+    ],
+    "read-identity": [
+        (((0, 0, 1), 90), "a turn"),
+        (((0, 0, 1), 180), "a turn"),
+    ],
+    "ps-complex-2d": [
+        ((3 + 1j) * complex(-0.5, -math.sqrt(3) / 2), "clockwise"),
+        ((3 + 1j) * complex(math.cos(120), math.sin(120)), "degrees"),
+        ((3 + 1j) + complex(-0.5, math.sqrt(3) / 2), "adding"),
+        ((3 + 1j) * 1j, "quarter turn"),
+    ],
+    "ps-inverse": [
+        ((1, -2, -2, -4), "conjugate q* alone"),
+        ((0.2, -0.4, -0.4, -0.8), "divided by |q|"),
+        ((0.04, 0.08, 0.08, 0.16), "without the conjugate"),
+        ((-1, -2, -2, -4), "-q"),
+        ((-0.04, 0.08, 0.08, 0.16), "-q⁻¹"),
+    ],
+    "ps-vector-to-vector": [
+        (_q((-1, 1, -1), 60), "v to u"),
+        (_slip((S3, -S3, S3), math.radians(60)), "full angle"),
+        (_slip((1, -1, 1), math.radians(30)), "not normalised"),
+        (_slip((S3, -S3, S3), 30), "degrees"),
+    ],
+    "ps-composition-order": [
+        (_turn(QX * QY, (1, 2, 3)), "order reversed"),
+        (_turn((QY * QX).conjugate(), (1, 2, 3)), "other way"),
+        (_turn(_jpl(QY, QX).conjugate(), (1, 2, 3)), "JPL"),
+        (_turn(QX, (1, 2, 3)), "only the first"),
+        (_turn(QY, (1, 2, 3)), "only the turn about y"),
+    ],
+    "ps-sequence-of-turns": [
+        (QX * QY * QZ, "order reversed"),
+        (_jpl(_jpl(QZ, QY), QX), "JPL"),
+        ((QX + QY + QZ).normalized(), "adding"),
+        (UK * UJ * UI, "full angle"),
+    ],
+    "ps-read-rotation": [
+        (((S3, S3, S3), 120), "the other way"),
+        (((S3, S3, S3), 240 / 2), "the other way"),
+        (((-S3, -S3, -S3), 60), "half the angle"),
+        (((1, 1, 1), 240), "not normalised"),
+    ],
+    "ps-undo-rotation": [
+        (_turn(CYC, (1, 2, 3)), "turning the point again"),
+        ((1, 2, 3), "not turned back"),
+    ],
+    "ps-slerp-halfway": [
+        ((QX + (-QY)) / 2, "long way round"),
+        ((QY * QX.conjugate()) ** 0.5, "half of the turn"),
+    ],
+    "ps-gimbal-lock": [
+        (40, "wrong sign"),
+        (0, "no roll"),
+    ],
+    "ps-small-step": [
+        (_q((0, 0, 1), 120) / 60, "divided by 60"),
+        (_q((0, 0, 1), -2), "the other way"),
+        (_q((0, 0, 1), 4), "a 4° step"),
+        (_q((0, 0, 1), 1), "a 1° step"),
+    ],
+    "alt-euler-to-quaternion": [
+        (QX * QZ, "order reversed"),
+        ((QX + QZ).normalized(), "adding"),
+        (UK * UI, "full angle"),
+    ],
+    "alt-constant-speed": [
+        (120 / 31, "31 frames"),
+        (2, "half the angle"),
+        (120, "the whole turn"),
+    ],
+    "alt-repair-quaternion": [
+        (Quaternion(0.606, 0, 0, 0.808) / 1.01**2, "|q|²"),
+        ((0.6, 0, 0, -0.8), "conjugate"),
+        ((0.606, 0, 0, 0.808), "not of norm 1"),
+    ],
+}
+
+
+def test_every_exercise_has_its_wrong_answers_listed():
+    from quatlesson.exercises import all_exercises
+
+    assert sorted(WRONG_ANSWERS) == sorted(found.id for found in all_exercises())
+
+
+@pytest.mark.parametrize("exercise_id", WRONG_ANSWERS)
+def test_each_wrong_answer_is_named(exercise_id):
+    unnamed = []
+    for answer, name in WRONG_ANSWERS[exercise_id]:
+        feedback = check(exercise_id, answer)
+        assert not feedback.correct, (answer, feedback)
+        if feedback.mistake is None or name.lower() not in feedback.message.lower():
+            unnamed.append((name, str(feedback)))
+    assert unnamed == []

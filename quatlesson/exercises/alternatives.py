@@ -82,6 +82,12 @@ SPEED_MISTAKES: list[Mistake] = [
         "31 frames have 30 gaps between them: the object turns 30 times.",
     ),
     (
+        SLERP_TOTAL_DEGREES,
+        "the whole turn, not one frame's",
+        "120° is the turn from the first frame to the last; between two frames the object "
+        "turns by a share of it.",
+    ),
+    (
         SPEED_ANSWER_DEGREES / 2,
         "half the angle",
         "The quaternion of each step holds half its angle, but the object turns the whole of it.",
@@ -95,7 +101,8 @@ SPEED_MISTAKES: list[Mistake] = [
     "t = 0, 1/30, 2/30, ..., 1. By what angle does the object turn from one frame to the "
     "next?",
     accepts="an angle: a number of degrees, or text such as '4°' or 'pi/45'; " + ANGLE_RULE,
-    mistakes="dividing by the number of frames (31) instead of the gaps (30); half the angle",
+    mistakes="dividing by the number of frames (31) instead of the gaps (30); half the angle; "
+    "the whole 120°",
 )
 def judge_constant_speed(answer: object) -> Feedback:
     """Judge the angle per frame: 120° / 30 = 4°, the same for every frame.

@@ -881,3 +881,80 @@ def read_axis_angle(answer: object) -> tuple[np.ndarray, Angle] | Feedback:
         return expected(what, example, answer, "but the axis (0, 0, 0) has no direction")
     angle = read_angle(angle_answer)
     return angle if isinstance(angle, Feedback) else (axis, angle)
+
+
+def axis_angle_slips(right: Quaternion) -> list[tuple[Quaternion, Feedback]]:
+    """The slips any ``(axis, angle)`` answer for the rotation ``right`` may make: the
+    inverse rotation (the axis negated with the same angle, or the angle negated), and
+    half the angle (the factor 2 of ``w = cos(θ/2)`` forgotten).
+
+    Examples
+    --------
+    >>> quarter_z = Quaternion.from_axis_angle((0, 0, 1), math.pi / 2)
+    >>> [feedback.mistake for _, feedback in axis_angle_slips(quarter_z)][0]
+    'the rotation the other way (the inverse)'
+    """
+    axis, angle = right.normalized().to_axis_angle()
+    inverse = mistake(
+        "the rotation the other way (the inverse)",
+        "(-axis, θ) and (axis, -θ) undo (axis, θ). The axis is v / |v| with v = (x, y, z) "
+        "as written in q, and the angle turns counterclockwise about it (right-hand rule).",
+    )
+    half = mistake(
+        "half the angle (the factor 2 forgotten)",
+        "w = cos(θ/2), so θ is twice the angle whose cosine is w: θ = 2·atan2(|v|, w).",
+    )
+    return [(right.conjugate(), inverse), (Quaternion.from_axis_angle(axis, angle / 2), half)]
+
+
+def axis_angle_verdict(
+    axis: np.ndarray,
+    angle: Angle,
+    right: Quaternion,
+    praise: str,
+    known_mistakes: list[tuple[Quaternion, Feedback]],
+    hint: str,
+) -> Feedback:
+    """:func:`verdict` for an ``(axis, angle)`` answer (as :func:`read_axis_angle` reads
+    it) to "what rotation is ``right``?". Every equal pair counts (``(-axis, -angle)``, a
+    whole turn more); the axis must be a unit vector; the angle is read by the rule of
+    :class:`Angle`, and the verdict says when it was read as radians.
+
+    After the right answer and ``known_mistakes``, it names the slips of
+    :func:`axis_angle_slips`, then the right angle about another axis.
+
+    Examples
+    --------
+    >>> quarter_z = Quaternion.from_axis_angle((0, 0, 1), math.pi / 2)
+    >>> print(axis_angle_verdict(np.array([0, 0, 1.0]), Angle(1.5708, None), quarter_z,
+    ...                          "Right.", [], "No."))
+    ✓ Correct. Right. (Read as radians: 1.5708 rad = 90°.)
+    >>> axis_angle_verdict(np.array([0, 0, -1.0]), Angle(90, None), quarter_z, "", [], "").mistake
+    'the rotation the other way (the inverse)'
+    """
+    note = rotation_match(axis, angle, right)
+    if note is not None:
+        if not is_unit(axis):
+            return mistake(
+                "the axis not normalised",
+                "The direction and angle are right, but give the axis as a unit vector: "
+                "divide it by its length (q's vector part is sin(θ/2) times the unit axis).",
+            )
+        return Feedback(True, praise + note)
+    for value, feedback in [*known_mistakes, *axis_angle_slips(right)]:
+        note = rotation_match(axis, angle, value)
+        if note is not None:
+            return Feedback(False, feedback.message + note, feedback.mistake)
+    if angle.match(lambda radians: _same_turn_size(radians, right)) is not None:
+        return mistake(
+            "the right angle about another axis",
+            "The axis is the direction of q's vector part, v / |v|, signs and all.",
+        )
+    return Feedback(False, hint)
+
+
+def _same_turn_size(radians: float, right: Quaternion) -> bool:
+    """True when a turn by ``radians`` is as large as the turn ``right`` (either way)."""
+    size = right.normalized().to_axis_angle()[1]
+    turn = abs(math.remainder(radians, 2 * math.pi))
+    return min(abs(turn - size), abs(turn - (2 * math.pi - size))) <= TOLERANCE

@@ -22,10 +22,10 @@ import numpy as np
 
 from quatlesson.exercises.answers import (
     ANGLE_RULE,
+    axis_angle_verdict,
     close,
     close_point,
     expected,
-    is_unit,
     looks_like_quaternion,
     mistake,
     pure_quaternion_note,
@@ -33,7 +33,6 @@ from quatlesson.exercises.answers import (
     read_point2d,
     read_quaternion,
     read_vector3,
-    rotation_match,
     rotation_verdict,
     verdict,
 )
@@ -160,8 +159,9 @@ REVERSED = {"ji": "ij", "kj": "jk", "ik": "ki"}
     task="Compute the products ij, ji, jk, kj, ki, ik: a dict with those keys, or a list in "
     "that order.",
     accepts="k, -k, i, -i, j, -j; each a Quaternion, 4 numbers or text such as '-k'",
-    mistakes="ij = ji assumed (a reversed product with the same sign); the signs of a pair "
-    "reversed; names the products that are wrong",
+    mistakes="ij = ji assumed (a reversed product with the same sign); ij = -k (JPL's "
+    "convention, every sign reversed); the signs of a pair reversed; names the products that "
+    "are wrong",
 )
 def judge_ij_products(answer: object) -> Feedback:
     """Judge the six products of two different units."""
@@ -190,9 +190,15 @@ def judge_ij_products(answer: object) -> Feedback:
         if all(close(products[n], -UNIT_PRODUCTS[n]) for n in (first, name))
     ]
     if flipped:
-        which = "every product" if len(flipped) == len(REVERSED) else ", ".join(flipped)
+        if len(flipped) == len(REVERSED):
+            return mistake(
+                "ij = -k (the JPL convention): the signs reversed for every product",
+                "JPL's and Shuster's convention (aerospace) has ij = -k; this course follows "
+                "Hamilton (as most of graphics and robotics do), whose rule i² = j² = k² = "
+                "ijk = -1 fixes the sign of each product.",
+            )
         return mistake(
-            f"the signs reversed for {which}",
+            f"the signs reversed for {', '.join(flipped)}",
             "The cycle i → j → k → i gives the positive products, the other way round the "
             "negative ones: check which way round each product goes.",
         )
@@ -322,7 +328,9 @@ MISTAKES_ROTATE_POINT = [
         (Q_Z90.conjugate() * POINT * Q_Z90).vector,
         mistake(
             "the inverse rotation q* p q",
-            "q* p q turns the other way. The conjugate goes on the right: p' = q p q*.",
+            "q* p q turns the other way (a passive rotation: it turns the axes, not the point). "
+            "The conjugate goes on the right: p' = q p q*. (q p q* multiplied out with "
+            "ij = -k, the JPL convention, gives this too; this course uses Hamilton's ij = k.)",
         ),
     ),
     (ONE_SIDED[0].vector, _ONE_SIDED),
@@ -343,7 +351,8 @@ MISTAKES_ROTATE_POINT = [
     "rotate-point",
     task="Rotate the point (1, 0, 2) by 90° about the z axis with p' = q p q*.",
     accepts="(0, 1, 2), or the pure quaternion 1j + 2k (its vector part is the point)",
-    mistakes="the inverse rotation q* p q, (0, -1, 2); q p without q*; not rotated, (1, 0, 2); "
+    mistakes="the inverse rotation q* p q, (0, -1, 2), also what ij = -k (JPL) gives; q p "
+    "without q*; not rotated, (1, 0, 2); "
     "a half turn (full angle in q); degrees used as radians",
 )
 def judge_rotate_point(answer: object) -> Feedback:
@@ -386,7 +395,8 @@ MISTAKES_COMPOSE = [
         mistake(
             "the reversed order",
             "Quaternion products do not commute. In q p q*, the factor next to p acts first: "
-            "which of the two rotations should sit next to p?",
+            "which of the two rotations should sit next to p? (Multiplying with ij = -k, the "
+            "JPL convention, reverses every product and gives this too.)",
         ),
     ),
     (Q_X90 + Q_Y90, _ADDED),
@@ -400,7 +410,8 @@ MISTAKES_COMPOSE = [
     "compose",
     task="Give one quaternion for: first 90° about x, then 90° about y.",
     accepts="q_y q_x = (0.5, 0.5, 0.5, -0.5) or its negative",
-    mistakes="the reversed order q_x q_y; the quaternions added (also normalised); full angles",
+    mistakes="the reversed order q_x q_y (or the right order with JPL's ij = -k); the "
+    "quaternions added (also normalised); full angles; the identity",
 )
 def judge_compose(answer: object) -> Feedback:
     """Judge the single quaternion of two rotations in a row."""
@@ -436,41 +447,26 @@ SAMPLE_ANGLE = 2 * math.atan2(np.linalg.norm(SAMPLE_Q.vector), SAMPLE_Q.w)
 def judge_sample_question(answer: object) -> Feedback:
     """Judge the axis and angle read off q = 0.707 + 0.707j."""
     if looks_like_quaternion(answer):
-        return expected(
-            "the rotation as (axis, angle)",
-            "((1, 0, 0), 30)",
-            answer,
-            "which is a quaternion: read its axis and angle off it",
+        return mistake(
+            "the quaternion itself, not its axis and angle",
+            "The answer is the rotation q stands for, as ((x, y, z), angle): read the axis "
+            "off q's vector part and the angle off w and |v|.",
         )
     reading = read_axis_angle(answer)
     if isinstance(reading, Feedback):
         return reading
     axis, angle = reading
-    note = rotation_match(axis, angle, SAMPLE_Q.normalized())
-    if note is not None:
-        if not is_unit(axis):
-            return _SAMPLE_NOT_NORMALISED
-        return Feedback(
-            True, "A 90° turn about the y axis: θ = 2·atan2(|v|, w), axis = v / |v|." + note
-        )
     half = Quaternion.from_axis_angle(SAMPLE_AXIS, 45, degrees=True)
-    note = rotation_match(axis, angle, half)
-    if is_unit(axis) and note is not None:
-        return mistake(
-            "the factor 2 forgotten",
-            "q = cos(θ/2) + sin(θ/2)(axis): the angle you read from w is θ/2, half the rotation."
-            + note,
-        )
-    if not is_unit(axis):
-        return _SAMPLE_NOT_NORMALISED
-    return Feedback(
-        False,
-        "Not this rotation. The axis is the direction of the "
-        "vector part, v / |v|; the angle is θ = 2·atan2(|v|, w).",
+    factor_two = mistake(
+        "the factor 2 forgotten",
+        "q = cos(θ/2) + sin(θ/2)(axis): the angle you read from w is θ/2, half the rotation.",
     )
-
-
-_SAMPLE_NOT_NORMALISED = mistake(
-    "an axis not normalised",
-    "The vector part is sin(θ/2) times the axis: divide it by its length to get a unit axis.",
-)
+    return axis_angle_verdict(
+        axis,
+        angle,
+        SAMPLE_Q.normalized(),
+        "A 90° turn about the y axis: θ = 2·atan2(|v|, w), axis = v / |v|.",
+        [(half, factor_two)],
+        "Not this rotation. The axis is the direction of the vector part, v / |v|; the angle "
+        "is θ = 2·atan2(|v|, w).",
+    )

@@ -6,10 +6,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from quatlesson.exercises.answers import is_unit, mistake, read_axis_angle, rotation_match
+from quatlesson.exercises.answers import axis_angle_verdict, read_axis_angle
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import exercise
-from quatlesson.exercises.rotating import Mistake, judge_quaternion
+from quatlesson.exercises.rotating import Mistake, judge_quaternion, named_mistakes
 from quatlesson.quaternion import Quaternion
 
 QUARTER_X = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
@@ -38,24 +38,11 @@ def judge_axis_angle(
     if isinstance(read, Feedback):
         return read
     axis, angle = read
-    note = rotation_match(axis, angle, right)
-    if note is not None:
-        if not is_unit(axis):
-            return mistake(
-                "the axis not normalised",
-                "The direction and angle are right, but give the axis as a unit vector: "
-                "divide it by its length.",
-            )
-        return Feedback(True, praise + note)
-    for value, looks_like, how_to_think in mistakes:
-        note = rotation_match(axis, angle, value)
-        if note is not None:
-            return mistake(looks_like, how_to_think + note)
-    return Feedback(
-        False,
+    hint = (
         "That is a different rotation. Read the axis and angle off q: "
-        "θ = 2·atan2(|v|, w) and axis = v / |v|, where v is q's vector part.",
+        "θ = 2·atan2(|v|, w) and axis = v / |v|, where v is q's vector part."
     )
+    return axis_angle_verdict(axis, angle, right, praise, named_mistakes(mistakes), hint)
 
 
 # ----- the axis and angle of a combination -----------------------------------------------

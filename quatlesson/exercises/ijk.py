@@ -25,8 +25,9 @@ MISTAKES_IJK = [
     (
         Quaternion(1),
         mistake(
-            "+1",
-            "Check the first step: i j = k (not -k), and then k k = k² = -1.",
+            "+1, from ij = -k (the JPL convention)",
+            "Check the first step: with Hamilton's rules (this course's) i j = k, not -k, and "
+            "then k k = k² = -1.",
         ),
     ),
     (
@@ -48,7 +49,7 @@ MISTAKES_IJK = [
     "ijk-product",
     task="Compute the product i j k (the rule Hamilton carved in the stone of Brougham Bridge).",
     accepts="-1, as a number, a Quaternion or text '-1'",
-    mistakes="+1 (ij = -k used); k (i j alone); -k; 0",
+    mistakes="+1 (ij = -k, JPL's convention, used); k (i j alone); -k; 0",
 )
 def judge_ijk_product(answer: object) -> Feedback:
     """Judge the product ijk."""

@@ -283,6 +283,12 @@ ORDER_MISTAKES: list[Mistake] = [
         "both turns the other way",
         "That is q* p q for each: it undoes the rotations. Rotating is q p q*.",
     ),
+    (
+        (QUARTER_X * QUARTER_Y).conjugate().rotate(ORDER_POINT),
+        "ij = -k (the JPL convention)",
+        "Multiplying with ij = -k reverses every product, so both q_y q_x and q p q* come out "
+        "turned round. This course uses Hamilton's ij = k: p' = q p q* with q = q_y q_x.",
+    ),
     (QUARTER_X.rotate(ORDER_POINT), "only the first turn", "Then turn the result about y."),
     (QUARTER_Y.rotate(ORDER_POINT), "only the turn about y", "Turn about x first."),
 ]
@@ -292,7 +298,8 @@ ORDER_MISTAKES: list[Mistake] = [
     "ps-composition-order",
     task="Turn the point (1, 2, 3) by 90° about x, then by 90° about y. Where is it?",
     accepts=POINT_ACCEPTS,
-    mistakes="the order reversed; q* p q (both turns the other way); one turn only",
+    mistakes="the order reversed; q* p q (both turns the other way); ij = -k (JPL) used; "
+    "one turn only",
 )
 def judge_composition_order(answer: object) -> Feedback:
     """Judge (1, 2, 3) after 90° about x, then 90° about y: (2, -3, -1).
@@ -321,7 +328,9 @@ SEQUENCE_MISTAKES: list[Mistake] = [
     (
         QUARTER_X * QUARTER_Y * QUARTER_Z,
         "the order reversed (q_x q_y q_z)",
-        "'First q1, then q2, then q3' is q3 q2 q1: the first turn stands on the right.",
+        "'First q1, then q2, then q3' is q3 q2 q1: the first turn stands on the right. "
+        "(Multiplying with ij = -k, the JPL convention, reverses every product and gives "
+        "this too.)",
     ),
     (
         (QUARTER_X + QUARTER_Y + QUARTER_Z).normalized(),
@@ -341,7 +350,8 @@ SEQUENCE_MISTAKES: list[Mistake] = [
     task="An object turns 90° about x, then 90° about y, then 90° about z (fixed axes). "
     "Give the single unit quaternion of its final orientation.",
     accepts=QUATERNION_ACCEPTS,
-    mistakes="the order reversed; adding the quaternions; the full angle in each",
+    mistakes="the order reversed (or JPL's ij = -k); adding the quaternions; the full angle "
+    "in each",
 )
 def judge_sequence_of_turns(answer: object) -> Feedback:
     """Judge ``q_z q_y q_x``, which is 90° about y: ``0.707 + 0.707j``.

@@ -18,6 +18,7 @@ from quatlesson.exercises.answers import (
     close,
     close_point,
     mistake,
+    not_of_norm_one,
     point_tolerance,
     pure_quaternion_note,
     read_quaternion,
@@ -196,9 +197,11 @@ def judge_other_quaternion(answer: object) -> Feedback:
             "cancel, (-q) p (-q)* = q p q*.",
         )
     if close(q, CYCLIC):
-        return Feedback(False, "That is q itself: find a different one.")
+        return mistake("q itself", "It does rotate like q, but it is q: find a different one.")
     if same_up_to_sign(q, CYCLIC.conjugate()):
         return mistake("q* (the conjugate)", "q* turns the other way: it undoes q.")
+    if q.norm() > 0 and close(q / q.norm(), -CYCLIC):
+        return not_of_norm_one(q)
     if abs(q.norm() - 1) > 1e-3 and same_up_to_sign(q.normalized(), CYCLIC):
         return mistake(
             "a multiple of q",

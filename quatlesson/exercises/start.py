@@ -41,6 +41,14 @@ MISTAKES_DOT = [
         ),
     ),
     (
+        U + V,
+        mistake(
+            "the sum u + v",
+            "The dot product multiplies the matching parts and adds the three products: "
+            "one number.",
+        ),
+    ),
+    (
         np.cross(U, V),
         mistake(
             "the cross product",
@@ -54,7 +62,8 @@ MISTAKES_DOT = [
     "dot-product",
     task="Compute the dot product of u = (1, 2, 3) and v = (4, 5, 6).",
     accepts="the number 32",
-    mistakes="the products part by part (4, 10, 18) not added up; the cross product given",
+    mistakes="the products part by part (4, 10, 18) not added up; the cross product given; "
+    "the sum u + v",
 )
 def judge_dot_product(answer: object) -> Feedback:
     """Judge the dot product u · v."""
@@ -88,6 +97,14 @@ MISTAKES_CROSS = [
         ),
     ),
     (
+        np.cross(U, V) * (1, -1, 1),
+        mistake(
+            "the middle component with the wrong sign",
+            "The y part is u_z v_x - u_x v_z (the cycle z → x), not u_x v_z - u_z v_x: "
+            "each part follows the cycle x → y → z → x.",
+        ),
+    ),
+    (
         _PART_BY_PART,
         mistake(
             "the products part by part",
@@ -102,7 +119,7 @@ MISTAKES_CROSS = [
     task="Compute the cross product u × v of u = (1, 2, 3) and v = (4, 5, 6).",
     accepts="the vector (-3, 6, -3)",
     mistakes="v × u, (3, -6, 3): the order reversed; the part-by-part products (4, 10, 18); "
-    "the dot product, a number",
+    "the dot product, a number; the middle component's sign",
 )
 def judge_cross_product(answer: object) -> Feedback:
     """Judge the cross product u × v."""
