@@ -253,7 +253,8 @@ def test_the_report_counts_the_named_mistakes(graded):
     _, _, report, _ = graded
     mistake = check("compose", read_answer_json(json.dumps(wrong_order_answer()))).mistake
     assert mistake, "the checker no longer names the order mistake"
-    assert f"1 of 14: {mistake}" in report
+    listed = report.split("compose</code>: 7 of 14 right")[1].split("</ul>")[0]
+    assert listed.split("<li>")[1] == f"1 of 14: {html.escape(mistake)}</li>\n", "named first"
     assert "compose</code>: 7 of 14 right" in report
     assert "<svg" in report
 

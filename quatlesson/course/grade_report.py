@@ -101,12 +101,17 @@ def mistake_counts(students: dict[str, Graded], exercise_id: str) -> list[tuple[
     >>> mistake_counts({"a": Graded("a", "", verdicts={"x": wrong})}, "x")
     [('the order reversed', 1)]
     """
-    kinds: Counter[str] = Counter()
+    named: Counter[str] = Counter()
+    unnamed: Counter[str] = Counter()
     for student in students.values():
         verdict = student.verdicts.get(exercise_id, NOT_SUBMITTED)
-        if not verdict.correct:
-            kinds[verdict.mistake or _unnamed(verdict)] += 1
-    return kinds.most_common()
+        if verdict.correct:
+            continue
+        if verdict.mistake:
+            named[verdict.mistake] += 1
+        else:
+            unnamed[_unnamed(verdict)] += 1
+    return named.most_common() + unnamed.most_common()
 
 
 def _unnamed(verdict: Verdict) -> str:
