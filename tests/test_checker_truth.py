@@ -495,3 +495,18 @@ def test_each_wrong_answer_is_named(exercise_id):
         if feedback.mistake is None or name.lower() not in feedback.message.lower():
             unnamed.append((name, str(feedback)))
     assert unnamed == []
+
+
+# ----- 4. a task with rounded numbers says to normalise first ----------------------------
+
+#: Numbers a task may print rounded: √2/2 and √3/2 to 3 places.
+ROUNDED_NUMBERS = ("0.707", "0.866")
+
+
+def test_every_task_with_rounded_numbers_says_to_normalise_first():
+    from quatlesson.exercises import all_exercises
+
+    rounded = [found for found in all_exercises() if any(n in found.task for n in ROUNDED_NUMBERS)]
+    assert {found.id for found in rounded} >= {"sample-question", "read-minus-q", "ps-small-step"}
+    for found in rounded:
+        assert "normalise first" in found.task, found.id

@@ -719,6 +719,12 @@ def _parse_complex(text: str, what: str, example: str) -> complex | Feedback:
 # ----- angles and axis-angle pairs ---------------------------------------------------------
 
 
+#: Said by every task that gives rounded numbers (0.707 for √2/2, 0.866 for √3/2).
+ROUNDED_NOTE = (
+    "The numbers are rounded, so |q| is not exactly 1: normalise first (q.normalized()), "
+    "since the package refuses a rotation quaternion that is not of norm 1."
+)
+
 #: The rule for a bare number, as the exercise table states it (see :class:`Angle`).
 ANGLE_RULE = (
     "a bare number is degrees, and is read as radians only if it is at most 2π in size and "

@@ -22,6 +22,7 @@ import numpy as np
 
 from quatlesson.exercises.answers import (
     ANGLE_RULE,
+    ROUNDED_NOTE,
     axis_angle_verdict,
     close,
     close_point,
@@ -438,7 +439,7 @@ SAMPLE_ANGLE = 2 * math.atan2(np.linalg.norm(SAMPLE_Q.vector), SAMPLE_Q.w)
 
 @exercise(
     "sample-question",
-    task="What rotation does q = 0.707 + 0.707j represent? Give (axis, angle).",
+    task="What rotation does q = 0.707 + 0.707j represent? Give (axis, angle). " + ROUNDED_NOTE,
     accepts="((0, 1, 0), 90), the angle in degrees or as text such as 'pi/2', or any equal "
     "rotation such as ((0, -1, 0), -90); " + ANGLE_RULE,
     mistakes="45°, the factor 2 forgotten; the axis (0, 0.707, 0) not normalised; the axis "

@@ -34,6 +34,7 @@ from quatlesson.alternatives import from_euler
 from quatlesson.animation import angle_between
 from quatlesson.exercises.answers import (
     ANGLE_RULE,
+    ROUNDED_NOTE,
     close,
     find_mistake,
     mistake,
@@ -473,7 +474,7 @@ SLERP_MISTAKES: list[Mistake] = [
 @exercise(
     "ps-slerp-halfway",
     task="q0 = 0.707 + 0.707i and q1 = -0.707 - 0.707j are two orientations. Give the "
-    "orientation halfway between them, along the shortest path (constant speed).",
+    "orientation halfway between them, along the shortest path (constant speed). " + ROUNDED_NOTE,
     accepts=QUATERNION_ACCEPTS,
     mistakes="the long way round (q1 used with its sign as written); half the relative "
     "turn without q0; the average (q0 + q1)/2 not normalised",
@@ -591,7 +592,7 @@ STEP_MISTAKES: list[Mistake] = [
 @exercise(
     "ps-small-step",
     task="q = 0.5 + 0.866k turns by 120° about z. Give the unit quaternion s of the small "
-    "step that, done 60 times, gives q.",
+    "step that, done 60 times, gives q. " + ROUNDED_NOTE,
     accepts=QUATERNION_ACCEPTS,
     mistakes="q / 60 (not a rotation); the step backwards; 4° or 1° steps (the half angle "
     "counted twice or not at all)",

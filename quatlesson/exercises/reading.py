@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from quatlesson.exercises.answers import (
+    ROUNDED_NOTE,
     Angle,
     mistake,
     read_angle,
@@ -116,10 +117,17 @@ def judge_reading(answer: object, q: Quaternion, praise: str) -> Feedback:
     return judge_axis_angle(answer, q.normalized(), praise, _reading_mistakes(q))
 
 
+def _is_rounded(q: Quaternion) -> bool:
+    """True when q is printed with rounded components such as 0.707: its norm is nearly,
+    but not exactly, 1 (1 + k is not rounded: its norm is √2)."""
+    return 0 < abs(q.norm() - 1) <= 0.01
+
+
 def _register(exercise_id: str, q: Quaternion, praise: str) -> None:
     @exercise(
         exercise_id,
-        task=f"What rotation does q = {q} represent? Answer (axis, angle in degrees).",
+        task=f"What rotation does q = {q} represent? Answer (axis, angle in degrees)."
+        + (f" {ROUNDED_NOTE}" if _is_rounded(q) else ""),
         accepts=ACCEPTS,
         mistakes=MISTAKES,
     )
