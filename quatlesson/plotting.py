@@ -567,6 +567,11 @@ def set_points_3d(dots: Line3D, points: object) -> None:
     dots.set_data_3d(xyz[:, 0], xyz[:, 1], xyz[:, 2])
 
 
+#: Where along a rotation axis its label is written, in arrow lengths: beyond the tip, since
+#: along x, y or z the tip is where that coordinate axis writes its own label.
+LABEL_ALONG_AXIS = 1.3
+
+
 class RotationAxisArrow:
     """The axis of a rotation q, drawn as a purple arrow with the angle written at its tip.
 
@@ -579,6 +584,7 @@ class RotationAxisArrow:
     def __init__(self, ax: Axes3D, q: Quaternion, length: float = 1.3) -> None:
         self.length = length
         self.arrow = Arrow3D(ax, (0, 0, length), color=ROTATION_AXIS_COLOUR, label="axis")
+        self.arrow.text.set_verticalalignment("center")
         (self.line,) = ax.plot([0, 0], [0, 0], [0, 0], "--", color=ROTATION_AXIS_COLOUR)
         self.set_rotation(q)
 
@@ -611,6 +617,7 @@ class RotationAxisArrow:
             return
         tip = self.length * self.axis
         self.arrow.set_vector(tip)
+        self.arrow.text.set_position_3d(LABEL_ALONG_AXIS * tip)
         self.line.set_data_3d(*np.column_stack([-tip, np.zeros(3)]))
         self.arrow.text.set_text(f" axis, {self.angle_degrees:.0f}°")
 

@@ -347,3 +347,32 @@ def test_figure_png_renders_a_whole_3d_figure():
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
     width = int.from_bytes(png[16:20], "big")
     assert width == 250  # a 5-inch figure at 50 dots per inch
+
+
+def _box_on_screen(ax, text):
+    """Where a 3D text label is drawn, in pixels (its own extent ignores the projection)."""
+    from matplotlib.transforms import Bbox
+    from mpl_toolkits.mplot3d import proj3d
+
+    x, y, _ = proj3d.proj_transform(*text.get_position_3d(), ax.get_proj())
+    left, anchor = ax.transData.transform((x, y))
+    width, height = text.get_window_extent().size
+    drop = {"top": height, "center": height / 2}.get(text.get_verticalalignment(), 0)
+    bottom = anchor - drop
+    return Bbox.from_bounds(left, bottom, width, height)
+
+
+@pytest.mark.parametrize(
+    "axis", [(1, 0, 0), (0, 1, 0), (0, 0, 1), (-1, 0, 0), (0, -1, 0), (0, 0, -1)]
+)
+def test_the_rotation_axis_label_never_sits_on_a_coordinate_axis_label(axis):
+    """Along x, y or z the rotation axis ends where that axis's own label is written."""
+    from quatlesson.plotting import plot_rotation
+
+    scene = plot_rotation(Quaternion.from_axis_angle(axis, 90, degrees=True))
+    scene.figure.canvas.draw()
+    boxes = {t.get_text().strip(): _box_on_screen(scene.ax, t) for t in scene.ax.texts}
+    label = next(box for text, box in boxes.items() if text.startswith("axis,"))
+    for name in "xyz":
+        assert not label.overlaps(boxes[name]), f"'axis, 90°' overlaps the {name} label"
+    plt.close(scene.figure)
