@@ -105,16 +105,16 @@ def tampering(student: dict, teacher: dict) -> dict:
 
 
 SOLUTION = re.compile(r"### BEGIN SOLUTION\n.*?### END SOLUTION\n", re.DOTALL)
-NOT_ANSWERED = "# YOUR CODE HERE: replace ... by your answer\nanswer = ...\n"
+OLD_STUB = "# YOUR CODE HERE\nraise NotImplementedError()\n"
 
 
-def new_student_form(teacher: dict) -> dict:
-    """The teacher's notebook with each solution replaced by the student's edition's
-    newer form, ``answer = ...`` (whichever form `make student` gives today)."""
+def old_student_form(teacher: dict) -> dict:
+    """The teacher's notebook with each solution replaced by the student's edition's older
+    stub, ``raise NotImplementedError()``, which handed-in notebooks may still have."""
     notebook = json.loads(json.dumps(teacher))
     for cell in notebook["cells"]:
         source = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
-        cell["source"] = SOLUTION.sub(NOT_ANSWERED, source)
+        cell["source"] = SOLUTION.sub(OLD_STUB, source)
     return notebook
 
 
@@ -131,7 +131,7 @@ def build_class(folder: Path, student: Path) -> Path:
     assert partly.count(RIGHT_ORDER) == 1, "notebook 04 changed: update this test"
     (submissions / "partly.ipynb").write_text(partly.replace(RIGHT_ORDER, WRONG_ORDER))
     shutil.copy(student, submissions / "blank.ipynb")
-    write(submissions / "blank-new.ipynb", new_student_form(teacher))
+    write(submissions / "blank-old.ipynb", old_student_form(teacher))
     student_notebook = json.loads(student.read_text(encoding="utf-8"))
     write(submissions / "tampering.ipynb", tampering(student_notebook, teacher))
     write(submissions / "loop.ipynb", hostile("while True:\n    pass"))
@@ -180,7 +180,7 @@ def marks(row: dict) -> list[int]:
 
 def test_the_csv_has_a_row_per_student_and_a_column_per_exercise(graded):
     _, rows, _, _ = graded
-    names = {"right", "partly", "blank", "blank-new", "tampering", "loop", "flood", "memory",
+    names = {"right", "partly", "blank", "blank-old", "tampering", "loop", "flood", "memory",
              "crash", "deleter", "liar", "corrupt", "empty", "essay"}  # fmt: skip
     assert set(rows) == names
     assert list(rows["right"]) == ["student", *EXERCISES, "total", "notes"]
@@ -198,13 +198,18 @@ def test_a_partly_right_submission_scores_what_it_got_right(graded):
 
 def test_the_students_edition_as_handed_out_scores_nothing(graded):
     assert marks(graded[1]["blank"]) == [0, 0, 0]
-    assert marks(graded[1]["blank-new"]) == [0, 0, 0]
+    assert marks(graded[1]["blank-old"]) == [0, 0, 0]
 
 
-def test_answer_dots_counts_as_not_answered(graded):
+def section(report: str, student: str) -> str:
+    return report.split(f"<h3>{student}: ")[1].split("<h3>")[0]
+
+
+def test_both_forms_of_a_blank_exercise_count_as_not_answered(graded):
     _, _, report, _ = graded
-    section = report.split("<h3>blank-new: 0 of 3</h3>")[1].split("<h3>")[0]
-    assert section.count(html.escape(check("compose", ...).message)) == 3
+    if "answer = ..." in (graded[0] / "blank.ipynb").read_text(encoding="utf-8"):
+        assert section(report, "blank").count(html.escape(check("compose", ...).message)) == 3
+    assert section(report, "blank-old").count("still raises NotImplementedError") == 3
 
 
 def test_redefining_check_and_pasting_ticks_gains_nothing(graded):
