@@ -42,12 +42,12 @@ def test_face_on_edge_on_and_back():
     assert facing_angle(quarter, elevation=0, azimuth=-90) == pytest.approx(90)
 
 
-def test_frame_9_of_the_angle_animation_is_edge_on_and_frame_4_is_not():
-    # Why notebook 06 shows frame 4: frame 9 (90° about (1, 1, 1)) shows the F's edge.
+def test_frame_9_of_the_angle_animation_is_edge_on_and_frame_3_is_not():
+    # Why notebook 06 shows frame 3: frame 9 (90° about (1, 1, 1)) shows the F's edge.
     frame_9 = Quaternion.from_axis_angle((1, 1, 1), 90, degrees=True)
-    frame_4 = Quaternion.from_axis_angle((1, 1, 1), 40, degrees=True)
+    frame_3 = Quaternion.from_axis_angle((1, 1, 1), 30, degrees=True)
     assert abs(facing_angle(frame_9) - 90) < 10
-    assert abs(facing_angle(frame_4) - 90) > 30
+    assert abs(facing_angle(frame_3) - 90) > 30
 
 
 def test_a_non_quaternion_is_refused():
