@@ -21,14 +21,21 @@ $(STAMP): pyproject.toml constraints.txt
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test,slides]'
 	touch $(STAMP)
 
+# JupyterLab's defaults for the course (no news pop-up, no update check over a projector),
+# from jupyter/overrides.json into the venv's own JupyterLab: the user's settings are untouched.
+LAB_DEFAULTS := $(VENV)/share/jupyter/lab/settings/overrides.json
+$(LAB_DEFAULTS): jupyter/overrides.json $(STAMP)
+	mkdir -p $(dir $@)
+	cp jupyter/overrides.json $@
+
 # The learner's edition, built (or updated, never over the learner's changes) in learn/.
 # LAB_ARGS adds JupyterLab options, e.g. make lab LAB_ARGS=--port=9999
-lab: $(STAMP)
+lab: $(STAMP) $(LAB_DEFAULTS)
 	$(BIN)/python -m quatlesson.course.editions learner notebooks learn
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) learn/00_start_here.ipynb
 
 # The teacher's edition: notebooks/ itself, with the solutions.
-teach: $(STAMP)
+teach: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) notebooks/00_start_here.ipynb
 
 test: $(STAMP)

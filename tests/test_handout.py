@@ -65,7 +65,7 @@ def test_it_holds_what_a_student_needs(unpacked):
     top = {path.name for path in unpacked.iterdir()}
     assert top == {
         "notebooks", "quatlesson", "tests", "pyproject.toml", "constraints.txt",
-        "environment.yml", "postBuild", "Makefile", "README.md", "HANDOUT.md",
+        "environment.yml", "postBuild", "Makefile", "README.md", "HANDOUT.md", "jupyter",
     }  # fmt: skip
     assert sorted(p.name for p in (unpacked / "notebooks").iterdir()) == [p.name for p in NOTEBOOKS]
     package = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "quatlesson").rglob("*.py"))

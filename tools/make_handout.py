@@ -36,7 +36,14 @@ ROOT = Path(__file__).resolve().parents[1]
 HANDOUT_FILES = Path(__file__).resolve().parent / "handout_files"
 ARCHIVE = "quatlesson-handout.zip"
 TOP = "quatlesson-handout"
-SETUP_FILES = ("pyproject.toml", "constraints.txt", "environment.yml", "postBuild", "README.md")
+SETUP_FILES = (
+    "pyproject.toml",
+    "constraints.txt",
+    "environment.yml",
+    "postBuild",
+    "README.md",
+    "jupyter/overrides.json",
+)
 TEACHER_TARGETS = (
     "teach",
     "notebooks",
