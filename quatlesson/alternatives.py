@@ -13,7 +13,9 @@ about y, then yaw about z", so as a quaternion (first q1, then q2 is q2 q1)::
     q = q_z(yaw) * q_y(pitch) * q_x(roll)        and as a matrix  R = Rz Ry Rx
 
 This is scipy's ``Rotation.from_euler("ZYX", [yaw, pitch, roll])`` (upper case means
-intrinsic) and the aerospace convention. Pitch lies in [-90°, 90°]; at pitch ±90° yaw and
+intrinsic) and the order of the aerospace convention; aircraft also use other axes
+(x forward, y right, z *down*), so there a positive pitch raises the nose and the signs
+of yaw and pitch are the opposite of these z-up ones (see notebook 06). Pitch lies in [-90°, 90°]; at pitch ±90° yaw and
 roll turn the object about the same line (gimbal lock).
 
 Matrices

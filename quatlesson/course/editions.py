@@ -42,7 +42,8 @@ Usage::
     python -m quatlesson.course.editions learner notebooks learn
     python -m quatlesson.course.editions student notebooks student
 
-Teachers who use nbgrader can import ``notebooks/`` as it is: the markers are nbgrader's.
+The markers are nbgrader's, but nbgrader's autograder cannot score these notebooks (``check``
+never raises): grade the student's edition with ``make grade`` (:mod:`quatlesson.course.grade`).
 """
 
 from __future__ import annotations

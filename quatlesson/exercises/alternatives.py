@@ -177,7 +177,7 @@ def judge_repair_quaternion(answer: object) -> Feedback:
         answer,
         REPAIRED,
         f"|q| = {DRIFTED.norm():.4g}, so q / |q| = 0.6 + 0.8k. Any non-zero quaternion "
-        "divided by its norm is a rotation: four numbers, one repair. A drifted matrix needs "
-        "an SVD.",
+        "divided by its norm is a rotation: four numbers, one obvious repair. A drifted "
+        "matrix can be repaired too (SVD, Gram–Schmidt), but in more ways and at more cost.",
         REPAIR_MISTAKES,
     )
