@@ -91,13 +91,13 @@ VIEWS = [
         [{"frame": n} for n in range(37)],
     ),  # noqa: E501
     (
-        "06 path (Play, 10 frames/s)",
+        "07 path (Play, 10 frames/s)",
         "3D",
         lambda: path_frame("Euler angles", 0),
         [{"method": "Euler angles", "frame": n} for n in range(51)],
     ),  # noqa: E501
     (
-        "06 gimbal (3 sliders)",
+        "07 gimbal (3 sliders)",
         "3D",
         lambda: gimbal_frame(0, 90, 0),
         [{"yaw": a, "pitch": 90, "roll": 0} for a in ANGLES],

@@ -6,7 +6,7 @@ them as ``make grade`` does (each in a fresh kernel, ``--jobs`` at a time) and p
 wall-clock time, per submission and in all, and the class's average.
 
 Usage: python benchmarks/bench_grade.py [NOTEBOOK] [--students 60] [--jobs 2]
-(NOTEBOOK defaults to notebooks/07_problem_set.ipynb, the homework notebook.)
+(NOTEBOOK defaults to notebooks/09_problem_set.ipynb, the homework notebook.)
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ def varied_copy(teacher: dict, chance: random.Random) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
-        "notebook", nargs="?", default=REPOSITORY_NOTEBOOKS / "07_problem_set.ipynb"
+        "notebook", nargs="?", default=REPOSITORY_NOTEBOOKS / "09_problem_set.ipynb"
     )
     parser.add_argument("--students", type=int, default=60)
     parser.add_argument("--jobs", type=int, default=2)

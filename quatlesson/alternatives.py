@@ -1,6 +1,6 @@
 """The other ways to store a rotation: Euler angles and 3x3 matrices, measured.
 
-Notebook 06 sets these beside quaternions. Everything here is plain numpy, so a student
+Notebook 07 sets these beside quaternions. Everything here is plain numpy, so a student
 can read how each alternative works and where it goes wrong.
 
 Euler angles, one convention only
@@ -15,8 +15,8 @@ about y, then yaw about z", so as a quaternion (first q1, then q2 is q2 q1)::
 This is scipy's ``Rotation.from_euler("ZYX", [yaw, pitch, roll])`` (upper case means
 intrinsic) and the order of the aerospace convention; aircraft also use other axes
 (x forward, y right, z *down*), so there a positive pitch raises the nose and the signs
-of yaw and pitch are the opposite of these z-up ones (see notebook 06). Pitch lies in [-90°, 90°]; at pitch ±90° yaw and
-roll turn the object about the same line (gimbal lock).
+of yaw and pitch are the opposite of these z-up ones (see notebook 07). Pitch lies in
+[-90°, 90°]; at pitch ±90° yaw and roll turn the object about the same line (gimbal lock).
 
 Matrices
 --------

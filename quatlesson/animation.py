@@ -282,7 +282,7 @@ def _same(q: Quaternion) -> Quaternion:
     return q
 
 
-#: The three ways notebook 06 moves between two orientations given by Euler angles.
+#: The three ways notebook 07 moves between two orientations given by Euler angles.
 PATH_METHODS = ("slerp", "slerp the long way", "Euler angles")
 
 

@@ -1,7 +1,7 @@
 """Drift on one measure: how far a rotated point lands from where it should.
 
 A drifted matrix and a drifted quaternion go wrong in different ways (``‖MᵀM − I‖`` and
-``| |q| − 1 |`` are not the same kind of number), so notebook 06 compares them on what a
+``| |q| − 1 |`` are not the same kind of number), so notebook 07 compares them on what a
 program actually does with them: rotate points. Here the same small rotation is repeated
 in 32-bit floats (:func:`quatlesson.alternatives.repeat_rotation`), the points are
 rotated by the result, before and after each repair, and compared with the exact turn:

@@ -346,7 +346,7 @@ def test_orientation_path_methods():
         orientation_path("lerp", start, end, ts)
 
 
-# ----- the views of notebook 06 -----------------------------------------------------------
+# ----- the views of notebooks 06 and 07 --------------------------------------------------
 
 from quatlesson.widgets.animation import (  # noqa: E402
     TRACKED_CORNER,

@@ -1,4 +1,4 @@
-"""Tests of the checkers of notebooks 06 and 07 (quatlesson.exercises.alternatives and
+"""Tests of the checkers of notebooks 06, 07 and 09 (quatlesson.exercises.alternatives and
 quatlesson.exercises.problem_set): right answers pass, every named mistake is named,
 and no answer of any type makes a checker raise.
 """

@@ -1,4 +1,4 @@
-"""Exercises of notebook 06 (animation and the alternatives): Euler angles to a
+"""Exercises of notebooks 06 (animating rotations) and 07 (the alternatives): Euler angles to a
 quaternion, the constant speed of slerp, and repairing a drifted quaternion.
 """
 

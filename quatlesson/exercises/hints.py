@@ -134,7 +134,7 @@ HINTS: dict[str, tuple[str, ...]] = {
         "|q| is not 1 here: normalise first (divide every part by |q|).",
         "Then θ = 2·atan2(|v|, w) and the axis is v / |v|.",
     ),
-    # ----- 06 animation and the alternatives
+    # ----- 06 animating rotations, 07 the alternatives
     "alt-constant-speed": (
         "Slerp turns at constant speed: every frame turns by the same angle.",
         "Count the steps between the frames from t = 0 to t = 1.",
@@ -149,7 +149,7 @@ HINTS: dict[str, tuple[str, ...]] = {
         "A rotation quaternion must have norm 1: compute |q| from its four parts.",
         "Divide every part by |q| (q.normalized() does it).",
     ),
-    # ----- 07 the problem set
+    # ----- 09 the problem set
     "ps-complex-2d": (
         "Write the point as a complex number x + yj.",
         "Multiply by e^(iθ), with θ in radians (math.radians converts degrees).",

@@ -1,4 +1,4 @@
-"""The problem set of notebook 07: ten problems that mix the whole course.
+"""The problem set of notebook 09: ten problems that mix the whole course.
 
 Each problem has a checker registered under an id ``ps-...``. Every checker knows the
 right answer and the answers that the classic slips produce (each a value computed here
@@ -18,7 +18,7 @@ id                          the problem                                         
 ``ps-read-rotation``        read the rotation of q = -0.5 + 0.5i + 0.5j + 0.5k       05
 ``ps-undo-rotation``        which point did q turn into (1, 2, 3)?                  03, 05
 ``ps-slerp-halfway``        halfway between two orientations, the shorter way       06
-``ps-gimbal-lock``          at pitch 90°, the roll that does what yaw 40° does      06
+``ps-gimbal-lock``          at pitch 90°, the roll that does what yaw 40° does      07
 ``ps-small-step``           the step that, done 60 times, is a 120° turn            06
 ==========================  ======================================================  =====
 """
@@ -500,7 +500,7 @@ def judge_slerp_halfway(answer: object) -> Feedback:
     )
 
 
-# ----- 9. gimbal lock (notebook 06) -------------------------------------------------------
+# ----- 9. gimbal lock (notebook 07) -------------------------------------------------------
 
 GIMBAL_YAW = 40.0
 GIMBAL_TARGET = from_euler(GIMBAL_YAW, 90, 0, degrees=True)
@@ -553,7 +553,7 @@ def judge_gimbal_lock(answer: object) -> Feedback:
         return mistake(
             "no roll at all",
             "Roll 0 leaves the orientation of yaw 0, pitch 90°. Move the roll slider in the "
-            "gimbal-lock demo of notebook 06 and watch which way the object turns.",
+            "gimbal-lock demo of notebook 07 and watch which way the object turns.",
         )
     return Feedback(False, "That roll gives a different orientation. Try the gimbal demo.")
 
