@@ -182,6 +182,49 @@ class Quaternion:
         """
         return np.array([self.w, self.x, self.y, self.z], dtype=float)
 
+    # ----- other storage orders ---------------------------------------------------------
+
+    def to_xyzw(self) -> np.ndarray:
+        """The components scalar LAST, ``[x, y, z, w]``, as a float array.
+
+        This is the order of scipy's ``Rotation.from_quat`` / ``as_quat``, of ROS's
+        ``geometry_msgs/Quaternion``, of Unity's ``new Quaternion(x, y, z, w)`` and of
+        Eigen's ``q.coeffs()``. (Eigen's *constructor* ``Quaternion(w, x, y, z)`` takes
+        the scalar first, as this course does.) Only the order changes: the numbers are
+        the same quaternion.
+
+        Examples
+        --------
+        >>> Quaternion(0.1, 0.5, 0.5, 0.7).to_xyzw()
+        array([0.5, 0.5, 0.7, 0.1])
+        """
+        return np.array([self.x, self.y, self.z, self.w], dtype=float)
+
+    @classmethod
+    def from_xyzw(cls, values: Sequence[Real]) -> Quaternion:
+        """The quaternion whose components are given scalar LAST, ``[x, y, z, w]``.
+
+        Use it to read what scipy's ``as_quat()``, a ROS message or Eigen's ``coeffs()``
+        gives. Nothing is normalised: the four numbers are kept as they are.
+
+        Raises
+        ------
+        ValueError
+            When ``values`` is not exactly 4 finite numbers.
+
+        Examples
+        --------
+        >>> print(Quaternion.from_xyzw([0.5, 0.5, 0.7, 0.1]))
+        0.1 + 0.5i + 0.5j + 0.7k
+        """
+        if isinstance(values, Quaternion):
+            raise TypeError(
+                "from_xyzw reads 4 numbers in the order [x, y, z, w], not a Quaternion "
+                "(which is already in the course's form)"
+            )
+        x, y, z, w = _finite_numbers(values, "from_xyzw needs", "[x, y, z, w]")
+        return cls._make(w, x, y, z)
+
     # ----- arithmetic -------------------------------------------------------------------
 
     def __add__(self, other: object) -> Quaternion:
@@ -644,15 +687,24 @@ def _vector3(values: object, name: str) -> tuple[float, float, float]:
     """Three finite real numbers, or a clear error saying what was expected."""
     if isinstance(values, Quaternion):
         raise TypeError(f"{name} must be 3 numbers (x, y, z), not a Quaternion; use q.vector")
+    x, y, z = _finite_numbers(values, f"{name} must be", "(x, y, z)")
+    return x, y, z
+
+
+def _finite_numbers(values: object, subject: str, layout: str) -> list[float]:
+    """As many finite real numbers as ``layout`` names (``"(x, y, z)"``: three), or an
+    error that begins with ``subject`` (``"point must be"``) and says what was wrong."""
+    count = layout.count(",") + 1
+    wanted = f"{subject} {count} numbers {layout}"
     try:
         array = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
-        raise TypeError(f"{name} must be 3 numbers (x, y, z), got {values!r}") from None
-    if array.shape != (3,):
-        raise ValueError(f"{name} must be 3 numbers (x, y, z), got an array of shape {array.shape}")
+        raise TypeError(f"{wanted}, got {values!r}") from None
+    if array.shape != (count,):
+        raise ValueError(f"{wanted}, got an array of shape {array.shape}")
     if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite numbers, got {values!r}")
-    return float(array[0]), float(array[1]), float(array[2])
+        raise ValueError(f"{subject} finite numbers, got {values!r}")
+    return [float(c) for c in array]
 
 
 def _unit_vector(values: Sequence[Real]) -> list[float]:
