@@ -27,6 +27,7 @@ from IPython.display import display
 from matplotlib.figure import Figure
 
 from quatlesson.plotting import figure_png
+from quatlesson.widgets.live import LivePicture
 
 #: The resolution (dots per inch) of the PNG pictures of inline views: the same as
 #: matplotlib's inline figures, so a widget's picture and the still figure beside it match.
@@ -83,19 +84,38 @@ def picture_widget(figure: Figure) -> widgets.Widget:
         return figure.canvas
     # At its own size in pixels: otherwise the browser stretches it to the page's width.
     width = round(figure.get_figwidth() * PICTURE_DPI)
-    return widgets.Image(
+    picture = widgets.Image(
         value=figure_png(figure, dpi=PICTURE_DPI),
         format="png",
         layout=widgets.Layout(width=f"{width}px", max_width="100%"),
     )
+    # Later pictures keep what does not move (same pixels, drawn in a fraction of the time).
+    picture.live = LivePicture(figure, dpi=PICTURE_DPI)
+    return picture
 
 
 def refresh_picture(picture: widgets.Widget, figure: Figure) -> None:
-    """Show ``figure``'s current state in ``picture`` (made by :func:`picture_widget`)."""
+    """Show ``figure``'s current state in ``picture`` (made by :func:`picture_widget`).
+
+    Examples
+    --------
+    >>> from quatlesson.widgets.plane import plane_frame
+    >>> view = plane_frame(0)
+    >>> picture = picture_widget(view.figure)
+    >>> view.update(1.0)
+    >>> refresh_picture(picture, view.figure)
+    >>> bytes(picture.value[:4]), picture.live.kept_draws + picture.live.full_draws
+    (b'\x89PNG', 1)
+    >>> view.close()
+    """
     if uses_widget_canvas(figure):
         figure.canvas.draw_idle()
-    else:
+        return
+    live = getattr(picture, "live", None)
+    if live is None or live.figure is not figure:
         picture.value = figure_png(figure, dpi=PICTURE_DPI)
+    else:
+        picture.value = live.png()
 
 
 def readout_html(text: str) -> str:
