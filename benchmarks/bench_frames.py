@@ -34,6 +34,7 @@ from quatlesson.widgets import PICTURE_DPI, plane_frame, products_frame  # noqa:
 from quatlesson.widgets.animation import path_frame, step_angle_frame  # noqa: E402
 from quatlesson.widgets.composition import composition_frame  # noqa: E402
 from quatlesson.widgets.gimbal import gimbal_frame  # noqa: E402
+from quatlesson.widgets.increments import increments_frame  # noqa: E402
 from quatlesson.widgets.rotation import reading_frame, rotation_frame  # noqa: E402
 from quatlesson.widgets.vectors import dot_cross_frame  # noqa: E402
 
@@ -102,6 +103,12 @@ VIEWS = [
         lambda: gimbal_frame(0, 90, 0),
         [{"yaw": a, "pitch": 90, "roll": 0} for a in ANGLES],
     ),  # noqa: E501
+    (
+        "08 increments, local vs global (two panels)",
+        "3D",
+        lambda: increments_frame(60, 0),
+        [{"tilt": 60, "turn": a - 180} for a in ANGLES],
+    ),
 ]
 
 
