@@ -149,6 +149,36 @@ HINTS: dict[str, tuple[str, ...]] = {
         "A rotation quaternion must have norm 1: compute |q| from its four parts.",
         "Divide every part by |q| (q.normalized() does it).",
     ),
+    # ----- 08 quaternions in practice
+    "practice-to-xyzw": (
+        "Read q's four parts first: w is the number without i, j or k.",
+        "scipy and ROS store the scalar LAST: first the i, j and k parts, then w.",
+        "In code: q.to_xyzw().",
+    ),
+    "practice-from-scipy": (
+        "as_quat() gives [x, y, z, w]: which of its numbers is the scalar?",
+        "Move the last number to the front; the other three keep their order.",
+        "In code: Quaternion.from_xyzw(...) with the printed numbers.",
+    ),
+    "practice-antiparallel": (
+        "u × v = 0 here, so the usual axis u × v does not exist.",
+        "Any axis perpendicular to u, with a half turn (180°), takes u to -u.",
+        "A half turn about a unit axis a is cos 90° + sin 90° a: just a as a pure quaternion.",
+    ),
+    "practice-body-rate": (
+        "ω is constant, so the body turns by |ω| t radians about ω's direction.",
+        "The turn is Δ = exp(½ ω t) = cos(|ω| t / 2) + sin(|ω| t / 2)(ω / |ω|).",
+        "ω is in the body's own axes: q̇ = ½ q ω, so Δ goes on the right of q0.",
+    ),
+    "practice-log": (
+        "Write q as cos(θ/2) + sin(θ/2) a: what are θ/2 and a here?",
+        "For a unit q, log q is the pure quaternion (θ/2) a, the angle in radians.",
+        "In code: log from quatlesson.practice.",
+    ),
+    "practice-vertex-cost": (
+        "Converting q to its 3×3 matrix is done once, whatever the number of vertices.",
+        "A 3×3 matrix times one point takes 3 rows × 3 multiplications.",
+    ),
     # ----- 09 the problem set
     "ps-complex-2d": (
         "Write the point as a complex number x + yj.",
