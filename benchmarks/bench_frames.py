@@ -34,8 +34,10 @@ from quatlesson.widgets import PICTURE_DPI, plane_frame, products_frame  # noqa:
 from quatlesson.widgets.animation import path_frame, step_angle_frame  # noqa: E402
 from quatlesson.widgets.composition import composition_frame  # noqa: E402
 from quatlesson.widgets.gimbal import gimbal_frame  # noqa: E402
+from quatlesson.widgets.gimbal_rings import gimbal_rings_frame  # noqa: E402
 from quatlesson.widgets.increments import increments_frame  # noqa: E402
 from quatlesson.widgets.rotation import reading_frame, rotation_frame  # noqa: E402
+from quatlesson.widgets.sphere import sphere_frame  # noqa: E402
 from quatlesson.widgets.vectors import dot_cross_frame  # noqa: E402
 
 TARGET_MS = {"2D": 100.0, "3D": 150.0}
@@ -92,6 +94,12 @@ VIEWS = [
         [{"frame": n} for n in range(37)],
     ),  # noqa: E501
     (
+        "06 the 3-sphere (two panels)",
+        "3D",
+        lambda: sphere_frame(0),
+        [{"angle": 2 * a - 360, "azimuth": 30, "elevation": 30} for a in ANGLES],
+    ),
+    (
         "07 path (Play, 10 frames/s)",
         "3D",
         lambda: path_frame("Euler angles", 0),
@@ -103,6 +111,12 @@ VIEWS = [
         lambda: gimbal_frame(0, 90, 0),
         [{"yaw": a, "pitch": 90, "roll": 0} for a in ANGLES],
     ),  # noqa: E501
+    (
+        "07 gimbal rings (3 sliders)",
+        "3D",
+        lambda: gimbal_rings_frame(0, 0, 0),
+        [{"yaw": 30, "pitch": (a % 180) - 90, "roll": a - 180} for a in ANGLES],
+    ),
     (
         "08 increments, local vs global (two panels)",
         "3D",
