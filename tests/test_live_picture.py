@@ -151,3 +151,30 @@ def test_the_widget_picture_is_refreshed_by_its_live_picture():
     picture = picture_widget(view.figure)
     assert picture.live.figure is view.figure
     view.close()
+
+
+class RecordingManager:
+    """Stands in for ipympl's figure manager: records when a picture is sent."""
+
+    def __init__(self, canvas):
+        self.canvas = canvas
+        self.sent = []
+
+    def refresh_all(self):
+        self.sent.append((self.canvas._png_is_old, bytes(self.canvas.buffer_rgba())))
+
+
+def test_a_widget_canvas_is_sent_its_picture_at_once():
+    """Under %matplotlib widget the picture is drawn and sent now, not asked for by the page."""
+    view = rotation_frame(30, 20, 0)
+    canvas = view.figure.canvas
+    canvas.manager = RecordingManager(canvas)
+    live = LivePicture(view.figure, dpi=view.figure.dpi)
+    for angle in (10, 60):
+        view.update(30, 20, angle)
+        live.send_to_widget_canvas()
+    assert len(canvas.manager.sent) == 2 and live.kept_draws == 1
+    png_is_old, sent = canvas.manager.sent[-1]
+    full = pixels(figure_png(view.figure, dpi=view.figure.dpi))
+    assert png_is_old and sent == full.tobytes()
+    view.close()

@@ -81,6 +81,7 @@ def picture_widget(figure: Figure) -> widgets.Widget:
     if uses_widget_canvas(figure):
         figure.canvas.header_visible = False
         figure.canvas.resizable = False
+        figure.canvas.live = LivePicture(figure, dpi=figure.dpi)
         return figure.canvas
     # At its own size in pixels: otherwise the browser stretches it to the page's width.
     width = round(figure.get_figwidth() * PICTURE_DPI)
@@ -108,11 +109,15 @@ def refresh_picture(picture: widgets.Widget, figure: Figure) -> None:
     (b'\x89PNG', 1)
     >>> view.close()
     """
-    if uses_widget_canvas(figure):
-        figure.canvas.draw_idle()
-        return
     live = getattr(picture, "live", None)
-    if live is None or live.figure is not figure:
+    if live is not None and live.figure is not figure:
+        live = None
+    if uses_widget_canvas(figure):
+        if live is None:
+            figure.canvas.draw_idle()
+        else:
+            live.send_to_widget_canvas()
+    elif live is None:
         picture.value = figure_png(figure, dpi=PICTURE_DPI)
     else:
         picture.value = live.png()

@@ -181,6 +181,12 @@ class LivePicture:
         canvas = self.figure.canvas
         if not isinstance(canvas, FigureCanvasAgg) or self.figure.dpi != self.dpi:
             return figure_png(self.figure, dpi=self.dpi)
+        self.draw()
+        return encode_png(canvas.buffer_rgba(), canvas.get_width_height())
+
+    def draw(self) -> None:
+        """Draw the figure as it is now into its (Agg) canvas, on the kept background."""
+        canvas = self.figure.canvas
         kept = static_artists(self.figure)
         usable = kept is not None and self.figure.get_layout_engine() is None
         key = background_key(self.figure) if usable else None
@@ -188,17 +194,27 @@ class LivePicture:
             # Something the background shows has changed: draw in full, and keep the
             # background from the next picture on, if the key stays the same.
             self._key, self._background = key, None
-            canvas.draw()
+            FigureCanvasAgg.draw(canvas)  # Agg's own: no picture sent by a widget canvas
             self.full_draws += 1
-        else:
-            renderer = canvas.get_renderer()
-            if self._background is None:
-                self._background = self._draw_background(renderer, kept)
-            renderer.restore_region(self._background)
-            with _hidden(kept), _without_3d_axes(self.figure):
-                self._draw_moving(renderer)
-            self.kept_draws += 1
-        return encode_png(canvas.buffer_rgba(), canvas.get_width_height())
+            return
+        renderer = canvas.get_renderer()
+        if self._background is None:
+            self._background = self._draw_background(renderer, kept)
+        renderer.restore_region(self._background)
+        with _hidden(kept), _without_3d_axes(self.figure):
+            self._draw_moving(renderer)
+        self.kept_draws += 1
+
+    def send_to_widget_canvas(self) -> None:
+        """Under ``%matplotlib widget``: draw now and send the picture to ipympl's canvas.
+
+        ``canvas.draw_idle()`` would instead ask the browser to ask the kernel for a
+        drawing: one more round trip on every slider step.
+        """
+        canvas = self.figure.canvas
+        canvas._png_is_old = True  # tells matplotlib's web canvas to send this picture
+        self.draw()
+        canvas.manager.refresh_all()
 
     def _draw_moving(self, renderer) -> None:
         """Draw the figure's artists in the order ``Figure.draw`` does, without its set-up.
