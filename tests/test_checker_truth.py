@@ -477,6 +477,24 @@ WRONG_ANSWERS = {
         ((0.6, 0, 0, -0.8), "conjugate"),
         ((0.606, 0, 0, 0.808), "not of norm 1"),
     ],
+    "anim-sphere-point": [
+        ((0, 0, 0.866), "not divided"),
+        ((0, 0, 1.732), "1 − w"),
+        ((0, 0, -1.732), "−q"),
+    ],
+    "anim-nlerp-angle": [(30, "slerp"), (13.9, "half the angle"), (90, "swapped")],
+    "alt-ring-axes": [(60, "the pitch"), (90, "at rest"), (0, "gimbal lock")],
+    "ps-slerp-closed-form": [
+        ((0.9675, 0.2527, 0, 0), "nlerp"),
+        (Quaternion.from_axis_angle((1, 0, 0), 60, degrees=True), "swapped"),
+        ((0.9024, 0.2357, 0, 0), "not of norm 1"),
+    ],
+    "ps-sphere-opposite": [((0, -0.5, 0), "mirrored"), ((0, 0.5, 0), "p itself")],
+    "ps-keyframe-sign": [
+        ((0.5, 0, 0, -0.866), "as stored"),
+        ((-1, 0, 0, 1.732), "not of norm 1"),
+    ],
+    "ps-gimbal-axes-angle": [(25, "the pitch"), (0, "gimbal lock"), (115, "lines")],
 }
 
 

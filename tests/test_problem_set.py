@@ -35,7 +35,9 @@ OTHER_PROBLEMS = {
     "alt-constant-speed": (alt.SPEED_ANSWER_DEGREES, alt.SPEED_MISTAKES),
 }
 ALL_PROBLEMS = {**ROTATION_PROBLEMS, **POINT_PROBLEMS, **OTHER_PROBLEMS}
-ALL_IDS = sorted([*ALL_PROBLEMS, "ps-read-rotation", "ps-gimbal-lock"])
+NEW_PROBLEMS = ["ps-slerp-closed-form", "ps-sphere-opposite", "ps-keyframe-sign"]
+NEW_PROBLEMS += ["ps-gimbal-axes-angle"]  # on 06 and 07; tested in test_animating_exercises.py
+ALL_IDS = sorted([*ALL_PROBLEMS, "ps-read-rotation", "ps-gimbal-lock", *NEW_PROBLEMS])
 
 STRANGE_ANSWERS = [
     None,

@@ -18,7 +18,7 @@ from quatlesson.exercises import start  # noqa: F401  (notebook 00)
 from quatlesson.exercises import basics  # noqa: F401  (the lecture page's own exercises)
 from quatlesson.exercises import complex_numbers, ijk  # noqa: F401  (notebooks 01, 02)
 from quatlesson.exercises import rotating, composing, reading  # noqa: F401  (03, 04, 05)
-from quatlesson.exercises import alternatives  # noqa: F401  (notebooks 06 and 07)
+from quatlesson.exercises import animating, alternatives  # noqa: F401  (notebooks 06 and 07)
 from quatlesson.exercises import practice  # noqa: F401  (notebook 08)
 from quatlesson.exercises import problem_set  # noqa: F401  (notebook 09)
 

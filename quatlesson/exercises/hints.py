@@ -149,6 +149,21 @@ HINTS: dict[str, tuple[str, ...]] = {
         "A rotation quaternion must have norm 1: compute |q| from its four parts.",
         "Divide every part by |q| (q.normalized() does it).",
     ),
+    "anim-sphere-point": (
+        "Write q as w + xi + yj + zk: cos 60° = 0.5 and sin 60° ≈ 0.866.",
+        "The projection keeps the direction of the vector part (x, y, z) and divides it by 1 + w.",
+        "Here the vector part is along z, so the point is on the z axis.",
+    ),
+    "anim-nlerp-angle": (
+        "nlerp mixes the two 4-vectors: m = (1 − t) q0 + t q1, then divides by |m|.",
+        "With q0 = (1, 0, 0, 0) and q1 = (0.5, 0, 0, 0.866), m = (0.875, 0, 0, 0.2165).",
+        "The angle turned is 2·atan2(|v|, w) of m; dividing by |m| does not change it.",
+    ),
+    "alt-ring-axes": (
+        "The outer ring turns about z; the inner ring about the object's x axis.",
+        "With yaw 0 and roll 0, the inner ring's axis is x turned by the pitch about y.",
+        "Measure the angle between that axis and z (as lines).",
+    ),
     # ----- 08 quaternions in practice
     "practice-to-xyzw": (
         "Read q's four parts first: w is the number without i, j or k.",
@@ -230,5 +245,24 @@ HINTS: dict[str, tuple[str, ...]] = {
     "ps-small-step": (
         "Doing s sixty times is s to the power 60, which must be q.",
         "So s = q ** (1 / 60); or build s from the same axis and a sixtieth of the angle.",
+    ),
+    "ps-slerp-closed-form": (
+        "cos Ω = q0 · q1, the dot product of the two 4-vectors: here cos Ω = cos 45°.",
+        "The weights are sin((1 − t)Ω)/sin Ω for q0 and sin(tΩ)/sin Ω for q1, with t = 1/3.",
+        "Check: the result should turn by a third of the 90°, about x.",
+    ),
+    "ps-sphere-opposite": (
+        "Recover q from p: w = (1 − |p|²)/(1 + |p|²) and (x, y, z) = 2p/(1 + |p|²).",
+        "Negate all four parts, then project again: (x, y, z)/(1 + w).",
+    ),
+    "ps-keyframe-sign": (
+        "q and −q are the same orientation; an animation needs neighbours with a dot ≥ 0.",
+        "Compare k2 with the key just before it, k1, not with the first key.",
+        "If k1 · k2 < 0, use −k2 (normalise first: 0.866 is rounded).",
+    ),
+    "ps-gimbal-axes-angle": (
+        "The outer (yaw) ring's axis is z; the inner (roll) ring's axis is the object's x.",
+        "Yaw turns about z and roll about the roll axis itself: neither changes the angle.",
+        "So only the pitch counts: x pitched by 25° out of the horizontal.",
     ),
 }

@@ -1,4 +1,4 @@
-"""The problem set of notebook 09: ten problems that mix the whole course.
+"""The problem set of notebook 09: problems that mix the whole course.
 
 Each problem has a checker registered under an id ``ps-...``. Every checker knows the
 right answer and the answers that the classic slips produce (each a value computed here
@@ -20,6 +20,10 @@ id                          the problem                                         
 ``ps-slerp-halfway``        halfway between two orientations, the shorter way       06
 ``ps-gimbal-lock``          at pitch 90°, the roll that does what yaw 40° does      07
 ``ps-small-step``           the step that, done 60 times, is a 120° turn            06
+``ps-slerp-closed-form``    slerp's sine weights, a third of the way                06
+``ps-sphere-opposite``      where −q lands on the projected 3-sphere                06
+``ps-keyframe-sign``        a key's sign, chosen against the previous key           06
+``ps-gimbal-axes-angle``    the angle between a gimbal's outer and inner axes       07
 ==========================  ======================================================  =====
 """
 
@@ -32,6 +36,7 @@ import numpy as np
 
 from quatlesson.alternatives import from_euler
 from quatlesson.animation import angle_between
+from quatlesson.exercises.animating import judge_angle, judge_projected_point
 from quatlesson.exercises.answers import (
     ANGLE_RULE,
     ROUNDED_NOTE,
@@ -613,4 +618,185 @@ def judge_small_step(answer: object) -> Feedback:
         "s = q^(1/60) = cos 1° + sin 1° k ≈ 0.99985 + 0.017452k, a 2° turn: 60 of them "
         "make 120°. For a matrix this needs an eigen-decomposition; for q it is q ** (1/60).",
         STEP_MISTAKES,
+    )
+
+
+# ----- 11. slerp in closed form, a third of the way (notebook 06) -------------------------
+
+CLOSED_FORM_END = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
+CLOSED_FORM_ANSWER = Quaternion.from_axis_angle((1, 0, 0), 30, degrees=True)
+_CHORD = (2 / 3) * Quaternion(1.0).to_array() + (1 / 3) * CLOSED_FORM_END.to_array()
+CLOSED_FORM_MISTAKES: list[Mistake] = [
+    (
+        Quaternion(*(_CHORD / np.linalg.norm(_CHORD))),
+        "nlerp, not slerp",
+        "Weights 2/3 and 1/3 are nlerp's: close, but not constant speed. Slerp's weights are "
+        "sin((1 − t)Ω)/sin Ω and sin(tΩ)/sin Ω, with cos Ω = q0 · q1.",
+    ),
+    (
+        Quaternion.from_axis_angle((1, 0, 0), 60, degrees=True),
+        "t and 1 − t swapped (two thirds of the way)",
+        "The weight of q0 is sin((1 − t)Ω)/sin Ω: at t = 0 it is 1.",
+    ),
+    (
+        Quaternion(*(_CHORD)),
+        "the weighted sum, not of norm 1",
+        "With slerp's sine weights the sum has norm 1 by itself; with 2/3 and 1/3 it does not.",
+    ),
+]
+
+
+@exercise(
+    "ps-slerp-closed-form",
+    task="q0 = 1 and q1 = cos 45° + sin 45° i (90° about x). Use slerp's closed form, "
+    "(sin((1 − t)Ω) q0 + sin(tΩ) q1) / sin Ω with cos Ω = q0 · q1, to give the orientation "
+    "at t = 1/3.",
+    accepts=QUATERNION_ACCEPTS,
+    mistakes="nlerp's weights 2/3 and 1/3; t and 1 − t swapped; the unnormalised chord",
+)
+def judge_slerp_closed_form(answer: object) -> Feedback:
+    """Judge ``cos 15° + sin 15° i``: Ω = 45°, weights sin 30°/sin 45° and sin 15°/sin 45°.
+
+    Examples
+    --------
+    >>> judge_slerp_closed_form(CLOSED_FORM_ANSWER).correct
+    True
+    >>> judge_slerp_closed_form(CLOSED_FORM_MISTAKES[1][0]).mistake
+    't and 1 − t swapped (two thirds of the way)'
+    """
+    return judge_quaternion(
+        answer,
+        CLOSED_FORM_ANSWER,
+        "Ω = 45°, so q = (sin 30° · 1 + sin 15° q1) / sin 45° = cos 15° + sin 15° i "
+        "≈ 0.965926 + 0.258819i: 30° about x, a third of the 90°.",
+        CLOSED_FORM_MISTAKES,
+    )
+
+
+# ----- 12. -q on the projected 3-sphere (notebook 06) -------------------------------------
+
+OPPOSITE_GIVEN = np.array([0.0, 0.5, 0.0])
+OPPOSITE_ANSWER = -OPPOSITE_GIVEN / (OPPOSITE_GIVEN @ OPPOSITE_GIVEN)
+OPPOSITE_MISTAKES: list[Mistake] = [
+    (-OPPOSITE_GIVEN, "−p, the point mirrored", "−q lands opposite, but not at the same distance."),
+    (OPPOSITE_GIVEN, "p itself", "q and −q are one orientation, but two points of the sphere."),
+    (
+        -OPPOSITE_GIVEN * 2,
+        "−p doubled",
+        "Find q from p first: w = (1 − |p|²)/(1 + |p|²), (x, y, z) = 2p/(1 + |p|²).",
+    ),
+]
+
+
+@exercise(
+    "ps-sphere-opposite",
+    task="Stereographic projection from −1, p = (x, y, z) / (1 + w), puts a unit quaternion q "
+    "at p = (0, 0.5, 0). Where does it put −q?",
+    accepts=POINT_ACCEPTS,
+    mistakes="−p; p itself; −p doubled",
+)
+def judge_sphere_opposite(answer: object) -> Feedback:
+    """Judge ``−p / |p|² = (0, −2, 0)``: q = 0.6 + 0.8j, −q = −0.6 − 0.8j.
+
+    Examples
+    --------
+    >>> judge_sphere_opposite((0, -2, 0)).correct
+    True
+    >>> judge_sphere_opposite((0, -0.5, 0)).mistake
+    '−p, the point mirrored'
+    """
+    return judge_projected_point(
+        answer,
+        OPPOSITE_ANSWER,
+        "q = 0.6 + 0.8j, so −q = −0.6 − 0.8j lands at (0, −0.8, 0) / 0.4 = (0, −2, 0): the "
+        "opposite direction, at distance 1/|p| = 2 (outside the unit sphere, as w < 0).",
+        OPPOSITE_MISTAKES,
+        "Not that. Recover q from p, negate it, and project −q.",
+    )
+
+
+# ----- 13. a keyframe's sign, against the previous key (notebook 06) ----------------------
+
+KEY_PREVIOUS = Quaternion(0.5, 0, 0, 0.866).normalized()  # 120° about z
+KEY_STORED = Quaternion(0.5, 0, 0, -0.866).normalized()  # 240° about z, stored with w >= 0
+KEY_ANSWER = -KEY_STORED
+
+
+@exercise(
+    "ps-keyframe-sign",
+    task="Three keyframes: k0 = 1, k1 = 0.5 + 0.866k, and k2 = 0.5 − 0.866k (as from_matrix "
+    "stored it, w ≥ 0). Give k2 with its sign chosen for the animation through the keys. "
+    + ROUNDED_NOTE,
+    accepts=QUATERNION_ACCEPTS + " (here the sign matters)",
+    mistakes="k2 as stored (or chosen against the first key, which keeps it); not of norm 1",
+)
+def judge_keyframe_sign(answer: object) -> Feedback:
+    """Judge ``−k2 = −0.5 + 0.866k``: k1 · k2 < 0, so k2 flips (and k0 · k2 would not).
+
+    Examples
+    --------
+    >>> judge_keyframe_sign(-KEY_STORED).correct
+    True
+    >>> judge_keyframe_sign(KEY_STORED).mistake
+    'k2 as stored, or chosen against the first key'
+    """
+    q = read_quaternion(answer)
+    if isinstance(q, Feedback):
+        return q
+    if close(q.to_array(), KEY_ANSWER.to_array()):
+        return Feedback(
+            True,
+            "k1 · k2 = 0.25 − 0.75 = −0.5 < 0, so the animation uses −k2 = −0.5 + 0.866k: "
+            "each key against the previous key. Against k0 (dot 0.5) it would stay, and the "
+            "step from k1 would go the long way, 240° instead of 120°.",
+        )
+    if close(q.to_array(), KEY_STORED.to_array()):
+        return mistake(
+            "k2 as stored, or chosen against the first key",
+            "Compare k2 with the key just before it, k1: their dot product decides.",
+        )
+    if same_up_to_sign(q.normalized() if q.norm() > 0 else q, KEY_ANSWER):
+        return mistake(
+            "the right key, but not of norm 1",
+            "0.866 is rounded: normalise first (q.normalized()).",
+        )
+    return Feedback(False, "Not that key. It is k2 or −k2: which one has k1 · k2 ≥ 0?")
+
+
+# ----- 14. the rings' axes of a gimbal (notebook 07) ---------------------------------------
+
+GIMBAL_PITCH = 25.0
+GIMBAL_AXES_ANSWER = 90.0 - GIMBAL_PITCH
+GIMBAL_AXES_MISTAKES: list[Mistake] = [
+    (GIMBAL_PITCH, "the pitch itself", "Pitch tilts the roll axis out of the horizontal."),
+    (90.0, "the angle at rest", "At rest the axes are at right angles; pitch changes that."),
+    (0.0, "gimbal lock", "The axes line up only at pitch ±90°."),
+    (180 - GIMBAL_AXES_ANSWER, "the angle between the arrows, not the lines", "An axis is a line."),
+]
+
+
+@exercise(
+    "ps-gimbal-axes-angle",
+    task="A three-ring gimbal at yaw 50°, pitch 25°, roll 10°. What is the angle between the "
+    "axes of its outer (yaw) and inner (roll) rings?",
+    accepts="an angle: a number of degrees, or text such as '30°'; " + ANGLE_RULE,
+    mistakes="the pitch itself; 90° (at rest); 0° (gimbal lock); 115° (arrows, not lines)",
+)
+def judge_gimbal_axes_angle(answer: object) -> Feedback:
+    """Judge ``90° − 25° = 65°``: yaw and roll do not change it, only pitch does.
+
+    Examples
+    --------
+    >>> judge_gimbal_axes_angle(65).correct
+    True
+    >>> judge_gimbal_axes_angle(25).mistake
+    'the pitch itself'
+    """
+    return judge_angle(
+        answer,
+        GIMBAL_AXES_ANSWER,
+        "65° = 90° − 25°: yaw turns both axes together and roll turns about the roll axis "
+        "itself, so only the pitch changes the angle; at pitch ±90° it is 0 (gimbal lock).",
+        GIMBAL_AXES_MISTAKES,
+        "Not that. The roll axis is x turned by the pitch (then the yaw); the yaw axis is z.",
     )
