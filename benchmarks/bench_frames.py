@@ -6,8 +6,10 @@ times, per frame, ``view.update(**values)`` followed by a complete Agg render to
 the widgets' resolution (exactly what an inline widget does on each slider step).
 
 It prints, per frame: the median and best wall-clock time, and the median CPU time of
-this process. On a busy machine the wall clock includes waiting for a processor; the CPU
-time is closer to what the frame costs. The first line is a yardstick: matplotlib's
+this process; and, as "live", the median time of the frame a widget really sends while its
+slider moves (only what moved redrawn on a kept background, saved as JPEG: see
+``quatlesson/widgets/live.py``). On a busy machine the wall clock includes waiting for a
+processor; the CPU time is closer to what the frame costs. The first line is a yardstick: matplotlib's
 simplest figure (one line, default axes) drawn the same way, so a view's figures can be
 read relative to what any matplotlib figure costs on this machine today.
 
@@ -36,6 +38,7 @@ from quatlesson.widgets.composition import composition_frame  # noqa: E402
 from quatlesson.widgets.gimbal import gimbal_frame  # noqa: E402
 from quatlesson.widgets.gimbal_rings import gimbal_rings_frame  # noqa: E402
 from quatlesson.widgets.increments import increments_frame  # noqa: E402
+from quatlesson.widgets.live import LivePicture  # noqa: E402
 from quatlesson.widgets.rotation import reading_frame, rotation_frame  # noqa: E402
 from quatlesson.widgets.sphere import sphere_frame  # noqa: E402
 from quatlesson.widgets.vectors import dot_cross_frame  # noqa: E402
@@ -137,34 +140,50 @@ class SimplestFigure:
         self.line.set_ydata([0, slope])
 
 
-def time_view(make, steps: list[dict]) -> tuple[float, float, float, float]:
-    """(first frame, median frame, best frame, median CPU per frame) in milliseconds."""
+def time_view(make, steps: list[dict]) -> tuple[float, float, float, float, float]:
+    """(first frame, median frame, best frame, median CPU per frame, median live frame), ms.
+
+    A frame is drawn in full (``figure_png``, a still picture); a live frame is what a
+    widget sends while its slider moves (``LivePicture.jpeg``, on a kept background).
+    """
     start = time.perf_counter()
     view = make()
     figure_png(view.figure, dpi=PICTURE_DPI)
     first = (time.perf_counter() - start) * 1000
-    times, cpu_times = [], []
+    times, cpu_times, live_times = [], [], []
+    live = LivePicture(view.figure, dpi=PICTURE_DPI)
     for values in steps:
         start, cpu_start = time.perf_counter(), time.process_time()
         view.update(**values)
         figure_png(view.figure, dpi=PICTURE_DPI)
         times.append((time.perf_counter() - start) * 1000)
         cpu_times.append((time.process_time() - cpu_start) * 1000)
+        start = time.perf_counter()
+        view.update(**values)
+        live.jpeg()
+        live_times.append((time.perf_counter() - start) * 1000)
     plt.close(view.figure)
-    return first, statistics.median(times), min(times), statistics.median(cpu_times)
+    medians = (statistics.median(times), min(times), statistics.median(cpu_times))
+    return first, *medians, statistics.median(live_times[1:])
 
 
-def report(name: str, kind: str, timings: tuple[float, float, float, float]) -> None:
-    first, median, best, cpu = timings
+def report(name: str, kind: str, timings: tuple[float, float, float, float, float]) -> None:
+    first, median, best, cpu, live = timings
     target = TARGET_MS.get(kind)
     verdict = (
         "" if target is None else f"  < {target:.0f} ms: {'ok' if median < target else 'SLOW'}"
     )
-    print(f"{name:40} {kind:4} {first:7.1f}ms {median:7.1f}ms {best:7.1f}ms {cpu:7.1f}ms{verdict}")
+    print(
+        f"{name:40} {kind:4} {first:7.1f}ms {median:7.1f}ms {best:7.1f}ms {cpu:7.1f}ms"
+        f" {live:7.1f}ms{verdict}"
+    )
 
 
 def main() -> None:
-    print(f"{'view':40} {'kind':4} {'first':>9} {'median':>9} {'best':>9} {'CPU':>9}  target")
+    print(
+        f"{'view':40} {'kind':4} {'first':>9} {'median':>9} {'best':>9} {'CPU':>9}"
+        f" {'live':>9}  target"
+    )
     yardstick = [{"slope": n / 36} for n in range(36)]
     report("yardstick: simplest matplotlib figure", "-", time_view(SimplestFigure, yardstick))
     for name, kind, make, steps in VIEWS:

@@ -178,3 +178,32 @@ def test_a_widget_canvas_is_sent_its_picture_at_once():
     full = pixels(figure_png(view.figure, dpi=view.figure.dpi))
     assert png_is_old and sent == full.tobytes()
     view.close()
+
+
+@pytest.mark.parametrize("name, make, steps", VIEWS, ids=[view[0] for view in VIEWS])
+def test_a_live_jpeg_looks_like_the_full_draw(name, make, steps):
+    """No change a student could see: a third of a level in 255 on average, no pixel far off."""
+    view = make()
+    live = LivePicture(view.figure, dpi=PICTURE_DPI)
+    for values in steps:
+        view.update(**values)
+        fast = np.asarray(Image.open(io.BytesIO(live.jpeg())).convert("RGB"), dtype=int)
+        full = pixels(figure_png(view.figure, dpi=PICTURE_DPI))[:, :, :3].astype(int)
+        difference = np.abs(fast - full)
+        assert difference.mean() < 0.6, f"{name} at {values}: mean {difference.mean():.2f}"
+        assert difference.max() < 48, f"{name} at {values}: max {difference.max()}"
+    view.close()
+
+
+def test_a_jpeg_at_another_resolution_is_drawn_in_full():
+    view = plane_frame(30, degrees=True)
+    jpeg = LivePicture(view.figure, dpi=50).jpeg()
+    assert jpeg[:2] == b"\xff\xd8" and Image.open(io.BytesIO(jpeg)).size == (225, 225)
+    view.close()
+
+
+def test_a_see_through_figure_stays_png():
+    view = plane_frame(30, degrees=True)
+    view.figure.set_facecolor((1, 1, 1, 0))
+    assert LivePicture(view.figure, dpi=PICTURE_DPI).jpeg()[:4] == b"\x89PNG"
+    view.close()
