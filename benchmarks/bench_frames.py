@@ -9,9 +9,9 @@ It prints, per frame: the median and best wall-clock time, and the median CPU ti
 this process; and, as "live", the median time of the frame a widget really sends while its
 slider moves (only what moved redrawn on a kept background, saved as JPEG: see
 ``quatlesson/widgets/live.py``). On a busy machine the wall clock includes waiting for a
-processor; the CPU time is closer to what the frame costs. The first line is a yardstick: matplotlib's
-simplest figure (one line, default axes) drawn the same way, so a view's figures can be
-read relative to what any matplotlib figure costs on this machine today.
+processor; the CPU time is closer to what the frame costs. The first line is a yardstick:
+matplotlib's simplest figure (one line, default axes) drawn the same way, so a view's
+figures can be read relative to what any matplotlib figure costs on this machine today.
 
 Usage: python benchmarks/bench_frames.py
 
