@@ -18,7 +18,7 @@ venv: $(STAMP)
 $(STAMP): pyproject.toml constraints.txt
 	@$(PYTHON) -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else "quatlesson needs Python 3.11 or newer, found " + sys.version.split()[0])'
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test,slides]'
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test,slides,lecture]'
 	touch $(STAMP)
 
 # JupyterLab's defaults for the course (no news pop-up, no update check over a projector),
@@ -30,15 +30,18 @@ $(LAB_DEFAULTS): jupyter/overrides.json $(STAMP)
 
 # The learner's edition, built (or updated, never over the learner's changes) in learn/.
 # LAB_ARGS adds JupyterLab options, e.g. make lab LAB_ARGS=--port=9999
+# jupyter/learner/ switches the live slides off here: a deck a teacher left running is
+# saved in the user's Jupyter settings and would otherwise reopen in the learner's page.
+LEARNER_CONFIG := JUPYTER_CONFIG_PATH=$(CURDIR)/jupyter/learner$(if $(JUPYTER_CONFIG_PATH),:$(JUPYTER_CONFIG_PATH))
 lab: $(STAMP) $(LAB_DEFAULTS)
 	$(BIN)/python -m quatlesson.course.editions learner notebooks learn
-	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) learn/00_start_here.ipynb
+	$(RUN) $(LEARNER_CONFIG) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) learn/00_start_here.ipynb
 
 # The teacher's edition: notebooks/ itself, with the solutions.
 teach: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) notebooks/00_start_here.ipynb
 
-test: $(STAMP)
+test: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/python -m pytest --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
 
 notebooks: $(STAMP)

@@ -26,6 +26,8 @@ dependencies:
   - ruff=0.17.7
   - pip:
       # not packaged for conda: installed from PyPI
+      # the lecture: live slides with working widgets (make teach), and RISE
+      - jupyterlab-slideshow==0.3.4
       - jupyterlab-rise==0.43.1
       - playwright==1.66.0
       # make slides: offline reveal.js and MathJax files for the decks

@@ -30,7 +30,7 @@ NAMED = {
 RIGHT = {
     "anim-sphere-point": [(0, 0, 0.577), (0, 0, math.tan(math.pi / 6)), Quaternion(0, 0, 0, 0.577)],
     "anim-nlerp-angle": [27.8, "27.8°", 27.796],
-    "alt-ring-axes": [30, "30°", "pi/6"],
+    "alt-ring-axes": [35, "35°", "7pi/36"],
     "ps-slerp-closed-form": [(0.965926, 0.258819, 0, 0), (-0.965926, -0.258819, 0, 0)],
     "ps-sphere-opposite": [(0, -2, 0), [0.0, -2.0, 0.0]],
     "ps-keyframe-sign": [(-0.5, 0, 0, 0.866), "-0.5 + 0.866k"],
@@ -85,7 +85,7 @@ def test_strange_answers_never_raise(exercise_id, answer):
 def test_no_wrong_angle_in_degrees_passes(exercise_id):
     right = {
         "anim-nlerp-angle": anim.NLERP_ANSWER_DEGREES,
-        "alt-ring-axes": 30,
+        "alt-ring-axes": 35,
         "ps-gimbal-axes-angle": 65,
     }
     for degrees in np.arange(-360, 360.01, 0.25):
@@ -116,7 +116,7 @@ def test_closed_form_answer_against_scipys_slerp():
 
 
 @pytest.mark.parametrize(
-    "exercise_id, angles", [("alt-ring-axes", (0, 60, 0)), ("ps-gimbal-axes-angle", (50, 25, 10))]
+    "exercise_id, angles", [("alt-ring-axes", (0, 55, 0)), ("ps-gimbal-axes-angle", (50, 25, 10))]
 )
 def test_ring_answers_from_the_gimbal_view(exercise_id, angles):
     view = gimbal_rings_frame(*angles)

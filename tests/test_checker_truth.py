@@ -483,7 +483,7 @@ WRONG_ANSWERS = {
         ((0, 0, -1.732), "−q"),
     ],
     "anim-nlerp-angle": [(30, "slerp"), (13.9, "half the angle"), (90, "swapped")],
-    "alt-ring-axes": [(60, "the pitch"), (90, "at rest"), (0, "gimbal lock")],
+    "alt-ring-axes": [(55, "the pitch"), (90, "at rest"), (0, "gimbal lock")],
     "ps-slerp-closed-form": [
         ((0.9675, 0.2527, 0, 0), "nlerp"),
         (Quaternion.from_axis_angle((1, 0, 0), 60, degrees=True), "swapped"),

@@ -82,3 +82,36 @@ def test_the_executor_forgets_the_running_python_version():
     notebook.metadata["language_info"] = {"name": "python", "version": "3.13.0"}
     load_tool().forget_python_version(notebook)
     assert notebook.metadata["language_info"] == {"name": "python"}
+
+
+def test_the_executor_stores_no_slide_type_dash(tmp_path):
+    """jupyterlab-slideshow hides a cell typed "-": make notebooks stores none (see the tool)."""
+    import nbformat
+
+    cells = [nbformat.v4.new_markdown_cell("# Title"), nbformat.v4.new_code_cell("1 + 1")]
+    cells.append(nbformat.v4.new_markdown_cell("Later"))
+    for cell, slide_type in zip(cells, ["slide", "-", "fragment"]):
+        cell.metadata["slideshow"] = {"slide_type": slide_type}
+    cells[1].metadata["tags"] = ["keep-me"]
+    path = tmp_path / "demo.ipynb"
+    nbformat.write(nbformat.v4.new_notebook(cells=cells), path)
+    load_tool().execute(path)
+    stored = json.loads(path.read_text(encoding="utf-8"))["cells"]
+    assert [cell["metadata"] for cell in stored] == [
+        {"slideshow": {"slide_type": "slide"}},
+        {"tags": ["keep-me"]},
+        {"slideshow": {"slide_type": "fragment"}},
+    ]
+    assert stored[1]["outputs"][0]["data"]["text/plain"] == "2"
+
+
+def test_only_the_slide_type_dash_is_dropped():
+    dash, skip = {"slide_type": "-", "other": 1}, {"slide_type": "skip"}
+    notebook = {"cells": [{"metadata": {"slideshow": dash}}, {"metadata": {"slideshow": skip}}]}
+    notebook["cells"].append({"metadata": {}})
+    assert load_tool().drop_default_slide_types(notebook) == 1
+    assert [cell["metadata"] for cell in notebook["cells"]] == [
+        {"slideshow": {"other": 1}},
+        {"slideshow": {"slide_type": "skip"}},
+        {},
+    ]

@@ -65,7 +65,7 @@ def demo_notebook() -> nbformat.NotebookNode:
 
 def expected_sections(notebook: nbformat.NotebookNode) -> int:
     """nbconvert wraps each slide in a <section> holding one <section> per sub-slide."""
-    types = [cell.metadata["slideshow"]["slide_type"] for cell in notebook.cells]
+    types = [build_slides.slide_type_of(cell) for cell in notebook.cells]
     return 2 * types.count("slide") + types.count("subslide")
 
 
@@ -104,15 +104,34 @@ def test_metadata_problems_are_named():
     notebook = demo_notebook()
     notebook.cells[0].metadata["slideshow"]["slide_type"] = "fragment"
     notebook.cells[2].metadata["slideshow"]["slide_type"] = "Slide"
-    del notebook.cells[3].metadata["slideshow"]
+    del notebook.cells[3].metadata["slideshow"]  # fine: it stays on the slide before
     notebook.metadata["rise"] = {"theme": "simple"}
     assert build_slides.slide_metadata_problems(notebook) == [
         "cell 0 has slide_type 'fragment': a notebook starts a slide",
         "cell 2 has slide_type 'Slide', not one of "
         "('slide', 'subslide', 'fragment', '-', 'skip', 'notes')",
-        "cell 3 has no metadata.slideshow.slide_type",
         "metadata.rise.theme is 'simple', expected 'white'",
     ]
+    del notebook.cells[0].metadata["slideshow"]
+    assert build_slides.slide_metadata_problems(notebook)[0] == (
+        "cell 0 has no slide_type: give it 'slide', a notebook starts a slide"
+    )
+
+
+def test_a_cell_with_no_slide_type_stays_on_the_slide_before(tmp_path):
+    """What make notebooks stores instead of "-" (jupyterlab-slideshow hides a "-" cell)."""
+    notebook = demo_notebook()
+    for cell in notebook.cells:
+        if cell.metadata["slideshow"]["slide_type"] == "-":
+            del cell.metadata["slideshow"]
+    assert build_slides.slide_metadata_problems(notebook) == []
+    nbformat.write(notebook, tmp_path / "demo.ipynb")
+    [deck] = build_slides.build_all([tmp_path / "demo.ipynb"], tmp_path / "slides")
+    page = deck.read_text(encoding="utf-8")
+    assert page.count("<section") == expected_sections(demo_notebook())
+    # The slider cell (no slide type) is on the sub-slide "More rules", before the notes.
+    more_rules = page[page.index("More rules") : page.index('<aside class="notes">')]
+    assert build_slides.WIDGET_NOTE in more_rules
 
 
 # --- the decks ---------------------------------------------------------------------------
@@ -159,11 +178,7 @@ def test_every_notebook_gets_an_offline_deck(course_decks):
 def test_decks_keep_the_stored_outputs(course_decks):
     for deck, path in zip(course_decks, NOTEBOOKS):
         notebook = json.loads(path.read_text(encoding="utf-8"))
-        shown = [
-            cell
-            for cell in notebook["cells"]
-            if cell["metadata"]["slideshow"]["slide_type"] != "skip"
-        ]
+        shown = [cell for cell in notebook["cells"] if build_slides.slide_type_of(cell) != "skip"]
         stdout = [
             line
             for cell in shown
@@ -227,3 +242,24 @@ def test_a_traceback_shown_on_purpose_is_cut_to_its_error_line(tmp_path):
     assert "Traceback" not in text and "line 3" not in text
     assert "core.py:7: Warning" in text
     assert INSTALL_PATH_TEXT.findall(text) == []
+
+
+@pytest.mark.parametrize("edition", ["student", "learner"])
+def test_the_editions_keep_each_cells_slide_metadata(edition, tmp_path):
+    """A cell with no slide type stays without one (and "-" stays "-") in every edition."""
+    from quatlesson.course import editions
+
+    exercise = slide_cell(
+        "code", "fragment", '### BEGIN SOLUTION\nanswer = 3\n### END SOLUTION\ncheck("x", answer)'
+    )
+    plain = nbformat.v4.new_code_cell("print(1)")  # no slideshow entry at all
+    cells = [slide_cell("markdown", "slide", "# Title"), plain, exercise]
+    cells.append(slide_cell("markdown", "-", "Older: typed '-'"))
+    source = tmp_path / "notebooks"
+    source.mkdir()
+    nbformat.write(nbformat.v4.new_notebook(cells=cells), source / "demo.ipynb")
+    build = {"student": editions.write_student_edition, "learner": editions.build_learner_edition}
+    build[edition](source, tmp_path / edition)
+    built = json.loads((tmp_path / edition / "demo.ipynb").read_text(encoding="utf-8"))
+    assert [cell["metadata"] for cell in built["cells"]] == [cell.metadata for cell in cells]
+    assert "answer = ..." in "".join(built["cells"][2]["source"])

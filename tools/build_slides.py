@@ -3,7 +3,8 @@
 Used by ``make slides``, ``make teacher-slides`` and ``make solutions``. Each notebook
 becomes ``<name>.slides.html``, with the outputs it was stored with (the notebooks are
 stored executed, so nothing is run here). The cells' ``metadata.slideshow.slide_type``
-decides what is a slide, a sub-slide, a fragment, a speaker note, or left out.
+decides what is a slide, a sub-slide, a fragment, a speaker note, or left out; a cell
+with none stays on the slide of the cell before (as ``"-"`` does).
 
 nbconvert's own slides load reveal.js, require.js, jQuery and MathJax from the web; offline
 such a deck is unstyled text. Here every file a deck needs is copied from Python packages
@@ -264,28 +265,44 @@ def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = N
 
 
 SLIDE_TYPES = ("slide", "subslide", "fragment", "-", "skip", "notes")
+# A cell with no slide type stays on the slide of the cell before, as "-" does (nbconvert's
+# and RISE's reading). The notebooks store no "-" at all (see tools/execute_notebooks.py):
+# jupyterlab-slideshow, the live slides, would hide such a cell.
+DEFAULT_SLIDE_TYPE = "-"
+
+
+def slide_type_of(cell: dict) -> str:
+    """The cell's ``metadata.slideshow.slide_type``, or ``"-"`` when it has none.
+
+    Example
+    -------
+    >>> slide_type_of(nbformat.v4.new_markdown_cell("# Hi"))
+    '-'
+    """
+    return cell.get("metadata", {}).get("slideshow", {}).get("slide_type", DEFAULT_SLIDE_TYPE)
 
 
 def slide_metadata_problems(notebook: nbformat.NotebookNode) -> list[str]:
     """Say what is wrong with a notebook's slide metadata; an empty list when nothing is.
 
-    Every cell needs ``metadata.slideshow.slide_type`` among :data:`SLIDE_TYPES`, the first
-    cell must start a slide, and ``metadata.rise.theme`` must be ``"white"`` (RISE's default
-    theme fetches Google fonts, which fails with no internet).
+    Each cell's ``metadata.slideshow.slide_type``, when it has one, must be among
+    :data:`SLIDE_TYPES` (a cell without one stays on the slide before, like ``"-"``); the
+    first cell must start a slide; and ``metadata.rise.theme`` must be ``"white"`` (RISE's
+    default theme fetches Google fonts, which fails with no internet).
 
     Example
     -------
     >>> notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# Hi")])
     >>> slide_metadata_problems(notebook)[0]
-    'cell 0 has no metadata.slideshow.slide_type'
+    "cell 0 has no slide_type: give it 'slide', a notebook starts a slide"
     """
     problems = []
     for index, cell in enumerate(notebook.cells):
-        slide_type = cell.metadata.get("slideshow", {}).get("slide_type")
-        if slide_type is None:
-            problems.append(f"cell {index} has no metadata.slideshow.slide_type")
-        elif slide_type not in SLIDE_TYPES:
+        slide_type = slide_type_of(cell)
+        if slide_type not in SLIDE_TYPES:
             problems.append(f"cell {index} has slide_type {slide_type!r}, not one of {SLIDE_TYPES}")
+        elif index == 0 and "slide_type" not in cell.metadata.get("slideshow", {}):
+            problems.append("cell 0 has no slide_type: give it 'slide', a notebook starts a slide")
         elif index == 0 and slide_type != "slide":
             problems.append(f"cell 0 has slide_type {slide_type!r}: a notebook starts a slide")
     if not notebook.cells:

@@ -6,6 +6,10 @@ nothing: cell timings are not recorded, consecutive pieces of printed output are
 widget models are replaced by ids numbered in a fixed order: widgets in the order the
 cells display them, then the widgets each one refers to.
 
+It also drops every cell's ``metadata.slideshow`` entry whose ``slide_type`` is ``"-"``
+("stays with the cell before it"): nbconvert and RISE read a missing entry the same way,
+and jupyterlab-slideshow, the live slides of ``make teach``, hides a cell typed ``"-"``.
+
 Usage: python tools/execute_notebooks.py notebooks/*.ipynb
 """
 
@@ -36,6 +40,7 @@ def execute(path: Path) -> None:
     )
     client.execute()
     forget_python_version(notebook)
+    drop_default_slide_types(notebook)
     for cell in notebook.cells:
         if cell.cell_type == "code":
             cell.outputs = join_streams(cell.outputs)
@@ -54,6 +59,36 @@ def forget_python_version(notebook: nbformat.NotebookNode) -> None:
     re-run on Python 3.12 or 3.13 differ from the course as committed, for no reader's gain.
     """
     notebook.metadata.get("language_info", {}).pop("version", None)
+
+
+def drop_default_slide_types(notebook: dict) -> int:
+    """Remove each cell's slide type ``"-"`` from its metadata; return how many were removed.
+
+    ``"-"`` means "on the slide of the cell before", which is also what nbconvert's decks
+    and RISE make of a cell with no slide type. jupyterlab-slideshow (the live slides of
+    ``make teach``) shows a cell with no slide type on the slide before, but leaves a cell
+    typed ``"-"`` out of the slides altogether. So the notebooks store no ``"-"``: every
+    slide tool then reads them the same way. Other slide types, and any other key of a
+    cell's ``slideshow`` entry, are kept.
+
+    Example
+    -------
+    >>> notebook = {"cells": [{"metadata": {"slideshow": {"slide_type": "slide"}}},
+    ...                       {"metadata": {"slideshow": {"slide_type": "-"}, "tags": []}}]}
+    >>> drop_default_slide_types(notebook)
+    1
+    >>> [cell["metadata"] for cell in notebook["cells"]]
+    [{'slideshow': {'slide_type': 'slide'}}, {'tags': []}]
+    """
+    removed = 0
+    for cell in notebook["cells"]:
+        slideshow = cell.get("metadata", {}).get("slideshow", {})
+        if slideshow.get("slide_type") == "-":
+            del slideshow["slide_type"]
+            removed += 1
+            if not slideshow:
+                del cell["metadata"]["slideshow"]
+    return removed
 
 
 def join_streams(outputs: list) -> list:

@@ -177,7 +177,7 @@ def judge_nlerp_angle(answer: object) -> Feedback:
 
 # ----- 07: how far apart the outer and inner rings' axes are ------------------------------
 
-RING_PITCH = 60.0
+RING_PITCH = 55.0
 RING_ANSWER_DEGREES = 90.0 - RING_PITCH
 RING_MISTAKES: list[Mistake] = [
     (RING_PITCH, "the pitch itself", "Pitch turns the roll axis away from the horizontal."),
@@ -188,25 +188,25 @@ RING_MISTAKES: list[Mistake] = [
 
 @exercise(
     "alt-ring-axes",
-    task="A gimbal at yaw 0°, pitch 60°, roll 0°: what is the angle between the axis of the "
+    task="A gimbal at yaw 0°, pitch 55°, roll 0°: what is the angle between the axis of the "
     "outer (yaw) ring and the axis of the inner (roll) ring?",
     accepts=ANGLE_ACCEPTS,
-    mistakes="the pitch itself (60°); the angle at rest (90°); 0° (gimbal lock)",
+    mistakes="the pitch itself (55°); the angle at rest (90°); 0° (gimbal lock)",
 )
 def judge_ring_axes(answer: object) -> Feedback:
-    """Judge ``90° − 60° = 30°``: the roll axis is x pitched up by 60°, the yaw axis is z.
+    """Judge ``90° − 55° = 35°``: the roll axis is x pitched by 55°, the yaw axis is z.
 
     Examples
     --------
-    >>> judge_ring_axes("30°").correct
+    >>> judge_ring_axes("35°").correct
     True
-    >>> judge_ring_axes(60).mistake
+    >>> judge_ring_axes(55).mistake
     'the pitch itself'
     """
     return judge_angle(
         answer,
         RING_ANSWER_DEGREES,
-        "30°: pitch tilts the roll axis (x) 60° out of the horizontal, so 90° − 60° is left; at "
+        "35°: pitch tilts the roll axis (x) 55° out of the horizontal, so 90° − 55° is left; at "
         "pitch 90° nothing is left, and two rings turn about one line.",
         RING_MISTAKES,
         "Not that. Turn the x axis by the pitch about y and measure its angle from z.",

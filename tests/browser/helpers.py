@@ -18,6 +18,7 @@ from __future__ import annotations
 import ast
 import json
 import os
+import signal
 import shutil
 import socket
 import subprocess
@@ -26,6 +27,8 @@ import time
 import urllib.error
 import urllib.request
 from collections import Counter
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import quote
@@ -258,6 +261,41 @@ def copy_notebooks(source: Path, target: Path) -> Path:
     """Copy the notebooks folder to ``target`` (a scratch copy that running may modify)."""
     shutil.copytree(source, target, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
     return target
+
+
+# The Jupyter folders a `make lab` under test gets, fresh, so the user's own settings stay out.
+JUPYTER_FOLDERS = ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR", "IPYTHONDIR")
+
+
+@contextmanager
+def make_command_lab(command: str, folder: Path) -> Iterator[str]:
+    """Run ``make <command>`` (lab or teach) as a user would; yield the URL of 00_start_here.
+
+    Its Jupyter folders are ``folder/<name in lower case>`` (e.g. ``folder /
+    "jupyter_config_dir"``: write settings there before calling); its output goes to
+    ``folder / "lab.log"``. The server is stopped afterwards.
+    """
+    sys.path.insert(0, str(REPOSITORY / "tests"))
+    from test_make_lab import wait_for_address
+
+    port = free_port()
+    fresh = {name: str(folder / name.lower()) for name in JUPYTER_FOLDERS}
+    log = folder / "lab.log"
+    with log.open("w") as output:
+        server = subprocess.Popen(
+            ["make", "--no-print-directory", command, f"LAB_ARGS=--port={port} --no-browser"],
+            cwd=REPOSITORY,
+            env=dict(os.environ, **fresh),
+            stdout=output,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
+    try:
+        _, token = wait_for_address(log, server)
+        yield f"http://127.0.0.1:{port}/lab/tree/00_start_here.ipynb?reset&token={token}"
+    finally:
+        os.killpg(server.pid, signal.SIGTERM)
+        server.wait(timeout=60)
 
 
 def launch_chromium(playwright):
