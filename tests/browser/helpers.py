@@ -18,8 +18,8 @@ from __future__ import annotations
 import ast
 import json
 import os
-import signal
 import shutil
+import signal
 import socket
 import subprocess
 import sys
