@@ -10,7 +10,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Strict nbval needs stable output: a fixed hash seed, no outside matplotlib backend.
 RUN := env -u MPLBACKEND PYTHONHASHSEED=0
 
-.PHONY: lab teach test notebooks student slides teacher-slides solutions handout grade venv clean
+.PHONY: lab teach test notebooks student student-repo slides teacher-slides solutions handout grade venv clean
 
 venv: $(STAMP)
 
@@ -50,6 +50,11 @@ notebooks: $(STAMP)
 # The student's edition of every notebook: solutions removed, none on request, in student/.
 student: $(STAMP)
 	$(BIN)/python -m quatlesson.course.editions student notebooks student
+
+# The class's repository, for Binder, a JupyterHub or nbgitpuller: the student's edition, a
+# student README, only what the notebooks need, the package installed non-editably.
+student-repo: $(STAMP)
+	$(BIN)/python -m quatlesson.course.student_repo notebooks student-repo
 
 # The decks to post: a static reveal.js deck per notebook of the student's edition, so no
 # solution is on any slide, in slides/ (works offline).

@@ -14,7 +14,10 @@ measures that trip as a student makes it, in a real JupyterLab in headless Chrom
    of a figure of that view differ from what they were (only the figures' pixels are
    watched: the slider's own readout changes at once, before the kernel has drawn anything).
 3. It prints, per view, the median and the 90th percentile over all its sliders' presses,
-   against the target of issue 16: under 100 ms median (aim: 50 ms).
+   against the target of issue 16: under 100 ms median (aim: 50 ms). Then, for a key held
+   down (six presses 30 ms apart), the median time from the last press to the last new
+   picture: the last position must win, not a queue of stale frames. (ipywidgets keeps one
+   message per widget on its way to the kernel and merges newer values into the next.)
 4. For each Play widget it presses Play and counts, over ``--play-seconds``, how many
    different pictures the page shows per second (the Play widgets say 10 a second).
 
@@ -56,7 +59,18 @@ PLAY_TARGET_FPS = 10.0
 # Page code. A figure's pixels are read into a small typed-array digest (no PNG encoding,
 # which would cost more than the frame itself), and compared on every animation frame.
 PIXEL_WATCH = """() => {
+// An image's digest is kept with its address: polling costs nothing until a new one comes.
+window.quatlessonSeen = new WeakMap();
 window.quatlessonPixels = (element) => {
+  const seen = window.quatlessonSeen.get(element);
+  if (element.tagName === 'IMG' && seen && seen.src === element.src) { return seen.digest; }
+  const digest = window.quatlessonDigest(element);
+  if (element.tagName === 'IMG' && digest !== null) {
+    window.quatlessonSeen.set(element, {src: element.src, digest});
+  }
+  return digest;
+};
+window.quatlessonDigest = (element) => {
   let canvas = element;
   if (element.tagName === 'IMG') {
     if (!element.complete || !element.naturalWidth) { return null; }
@@ -101,6 +115,33 @@ ARM_PRESS = """
         resolve(now - pressed);
       } else if (now - started > timeout) {
         resolve(null);
+      } else {
+        requestAnimationFrame(poll);
+      }
+    };
+    requestAnimationFrame(poll);
+  });
+}
+"""
+
+# Arm a watch for a held key: resolves, once nothing has changed for ``quiet`` ms after
+# the last keydown, with the ms from that keydown to the last new picture, and how many
+# new pictures were shown in all.
+ARM_HELD = """
+(handle, [selector, quiet]) => {
+  const figures = window.quatlessonFigures(handle, selector);
+  let last = window.quatlessonDigests(figures);
+  window.quatlessonHeld = new Promise((resolve) => {
+    let lastKey = null, lastChange = null, shown = 0;
+    const onKey = () => { lastKey = performance.now(); };
+    handle.addEventListener('keydown', onKey, {capture: true});
+    const poll = () => {
+      const now = performance.now();
+      const digests = window.quatlessonDigests(figures);
+      if (digests !== null && digests !== last) { last = digests; lastChange = now; shown += 1; }
+      if (lastKey !== null && now - Math.max(lastKey, lastChange || 0) > quiet) {
+        handle.removeEventListener('keydown', onKey, {capture: true});
+        resolve({after: lastChange === null ? null : lastChange - lastKey, shown});
       } else {
         requestAnimationFrame(poll);
       }
@@ -177,6 +218,26 @@ def time_presses(notebook: NotebookInLab, slider, presses: int) -> tuple[list[fl
     return times, missed
 
 
+def time_held_key(notebook: NotebookInLab, slider, presses: int = 6) -> float | None:
+    """Hold a slider's key (``presses`` presses 30 ms apart, a key's repeat rate): the ms
+    from the last press to the last new picture, or None if the last press showed nothing
+    (the slider reached its end)."""
+    handle = slider.locator(".noUi-handle").first
+    notebook.wait_until_settled(quiet=0.3)
+    handle.scroll_into_view_if_needed()
+    upper_half = handle.evaluate(
+        "h => 2 * Number(h.getAttribute('aria-valuenow'))"
+        " > Number(h.getAttribute('aria-valuemin')) + Number(h.getAttribute('aria-valuemax'))"
+    )
+    handle.evaluate(ARM_HELD, [FIGURES, 800])
+    handle.focus()
+    for _ in range(presses):
+        notebook.page.keyboard.press("ArrowLeft" if upper_half else "ArrowRight")
+        notebook.page.wait_for_timeout(30)
+    held = notebook.page.evaluate("window.quatlessonHeld")
+    return held["after"] if held["after"] is not None and held["after"] >= 0 else None
+
+
 def measure_play(notebook: NotebookInLab, play, seconds: float) -> float:
     """Press Play, count the pictures shown per second, press Stop; return frames/s."""
     play.scroll_into_view_if_needed()
@@ -206,11 +267,13 @@ def bench_notebook(page, lab, name: str, presses: int, play_seconds: float) -> l
             continue
         cell = notebook.cell_index_of(slider)
         times, missed = time_presses(notebook, slider, presses)
-        old_times, old_missed, count = by_view.get(cell, ([], 0, 0))
-        by_view[cell] = (old_times + times, old_missed + missed, count + 1)
+        held = time_held_key(notebook, slider)
+        old_times, old_missed, old_held, count = by_view.get(cell, ([], 0, [], 0))
+        held_times = old_held + ([] if held is None else [held])
+        by_view[cell] = (old_times + times, old_missed + missed, held_times, count + 1)
     rows = []
-    for cell, (times, missed, count) in sorted(by_view.items()):
-        rows.append(("slider", view_name(name, cells, cell), count, times, missed))
+    for cell, (times, missed, held, count) in sorted(by_view.items()):
+        rows.append(("slider", view_name(name, cells, cell), count, times, missed, held))
     for play in notebook.plays():
         cell = notebook.cell_index_of(play)
         fps = measure_play(notebook, play, play_seconds)
@@ -221,7 +284,7 @@ def bench_notebook(page, lab, name: str, presses: int, play_seconds: float) -> l
 
 def print_row(row: tuple) -> None:
     if row[0] == "slider":
-        _, name, count, times, missed = row
+        _, name, count, times, missed, held = row
         if not times:
             print(f"{name:48} {count:2} sliders: no press changed the picture")
             return
@@ -233,6 +296,10 @@ def print_row(row: tuple) -> None:
             f"{name:48} {count:2} sliders {len(times):3} presses  median {median:6.1f} ms"
             f"  p90 {p90:6.1f} ms  < {TARGET_MS:.0f} ms: {verdict}{aim}{lost}"
         )
+        if held:
+            print(
+                f"{'':48}    key held: last press to last picture {statistics.median(held):6.1f} ms"
+            )
     else:
         _, name, fps = row
         verdict = "ok" if fps >= PLAY_TARGET_FPS * 0.95 else "SLOW"

@@ -66,6 +66,22 @@ def _without_3d_axes(figure: Figure) -> Iterator[None]:
             ax._axis3don = shown
 
 
+@contextmanager
+def _axes_measured(boxes: dict) -> Iterator[None]:
+    """Answer each axis's ``get_tightbbox`` with the box measured with the background.
+
+    Placing a title measures the x and y axes (in 3D, every tick label of them): the same
+    work with the same answer as long as the background is kept, i.e. the axes unchanged.
+    """
+    for axis, box in boxes.items():
+        axis.get_tightbbox = lambda *args, box=box, **kwargs: box
+    try:
+        yield
+    finally:
+        for axis in boxes:
+            del axis.get_tightbbox
+
+
 def background_key(figure: Figure) -> tuple:
     """Everything the kept background depends on: when it changes, the background is redrawn.
 
@@ -199,6 +215,7 @@ class LivePicture:
         self.kept_draws = 0
         self._key: tuple | None = None
         self._background = None
+        self._axis_boxes: dict = {}
 
     def png(self) -> bytes:
         """The figure as it is now, as PNG bytes (the pixels of a full draw)."""
@@ -240,8 +257,13 @@ class LivePicture:
         renderer = canvas.get_renderer()
         if self._background is None:
             self._background = self._draw_background(renderer, kept)
+            self._axis_boxes = {
+                axis: axis.get_tightbbox(renderer)
+                for ax in self.figure.axes
+                for axis in (ax.xaxis, ax.yaxis)
+            }
         renderer.restore_region(self._background)
-        with _hidden(kept), _without_3d_axes(self.figure):
+        with _hidden(kept), _without_3d_axes(self.figure), _axes_measured(self._axis_boxes):
             self._draw_moving(renderer)
         self.kept_draws += 1
 

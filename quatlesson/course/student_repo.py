@@ -1,0 +1,143 @@
+"""Write the class's repository: the student's edition, ready for Binder, a JupyterHub or nbgitpuller.
+
+Used by ``make student-repo``. It writes one folder (``student-repo/`` by default) to push
+as a Git repository of its own:
+
+- ``notebooks/``: the student's edition (as ``make student``: no solution, none on request);
+- ``quatlesson/`` and ``pyproject.toml``: the helper package with its checkers;
+- ``README.md``: for the student (how to open, answer, check, get a hint, see progress);
+- ``environment.yml``: only what the notebooks need, at the course's pinned versions, and
+  nbgitpuller (so the hub's links that pull this repository work); no test, slide or
+  grading tool;
+- ``postBuild``: installs the package **non-editably** (``pip install --no-deps .``) into
+  the image's Python, so ``import quatlesson`` works from any folder, also on a hub that
+  mounts each student's own home folder over the repository's copy; and the course's
+  quiet JupyterLab settings.
+
+repo2docker (Binder, and the image builders of most hubs) reads ``environment.yml`` and
+then runs ``postBuild``. An existing folder is never overwritten: the command refuses.
+
+Usage: python -m quatlesson.course.student_repo notebooks student-repo
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+from pathlib import Path
+
+from quatlesson.course.editions import write_student_edition
+
+ROOT = Path(__file__).resolve().parents[2]
+# What the notebooks import or need to be shown: pyproject.toml's own dependencies.
+NOTEBOOK_PACKAGES = ("numpy", "matplotlib", "ipywidgets", "ipympl", "ipykernel", "jupyterlab")
+NBGITPULLER = "nbgitpuller==1.3.0"  # the version seen working with JupyterLab 4.6 here
+README = Path(__file__).resolve().parent / "student_repo_README.md"
+
+POST_BUILD = """#!/bin/bash
+# repo2docker (Binder, JupyterHub images) runs this once, after environment.yml.
+# The course's package, installed as a copy in the image's Python (not --editable): it
+# imports from any folder, even when the hub mounts each student's home folder over this
+# one. Its dependencies are already there, pinned by environment.yml, so --no-deps.
+set -euo pipefail
+python -m pip install --no-deps .
+# JupyterLab without the news question or the update check (the course's settings).
+settings="${NB_PYTHON_PREFIX:-$(python -c 'import sys; print(sys.prefix)')}/share/jupyter/lab/settings"
+mkdir -p "$settings"
+cp jupyter/overrides.json "$settings/"
+"""
+
+
+def pinned_versions(constraints: Path) -> dict[str, str]:
+    """Package name (lower case, ``-`` for ``_``) to version, from a constraints file.
+
+    Example
+    -------
+    >>> pinned_versions(ROOT / "constraints.txt")["numpy"].count(".")
+    2
+    """
+    pins = {}
+    for line in constraints.read_text(encoding="utf-8").splitlines():
+        if "==" in line:
+            name, version = line.split("==")
+            pins[name.strip().lower().replace("_", "-")] = version.strip()
+    return pins
+
+
+def environment_yml(pins: dict[str, str], python: str = "3.11") -> str:
+    """The student repository's environment.yml: the notebooks' packages and nbgitpuller.
+
+    Example
+    -------
+    >>> print(environment_yml({name: "1.0" for name in NOTEBOOK_PACKAGES}).splitlines()[0])
+    # The environment of the class's repository (repo2docker: Binder, JupyterHub images).
+    """
+    missing = [name for name in NOTEBOOK_PACKAGES if name not in pins]
+    if missing:
+        raise ValueError(f"constraints.txt pins no version of {missing}: add them there")
+    conda = "\n".join(f"  - {name}={pins[name]}" for name in NOTEBOOK_PACKAGES)
+    return (
+        "# The environment of the class's repository (repo2docker: Binder, JupyterHub images).\n"
+        "# Only what the notebooks need, at the versions the course was tested with; then\n"
+        "# postBuild installs the quatlesson package itself.\n"
+        "name: quatlesson\n"
+        "channels:\n  - conda-forge\n"
+        f"dependencies:\n  - python={python}\n  - pip\n{conda}\n"
+        "  - pip:\n"
+        "      # nbgitpuller: the hub's links that pull this repository into a student's home\n"
+        f"      - {NBGITPULLER}\n"
+    )
+
+
+def write_student_repo(source: Path | str, target: Path | str, root: Path = ROOT) -> Path:
+    """Write the class's repository from the teacher's notebooks in ``source`` into ``target``.
+
+    Raises ``FileExistsError`` when ``target`` exists: nothing of a teacher's is overwritten.
+
+    Example
+    -------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     repo = write_student_repo(ROOT / "notebooks", Path(folder) / "student-repo")
+    ...     sorted(path.name for path in repo.iterdir())[:4]
+    ['README.md', 'environment.yml', 'jupyter', 'notebooks']
+    """
+    source, target = Path(source), Path(target)
+    if target.exists():
+        raise FileExistsError(
+            f"{target} exists: nothing was written. Move it away (or give another folder), "
+            "then run the command again"
+        )
+    write_student_edition(source, target / "notebooks")
+    shutil.copytree(
+        root / "quatlesson", target / "quatlesson", ignore=shutil.ignore_patterns("__pycache__")
+    )
+    shutil.copy(root / "pyproject.toml", target / "pyproject.toml")
+    (target / "jupyter").mkdir()
+    shutil.copy(root / "jupyter" / "overrides.json", target / "jupyter" / "overrides.json")
+    shutil.copy(README, target / "README.md")
+    pins = pinned_versions(root / "constraints.txt")
+    (target / "environment.yml").write_text(environment_yml(pins), encoding="utf-8")
+    post_build = target / "postBuild"
+    post_build.write_text(POST_BUILD, encoding="utf-8")
+    post_build.chmod(0o755)  # repo2docker runs postBuild only when it is executable
+    return target
+
+
+def main(arguments: list[str] | None = None) -> int:
+    arguments = sys.argv[1:] if arguments is None else arguments
+    if len(arguments) != 2:
+        print(__doc__.split("Usage:")[1].strip(), file=sys.stderr)
+        return 2
+    try:
+        repo = write_student_repo(arguments[0], arguments[1])
+    except (FileExistsError, FileNotFoundError, ValueError) as error:
+        print(f"student-repo: {error}", file=sys.stderr)
+        return 1
+    count = sum(1 for path in repo.rglob("*") if path.is_file())
+    print(f"wrote {repo}/ ({count} files): push it as the class's repository (see its README.md)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

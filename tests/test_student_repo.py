@@ -1,0 +1,131 @@
+"""`make student-repo`: the class's repository for Binder, a JupyterHub or nbgitpuller.
+
+Checked here: what it holds (the student's edition, a student README, an environment with
+only what the notebooks need, nbgitpuller), that it never overwrites a folder, the build
+plan repo2docker makes of it (``--no-build``: no Docker needed), and that the package it
+installs imports from anywhere: installed non-editably into a fresh virtual environment,
+then imported from another folder, with HOME elsewhere and the repository folder gone (as
+on a hub that mounts each student's home folder over it).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import sysconfig
+from pathlib import Path
+
+import pytest
+import yaml
+
+from quatlesson.course import student_repo
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+# What a student never needs: the course's test, slide and grading tools.
+TEACHER_TOOLS = {"pytest", "nbval", "hypothesis", "scipy", "playwright", "ruff",
+                 "jupyter-repo2docker", "sphinx-revealjs", "jupyter-server-mathjax",
+                 "jupyterlab-rise", "jupyterlab-slideshow", "nbgrader"}  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def repo(tmp_path_factory) -> Path:
+    return student_repo.write_student_repo(
+        ROOT / "notebooks", tmp_path_factory.mktemp("class") / "student-repo"
+    )
+
+
+def packages(environment: dict) -> set[str]:
+    names = set()
+    for entry in environment["dependencies"]:
+        for requirement in entry["pip"] if isinstance(entry, dict) else [entry]:
+            names.add(requirement.split("=")[0].lower())
+    return names
+
+
+def test_it_holds_the_students_edition_and_a_student_readme(repo):
+    assert sorted(p.name for p in (repo / "notebooks").glob("*.ipynb")) == [
+        p.name for p in NOTEBOOKS
+    ]
+    for notebook in (repo / "notebooks").glob("*.ipynb"):
+        assert "BEGIN SOLUTION" not in notebook.read_text(encoding="utf-8"), notebook.name
+    readme = (repo / "README.md").read_text(encoding="utf-8")
+    for told in ("answer = ...", "check(", "hint(", "progress()", "Not answered yet"):
+        assert told in readme
+    assert "make teach" not in readme and "make grade" not in readme  # not the teacher's
+    assert (repo / "quatlesson" / "__init__.py").is_file()
+    assert not list(repo.rglob("__pycache__"))
+
+
+def test_its_environment_has_only_what_the_notebooks_need(repo):
+    environment = yaml.safe_load((repo / "environment.yml").read_text(encoding="utf-8"))
+    names = packages(environment)
+    assert names == {"python", "pip", *student_repo.NOTEBOOK_PACKAGES, "nbgitpuller"}
+    assert not names & TEACHER_TOOLS
+    pins = student_repo.pinned_versions(ROOT / "constraints.txt")
+    assert f"numpy={pins['numpy']}" in environment["dependencies"]
+
+
+def test_post_build_installs_the_package_not_editable(repo):
+    post_build = repo / "postBuild"
+    assert os.access(post_build, os.X_OK)
+    commands = [line for line in post_build.read_text().splitlines() if "pip install" in line]
+    assert commands == ["python -m pip install --no-deps ."]
+
+
+def test_an_existing_folder_is_never_overwritten(tmp_path):
+    target = tmp_path / "student-repo"
+    target.mkdir()
+    (target / "notes.txt").write_text("the teacher's")
+    with pytest.raises(FileExistsError, match="Move it away"):
+        student_repo.write_student_repo(ROOT / "notebooks", target)
+    assert [p.name for p in target.iterdir()] == ["notes.txt"]
+    assert student_repo.main([str(ROOT / "notebooks"), str(target)]) == 1
+
+
+def test_repo2docker_plans_a_conda_build_then_post_build(repo):
+    repo2docker = Path(sys.executable).parent / "repo2docker"
+    plan = subprocess.run(
+        [str(repo2docker), "--no-build", "--debug", str(repo)],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    text = plan.stdout + plan.stderr
+    assert plan.returncode == 0, text[-3000:]
+    assert "Building conda environment for python=3.11" in text  # the conda buildpack
+    assert '--file "environment.yml"' in text
+    assert "RUN ./postBuild" in text
+    assert "requirements.txt" not in text and "pip install -e" not in text
+
+
+def test_the_package_imports_from_anywhere_once_installed(repo, tmp_path):
+    """Non-editable: it works with the repository folder gone and HOME elsewhere."""
+    copy = shutil.copytree(repo, tmp_path / "checkout")
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)
+    python = venv / "bin" / "python"
+    site = subprocess.run(
+        [str(python), "-c", "import sysconfig; print(sysconfig.get_path('purelib'))"],
+        capture_output=True, text=True, check=True,
+    ).stdout.strip()  # fmt: skip
+    # The course venv's packages (numpy, pip, setuptools...) after the fresh venv's own.
+    Path(site, "course_venv.pth").write_text(sysconfig.get_path("purelib") + "\n")
+    subprocess.run(
+        [str(python), "-m", "pip", "install", "--quiet", "--no-deps",
+         "--disable-pip-version-check", str(copy)],
+        check=True, capture_output=True, timeout=300,
+    )  # fmt: skip
+    shutil.rmtree(copy)  # like a home folder mounted over the repository
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    env = {**os.environ, "HOME": str(tmp_path / "other-home")}
+    env.pop("PYTHONPATH", None)
+    code = "import json, quatlesson; print(json.dumps([quatlesson.__file__]))"
+    where = subprocess.run(
+        [str(python), "-c", code], cwd=elsewhere, env=env, capture_output=True, text=True
+    )
+    assert where.returncode == 0, where.stderr[-2000:]
+    [path] = json.loads(where.stdout)
+    assert Path(path).is_relative_to(site), f"imported {path}, not the installed copy"
