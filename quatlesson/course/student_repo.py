@@ -1,4 +1,4 @@
-"""Write the class's repository: the student's edition, ready for Binder, a JupyterHub or nbgitpuller.
+"""The class's repository: the student's edition, for Binder, a JupyterHub or nbgitpuller.
 
 Used by ``make student-repo``. It writes one folder (``student-repo/`` by default) to push
 as a Git repository of its own:
@@ -42,7 +42,8 @@ POST_BUILD = """#!/bin/bash
 set -euo pipefail
 python -m pip install --no-deps .
 # JupyterLab without the news question or the update check (the course's settings).
-settings="${NB_PYTHON_PREFIX:-$(python -c 'import sys; print(sys.prefix)')}/share/jupyter/lab/settings"
+prefix="${NB_PYTHON_PREFIX:-$(python -c 'import sys; print(sys.prefix)')}"
+settings="$prefix/share/jupyter/lab/settings"
 mkdir -p "$settings"
 cp jupyter/overrides.json "$settings/"
 """
