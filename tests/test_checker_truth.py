@@ -37,6 +37,9 @@ ANGLE_EXERCISES = {
     "ps-read-rotation": (lambda v: ((S3, S3, S3), v), 240.0, True),
     "ps-gimbal-lock": (lambda v: v, -40.0, True),
     "alt-constant-speed": (lambda v: v, 4.0, False),
+    "anim-nlerp-angle": (lambda v: v, 27.7958, False),
+    "alt-ring-axes": (lambda v: v, 35.0, False),
+    "ps-gimbal-axes-angle": (lambda v: v, 65.0, False),
 }
 
 #: Every 0.05 from -360 to 360, and every 0.01 where a number may be read as radians;
@@ -495,6 +498,15 @@ WRONG_ANSWERS = {
         ((-1, 0, 0, 1.732), "not of norm 1"),
     ],
     "ps-gimbal-axes-angle": [(25, "the pitch"), (0, "gimbal lock"), (115, "lines")],
+    "practice-to-xyzw": [
+        ((0.1, 0.5, 0.5, 0.7), "the course's own order"),
+        ((0.7, 0.5, 0.5, 0.1), "reversed"),
+    ],
+    "practice-from-scipy": [(Quaternion(0.48, 0.6, 0, 0.64), "the course's order")],
+    "practice-antiparallel": [(Quaternion(0), "zero quaternion"), (Quaternion(1), "identity")],
+    "practice-body-rate": [(Quaternion(0.6205, 0.6205, 0.339, 0.339), "world axes")],
+    "practice-log": [("30j", "degrees"), ("0.5j", "vector part")],
+    "practice-vertex-cost": [(9000, "without making the matrix"), (32000, "two hamilton products")],
 }
 
 
@@ -528,3 +540,12 @@ def test_every_task_with_rounded_numbers_says_to_normalise_first():
     assert {found.id for found in rounded} >= {"sample-question", "read-minus-q", "ps-small-step"}
     for found in rounded:
         assert "normalise first" in found.task, found.id
+
+
+def test_every_exercise_that_takes_an_angle_is_on_the_grid():
+    """A new angle exercise must join ANGLE_EXERCISES, so the grid test covers it."""
+    from quatlesson.exercises import all_exercises
+    from quatlesson.exercises.answers import ANGLE_RULE
+
+    takes_an_angle = {e.id for e in all_exercises() if ANGLE_RULE in e.accepts}
+    assert takes_an_angle <= set(ANGLE_EXERCISES)
