@@ -1,6 +1,6 @@
 """The hand-out of `make handout`: it builds, unpacks, holds what a student needs, and runs.
 
-The student notebooks come from quatlesson.student_version (what `make student` runs); the
+The student notebooks come from quatlesson.course.editions (what `make student` runs); the
 archive from tools/make_handout.py. Running the hand-out's notebooks takes about a minute:
 each one in a fresh kernel, as a student's `make test` does.
 """
@@ -18,7 +18,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from quatlesson.student_version import write_student_versions
+from quatlesson.course.editions import write_student_edition
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
@@ -31,7 +31,7 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 @pytest.fixture(scope="module")
 def archive(tmp_path_factory) -> Path:
     work = tmp_path_factory.mktemp("handout")
-    write_student_versions(ROOT / "notebooks", work / "student")
+    write_student_edition(ROOT / "notebooks", work / "student")
     return make_handout.make_handout(work / "student", work / "handout")
 
 
@@ -65,7 +65,7 @@ def test_it_holds_what_a_student_needs(unpacked):
     top = {path.name for path in unpacked.iterdir()}
     assert top == {
         "notebooks", "quatlesson", "tests", "pyproject.toml", "constraints.txt",
-        "environment.yml", "postBuild", "Makefile", "README.md", "HANDOUT.md", "jupyter",
+        "environment.yml", "postBuild", "Makefile", "README.md", "jupyter",
     }  # fmt: skip
     assert sorted(p.name for p in (unpacked / "notebooks").iterdir()) == [p.name for p in NOTEBOOKS]
     package = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "quatlesson").rglob("*.py"))
@@ -73,8 +73,17 @@ def test_it_holds_what_a_student_needs(unpacked):
         p.relative_to(unpacked).as_posix() for p in (unpacked / "quatlesson").rglob("*.py")
     )
     assert shipped == package
-    for name in ("pyproject.toml", "constraints.txt", "environment.yml", "README.md"):
+    for name in ("pyproject.toml", "constraints.txt", "environment.yml"):
         assert (unpacked / name).read_bytes() == (ROOT / name).read_bytes()
+
+
+def test_its_readme_is_for_the_student(unpacked):
+    readme = (unpacked / "README.md").read_text(encoding="utf-8")
+    for told in ("make lab", "answer = ...", "check(", "hint(", "progress()", "make test"):
+        assert told in readme
+    assert "learn/progress.json" in readme  # where the progress is
+    assert readme != (ROOT / "README.md").read_text(encoding="utf-8")
+    assert "make teach" not in readme and "make grade" not in readme
 
 
 def test_its_notebooks_are_the_student_versions(unpacked):
@@ -102,6 +111,8 @@ def test_its_makefile_keeps_lab_and_test_only(unpacked):
     )
     assert "-m pytest tests" in dry_run.stdout
     assert "--nbval" not in dry_run.stdout
+    # Only the notebooks' packages and the tests': no slide, lecture or browser tools.
+    assert "-e '.[check]'" in makefile and "build_slides" not in makefile
 
 
 def test_a_makefile_without_a_test_target_is_refused():
@@ -170,6 +181,7 @@ def test_only_unfinished_exercises_are_forgiven():
             ran_cell("print(answer)", "NameError"),
             ran_cell("1 / 0", "ZeroDivisionError", tags=("raises-exception",)),
             ran_cell("print(1)", None),
+            ran_cell("# YOUR CODE HERE: replace ... by your answer\nanswer = ...", None),
         ]
     )
     assert shipped_notebook_test().unexpected_errors(notebook) == [

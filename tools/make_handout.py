@@ -3,24 +3,24 @@
 Used by ``make handout`` (after ``make student``). It writes
 ``handout/quatlesson-handout.zip``, one folder ``quatlesson-handout/`` holding:
 
-- ``notebooks/``: the student notebooks from ``student/`` (solutions replaced by
-  ``# YOUR CODE HERE`` / ``raise NotImplementedError()``), under the same names;
+- ``notebooks/``: the student notebooks from ``student/`` (each solution replaced by
+  ``# YOUR CODE HERE: replace ... by your answer`` / ``answer = ...``), same names;
 - ``quatlesson/``: the helper package (its checkers give the feedback);
-- ``pyproject.toml``, ``constraints.txt``, ``environment.yml``, ``postBuild``,
-  ``README.md``: the same set-up as the teacher's copy (pip, conda or Binder);
+- ``README.md``: for the student (how to open it, answer, check, get a hint, where the
+  progress is), not the teacher's README;
+- ``pyproject.toml``, ``constraints.txt``, ``environment.yml``, ``postBuild``: the same
+  set-up as the teacher's copy (pip, conda or Binder);
 - ``Makefile``: the teacher's, with the same ``make lab`` and ``make test``, less the
-  teacher's targets (notebooks, student, slides, handout);
+  teacher's targets (notebooks, student, slides, handout...), installing only the
+  notebooks' packages and the tests' (no slide tools);
 - ``tests/``: the package's own tests, and ``test_notebooks_run.py``, which runs each
-  notebook top to bottom and accepts one kind of error only: an exercise not done yet;
-- ``HANDOUT.md``: what a student does with it.
+  notebook top to bottom: an exercise not answered yet says so and is no error.
 
-The last two come from ``tools/handout_files/``, copied as they are.
+README.md and test_notebooks_run.py come from ``tools/handout_files/``, copied as they are.
 
-Why ``make test`` there does not compare outputs with nbval: the exercise cells of a
-student notebook raise ``NotImplementedError`` until the student fills them in, and what a
-filled-in cell prints is the student's own. So the hand-out's ``make test`` checks what can
-honestly be checked: the package works, and every notebook runs, stopping only at
-unfinished exercises.
+Why ``make test`` there does not compare outputs with nbval: what a filled-in exercise
+cell prints is the student's own. So the hand-out's ``make test`` checks what can
+honestly be checked: the package works, and every notebook runs to its end.
 
 Usage: python tools/make_handout.py student handout
 """
@@ -41,13 +41,14 @@ SETUP_FILES = (
     "constraints.txt",
     "environment.yml",
     "postBuild",
-    "README.md",
     "jupyter/overrides.json",
+    "jupyter/learner/labconfig/page_config.json",
 )
 TEACHER_TARGETS = (
     "teach",
     "notebooks",
     "student",
+    "student-repo",
     "slides",
     "teacher-slides",
     "solutions",
@@ -58,18 +59,21 @@ TEACHER_TARGETS = (
 # notebooks, tools/ or docs/. Every other tests/test_*.py tests the package and is shipped.
 NEEDS_TEACHER_FILES = re.compile(r"notebooks|tools|docs")
 HANDOUT_TEST = "\t$(RUN) $(BIN)/python -m pytest tests"
+# A student needs the notebooks' packages and the tests' (make test), not the slide tools.
+HANDOUT_EXTRAS = "'.[check]'"
 
 
 def handout_makefile(text: str) -> str:
     """The teacher's Makefile made into the hand-out's: teacher targets out, ``test`` changed.
 
     Blocks (paragraphs separated by blank lines) that define a teacher target are dropped;
-    the ``test`` recipe becomes ``pytest tests`` (the package tests and the notebook run).
+    the ``test`` recipe becomes ``pytest tests`` (the package tests and the notebook run);
+    the install of the package and its extras becomes :data:`HANDOUT_EXTRAS`.
 
     Example
     -------
     >>> print(handout_makefile(".PHONY: lab test slides\\n\\ntest: x\\n\\tpytest --nbval a\\n\\n"
-    ...                        "# Decks.\\nslides: x\\n\\tbuild\\n"))
+    ...     "# Decks.\\nslides: x\\n\\tbuild\\n"))  # doctest: +NORMALIZE_WHITESPACE
     .PHONY: lab test
     <BLANKLINE>
     test: x
@@ -84,6 +88,7 @@ def handout_makefile(text: str) -> str:
     )
     if found != 1:
         raise ValueError("the Makefile has no `test:` target running pytest to adapt")
+    result = re.sub(r"(-e )'\.\[[^\]]*\]'", lambda m: m.group(1) + HANDOUT_EXTRAS, result)
     result = re.sub(
         r"(?m)^\.PHONY:.*$",
         lambda m: " ".join(word for word in m.group(0).split() if word not in TEACHER_TARGETS),

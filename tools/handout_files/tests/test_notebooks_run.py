@@ -1,14 +1,17 @@
-"""Every notebook runs from top to bottom; the only error allowed is an unfinished exercise.
+"""Every notebook runs from top to bottom, with no error: an unanswered exercise is no error.
 
-An exercise cell you have not done yet still holds::
+An exercise cell you have not answered yet still reads::
 
-    # YOUR CODE HERE
-    raise NotImplementedError()
+    # YOUR CODE HERE: replace ... by your answer
+    answer = ...
+    check("some-id", answer)
 
-and stops with NotImplementedError: that is expected, and this test lets it pass. Any other
-error fails the test and names the notebook and the cell, e.g. a cell of yours that raises
-a TypeError, or a later cell that needs something an exercise was meant to define.
-(Outputs are not compared with stored ones: what your cells print is your own.)
+and its check says "Not answered yet.": a verdict, not an error, so the notebook goes on.
+Any error fails the test and names the notebook and the cell, e.g. a cell of yours that
+raises a TypeError, or a later cell that needs something an exercise was meant to define.
+(An older copy of the course had ``raise NotImplementedError()`` instead of
+``answer = ...``: that error, in a ``# YOUR CODE HERE`` cell, is still forgiven.)
+Outputs are not compared with stored ones: what your cells print is your own.
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ STUB = "# YOUR CODE HERE"
 
 
 def unexpected_errors(notebook: nbformat.NotebookNode) -> list[str]:
-    """The errors shown by the notebook's cells, other than unfinished exercises."""
+    """The errors shown by the notebook's cells, but for the older unanswered stub's."""
     found = []
     for index, cell in enumerate(notebook.cells):
         tags = cell.metadata.get("tags", [])
