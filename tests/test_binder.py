@@ -28,7 +28,9 @@ def test_post_build_is_an_executable_script_installing_the_package():
     commands = [line.strip() for line in lines if line.strip() and not line.startswith("#")]
     assert "set -euo pipefail" in commands
     # environment.yml installed every dependency at its pin: pip must not change them.
-    assert "python -m pip install --no-deps --editable ." in commands
+    # Not editable: a hub mounts the home folder over the repository, hiding its sources.
+    assert "python -m pip install --no-deps ." in commands
+    assert not any("--editable" in command or " -e " in command for command in commands)
 
 
 def test_environment_yml_has_the_shape_repo2docker_reads():
