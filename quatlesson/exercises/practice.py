@@ -22,6 +22,7 @@ from quatlesson.composition import (
     PRODUCT_MULTIPLICATIONS,
 )
 from quatlesson.exercises.answers import (
+    ROUNDED_NOTE,
     TOLERANCE,
     close,
     mistake,
@@ -286,7 +287,7 @@ LOG_MISTAKES = named_mistakes(
 
 @exercise(
     "practice-log",
-    task=f"Give log q for q = cos 30° + sin 30° j (= {LOG_OF}), as a quaternion.",
+    task=f"Give log q for q = cos 30° + sin 30° j (= {LOG_OF}), as a quaternion. " + ROUNDED_NOTE,
     accepts="a Quaternion, 4 numbers (w, x, y, z), or text such as '0.5j'",
     mistakes="the whole angle θ a; degrees; q's vector part sin 30° j",
 )
