@@ -130,7 +130,9 @@ def test_the_plane_widget_redraws_when_its_slider_moves():
     slider.value = 90
     assert box.view.angle_degrees == 90
     assert cmath.isclose(box.view.rotated_point, -2 + 1j, abs_tol=1e-12)
-    assert picture.value != first and picture.value[:4] == b"\x89PNG"
+    # The first picture is a PNG; while a slider moves they are JPEG (widgets/live.py).
+    assert first[:4] == b"\x89PNG" and picture.value != first
+    assert picture.format == "jpeg" and picture.value[:2] == b"\xff\xd8"
     assert "-2.000 + 1.000i" in readout.value
 
 
