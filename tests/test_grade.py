@@ -50,7 +50,7 @@ def student_edition(folder: Path) -> Path:
     for entry in REPOSITORY.iterdir():
         if entry.name not in {".git", ".venv", "student", "handout", "learn", "grades"}:
             (tree / entry.name).symlink_to(entry)
-    (tree / ".venv").symlink_to(REPOSITORY / ".venv")
+    (tree / ".venv").symlink_to(Path(sys.prefix))  # the venv running these tests
     subprocess.run(
         ["make", "student", "STAMP="], cwd=tree, check=True, capture_output=True, timeout=300
     )

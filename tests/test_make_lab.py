@@ -16,6 +16,7 @@ import shutil
 import signal
 import socket
 import subprocess
+import sys
 import time
 import urllib.request
 from pathlib import Path
@@ -60,7 +61,8 @@ def fresh_copy(target: Path) -> Path:
         if (ROOT / name).is_file():
             (target / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(ROOT / name, target / name)  # keeps times: the venv stays current
-    (target / ".venv").symlink_to(ROOT / ".venv")
+    # The venv running these tests (.venv, or another one given as make test VENV=...).
+    (target / ".venv").symlink_to(Path(sys.prefix))
     return target
 
 

@@ -283,7 +283,14 @@ def make_command_lab(command: str, folder: Path) -> Iterator[str]:
     log = folder / "lab.log"
     with log.open("w") as output:
         server = subprocess.Popen(
-            ["make", "--no-print-directory", command, f"LAB_ARGS=--port={port} --no-browser"],
+            [
+                "make",
+                "--no-print-directory",
+                command,
+                f"LAB_ARGS=--port={port} --no-browser",
+                # the venv running these tests: .venv, or another given as make test VENV=...
+                f"VENV={os.path.relpath(sys.prefix, REPOSITORY)}",
+            ],
             cwd=REPOSITORY,
             env=dict(os.environ, **fresh),
             stdout=output,
