@@ -216,6 +216,10 @@ def test_matrix_round_trip(q):
 def test_power_keeps_the_axis_and_scales_the_angle(q, t):
     assume(q.w >= 0)
     axis, angle = q.to_axis_angle()
+    if q.w == 0:
+        # A half turn: to_axis_angle reports +v or -v by its sign rule (both are the same
+        # rotation), but the power turns about q's own vector part, e.g. -k ** 0.5 about -z.
+        axis = np.asarray(q.vector) / np.linalg.norm(q.vector)
     assert same_rotation(q**t, Quaternion.from_axis_angle(axis, t * angle), 1e-9)
 
 

@@ -31,6 +31,7 @@ from pathlib import Path
 
 from quatlesson.course.grade_probe import ANSWER_MIME, probe_code
 from quatlesson.course.grade_submissions import exercise_calls
+from quatlesson.course.limited_kernel import OUTPUT_CUT
 
 KERNEL_NAME = "quatlesson-grader"
 
@@ -82,6 +83,7 @@ def write_kernel_spec(folder: Path, limits: Limits) -> Path:
     """
     argv = [sys.executable, "-m", "quatlesson.course.limited_kernel"]
     argv += ["--memory-mb", str(limits.memory_mb), "--file-mb", str(limits.file_mb)]
+    argv += ["--output-mb", str(limits.output_mb)]
     # CPU time as a last resort: the grader stops the notebook at its wall-clock limit.
     argv += ["--cpu-seconds", str(int(limits.notebook_seconds) + 30), "-f", "{connection_file}"]
     spec = {"argv": argv, "display_name": "quatlesson grader", "language": "python"}
@@ -171,7 +173,10 @@ class _OutputBudget:
     def spend(self, content: dict) -> None:
         self.left -= sum(len(value) for value in _texts(content))
         if self.left < 0:
-            raise Stopped(f"it printed more than {self.megabytes:g} MB of output")
+            self.exhausted()
+
+    def exhausted(self) -> None:
+        raise Stopped(f"it printed more than {self.megabytes:g} MB of output")
 
 
 def _texts(content: dict) -> list[str]:
@@ -198,6 +203,8 @@ def _execute(client, manager, code: str, deadline: float, budget: _OutputBudget)
             continue
         kind, content = message["msg_type"], message["content"]
         budget.spend(content)
+        if kind == "stream" and OUTPUT_CUT in content.get("text", ""):
+            budget.exhausted()
         if kind == "error":
             error = f"{content.get('ename', 'Error')}: {content.get('evalue', '')}"
             error = error.removesuffix(": ")[:300]

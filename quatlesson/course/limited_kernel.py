@@ -6,7 +6,10 @@ IPython kernel (ipykernel) in the same process, so the student's code runs under
 
 * memory (address space): a cell that asks for more gets ``MemoryError``;
 * the size of any file it writes;
-* CPU time, so a kernel the grader lost track of still stops.
+* CPU time, so a kernel the grader lost track of still stops;
+* printed output: past ``--output-mb`` characters, what the notebook prints is dropped and
+  :data:`OUTPUT_CUT` is printed once, so a flood of output cannot fill the kernel's memory
+  faster than the grader reads it (which depends on how busy the machine is).
 
 The grader (:mod:`quatlesson.course.grade_kernel`) starts it through a kernel spec of its
 own and adds the limits on time and output size, which it measures from outside.
@@ -15,10 +18,45 @@ own and adds the limits on time and output size, which it measures from outside.
 from __future__ import annotations
 
 import argparse
+import os
 import resource
 import sys
 
+from ipykernel.iostream import OutStream
+
 MEBIBYTE = 1024 * 1024
+
+#: Printed once by a kernel whose output reached its cap; the grader stops the notebook then.
+OUTPUT_CUT = "[quatlesson grader: output cut here, past the limit]"
+
+#: The environment variable carrying the cap, in characters (0: no cap).
+OUTPUT_CAP_VARIABLE = "QUATLESSON_GRADER_OUTPUT_CAP"
+
+
+class CappedOutStream(OutStream):
+    """The kernel's stdout and stderr, dropping what is written past the output cap.
+
+    Examples
+    --------
+    >>> issubclass(CappedOutStream, OutStream)
+    True
+    """
+
+    written = 0
+
+    def write(self, string: str) -> int:
+        cap = int(os.environ.get(OUTPUT_CAP_VARIABLE, "0"))
+        if not cap or not isinstance(string, str):
+            return super().write(string)
+        if self.written >= cap:
+            return len(string)  # past the cap: dropped, not kept in memory
+        kept = string[: cap - self.written]
+        self.written += len(string)
+        super().write(kept)
+        if self.written >= cap:
+            super().write(f"\n{OUTPUT_CUT}\n")
+            self.flush()
+        return len(string)
 
 
 def set_limits(memory_mb: int, file_mb: int, cpu_seconds: int) -> None:
@@ -50,8 +88,11 @@ def main(arguments: list[str] | None = None) -> None:
     parser.add_argument("--memory-mb", type=int, required=True)
     parser.add_argument("--file-mb", type=int, required=True)
     parser.add_argument("--cpu-seconds", type=int, required=True)
+    parser.add_argument("--output-mb", type=float, default=0)
     limits, kernel_arguments = parser.parse_known_args(arguments)
     set_limits(limits.memory_mb, limits.file_mb, limits.cpu_seconds)
+    os.environ[OUTPUT_CAP_VARIABLE] = str(int(limits.output_mb * 1_000_000))
+    kernel_arguments += ["--IPKernelApp.outstream_class=" + __name__ + ".CappedOutStream"]
     from ipykernel.kernelapp import launch_new_instance
 
     launch_new_instance(argv=kernel_arguments)
