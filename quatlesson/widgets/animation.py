@@ -1,4 +1,4 @@
-"""The animation views of notebook 06: a Play button steps a rotation, frame by frame.
+"""The animation views of notebooks 06 and 07: a Play button steps a rotation, frame by frame.
 
 Two views, each a plain frame function (testable, printable) and a thin widget:
 

@@ -1,4 +1,4 @@
-"""The gimbal-lock view of notebook 06: three Euler-angle sliders and the F they turn.
+"""The gimbal-lock view of notebook 07: three Euler-angle sliders and the F they turn.
 
 Yaw, pitch and roll (intrinsic z-y'-x'', see :mod:`quatlesson.alternatives`) each turn
 the object about an axis of its own: yaw about the fixed z axis, pitch about the y axis
