@@ -171,7 +171,9 @@ def test_the_solution_pages_are_offline_and_whole(tmp_path):
 def make_recipe(target: str) -> str:
     """What `make <target>` would run (a dry run: nothing is built)."""
     dry_run = subprocess.run(
-        ["make", "-n", target],
+        # --no-print-directory: under `make test` this make is a sub-make, which would add
+        # "Entering/Leaving directory" lines around its output.
+        ["make", "--no-print-directory", "-n", target],
         cwd=ROOT,
         capture_output=True,
         text=True,
