@@ -2,10 +2,10 @@
 
 Each notebook is copied to a temporary folder and re-run there with the same tool
 (tools/execute_notebooks.py); the result must equal the stored notebook byte for byte,
-figures and widget state included. Two things may differ: a timing cell (tagged
-``nbval-ignore-output`` and printing only text), whose measured time varies by design,
-and the traceback of an error shown on purpose, which names the files where the package
-is installed on this machine.
+figures and widget state included. One thing may differ: a timing cell (tagged
+``nbval-ignore-output`` and printing only text), whose measured time varies by design.
+Tracebacks are stored cut to their last line, so they are compared too, and no stored
+output may name a file path of the machine that ran it.
 """
 
 from __future__ import annotations
@@ -41,14 +41,11 @@ def is_timing_cell(cell: dict) -> bool:
 
 
 def comparable(text: str) -> dict:
-    """The notebook without what may differ: measured times and tracebacks' file paths."""
+    """The notebook without what may differ: measured times."""
     notebook = json.loads(text)
     for cell in notebook["cells"]:
         if is_timing_cell(cell):
             cell["outputs"] = "(a measured time)"
-        for output in cell.get("outputs", []):
-            if isinstance(output, dict) and output.get("output_type") == "error":
-                output["traceback"] = "(depends on where the package is installed)"
     return notebook
 
 
@@ -115,3 +112,30 @@ def test_only_the_slide_type_dash_is_dropped():
         {"slideshow": {"slide_type": "skip"}},
         {},
     ]
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
+def test_no_stored_output_names_a_path_of_the_machine_that_ran_it(path):
+    """A student, or a deck posted from the notebook, must not see the author's folders."""
+    tool = load_tool()
+    for number, cell in enumerate(json.loads(path.read_text(encoding="utf-8"))["cells"]):
+        text = json.dumps(cell.get("outputs", []), ensure_ascii=False)
+        found = tool.INSTALL_PATH.search(text)
+        assert found is None, f"{path.name}, cell {number}: {found.group(0)}"
+
+
+def test_the_executor_cuts_tracebacks_and_paths():
+    import nbformat
+
+    cell = nbformat.v4.new_code_cell("q.rotate(p)")
+    frames = ["\x1b[36mFile /work/main/quatlesson/quaternion.py:667\x1b[39m", "ValueError: no"]
+    cell.outputs = [
+        nbformat.v4.new_output("error", ename="ValueError", evalue="no", traceback=frames),
+        nbformat.v4.new_output("stream", name="stderr", text="/home/ann/x/y.py:3: Warning"),
+    ]
+    notebook = nbformat.v4.new_notebook(cells=[cell])
+    tool = load_tool()
+    tool.shorten_tracebacks(notebook)
+    tool.hide_install_paths(notebook)
+    assert cell.outputs[0].traceback == ["ValueError: no"]
+    assert cell.outputs[1].text == "y.py:3: Warning"

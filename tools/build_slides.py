@@ -32,12 +32,15 @@ Usage: python tools/build_slides.py student slides
 from __future__ import annotations
 
 import importlib.util
-import re
 import shutil
 import sys
 from pathlib import Path
 
 import nbformat
+
+# What a stored notebook must not show (a traceback's frames, this machine's paths) is cut
+# by `make notebooks` already; decks of other notebooks get the same cut here.
+from execute_notebooks import hide_install_paths, shorten_tracebacks
 from nbconvert import HTMLExporter, SlidesExporter
 from traitlets.config import Config
 
@@ -191,55 +194,6 @@ def mark_live_widgets(notebook: nbformat.NotebookNode) -> int:
                 output["data"] = {"text/html": WIDGET_NOTE}
                 marked += 1
     return marked
-
-
-def shorten_tracebacks(notebook: nbformat.NotebookNode) -> int:
-    """Cut every error output to its last line, ``Name: message``; return how many.
-
-    An error shown on purpose (a ``raises-exception`` cell) is there for its message; the
-    frames above it fill the slide and name files of the machine that ran it.
-
-    Example
-    -------
-    >>> cell = nbformat.v4.new_code_cell("1 / 0")
-    >>> cell.outputs = [nbformat.v4.new_output("error", ename="ZeroDivisionError",
-    ...     evalue="division by zero", traceback=["frame 1", "frame 2", "ZeroDivisionError: ..."])]
-    >>> shorten_tracebacks(nbformat.v4.new_notebook(cells=[cell])), cell.outputs[0].traceback
-    (1, ['ZeroDivisionError: division by zero'])
-    """
-    shortened = 0
-    for cell in notebook.cells:
-        for output in cell.get("outputs", []):
-            if output.get("output_type") == "error":
-                output["traceback"] = [f"{output['ename']}: {output['evalue']}"]
-                shortened += 1
-    return shortened
-
-
-# A file path on the machine that ran the notebook (a warning names where it was raised).
-INSTALL_PATH = re.compile(r"""(?:/work|/root|/home|/Users|/opt|/usr)/[^\s'"<>:]*/([^/\s'"<>:]+)""")
-
-
-def hide_install_paths(notebook: nbformat.NotebookNode) -> int:
-    """Replace each file path in the text outputs by the file's name alone; return how many.
-
-    Example
-    -------
-    >>> cell = nbformat.v4.new_code_cell("warn()")
-    >>> cell.outputs = [nbformat.v4.new_output("stream", name="stderr",
-    ...     text="/home/ann/.venv/lib/site-packages/numpy/linalg.py:9: Warning")]
-    >>> hide_install_paths(nbformat.v4.new_notebook(cells=[cell])), cell.outputs[0].text
-    (1, 'linalg.py:9: Warning')
-    """
-    hidden = 0
-    for cell in notebook.cells:
-        for output in cell.get("outputs", []):
-            texts = output.get("data", output)
-            for key in ("text", "text/plain", "text/html"):
-                if isinstance(texts.get(key), str):
-                    texts[key], found = INSTALL_PATH.subn(r"\1", texts[key])
-                    hidden += found
-    return hidden
 
 
 def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = None) -> Path:

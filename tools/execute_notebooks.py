@@ -10,6 +10,11 @@ It also drops every cell's ``metadata.slideshow`` entry whose ``slide_type`` is 
 ("stays with the cell before it"): nbconvert and RISE read a missing entry the same way,
 and jupyterlab-slideshow, the live slides of ``make teach``, hides a cell typed ``"-"``.
 
+Nothing stored names the machine that ran it: the traceback of an error shown on purpose
+(a ``raises-exception`` cell) is kept to its last line, ``Name: message`` (all that nbval
+compares, and all the text points to), and any other file path in an output is cut to the
+file's name. The slide builder applies the same two cuts to any other notebook it is given.
+
 Usage: python tools/execute_notebooks.py notebooks/*.ipynb
 """
 
@@ -41,6 +46,8 @@ def execute(path: Path) -> None:
     client.execute()
     forget_python_version(notebook)
     drop_default_slide_types(notebook)
+    shorten_tracebacks(notebook)
+    hide_install_paths(notebook)
     for cell in notebook.cells:
         if cell.cell_type == "code":
             cell.outputs = join_streams(cell.outputs)
@@ -50,6 +57,55 @@ def execute(path: Path) -> None:
     text = json.dumps(json.loads(text), indent=1, ensure_ascii=False, sort_keys=True)
     path.write_text(text + "\n", encoding="utf-8")
     nbformat.validate(nbformat.read(path, as_version=4))
+
+
+def shorten_tracebacks(notebook: nbformat.NotebookNode) -> int:
+    """Cut every error output to its last line, ``Name: message``; return how many.
+
+    An error shown on purpose (a ``raises-exception`` cell) is there for its message; the
+    frames above it fill the slide and name files of the machine that ran it.
+
+    Example
+    -------
+    >>> cell = nbformat.v4.new_code_cell("1 / 0")
+    >>> cell.outputs = [nbformat.v4.new_output("error", ename="ZeroDivisionError",
+    ...     evalue="division by zero", traceback=["frame 1", "frame 2", "ZeroDivisionError: ..."])]
+    >>> shorten_tracebacks(nbformat.v4.new_notebook(cells=[cell])), cell.outputs[0].traceback
+    (1, ['ZeroDivisionError: division by zero'])
+    """
+    shortened = 0
+    for cell in notebook.cells:
+        for output in cell.get("outputs", []):
+            if output.get("output_type") == "error":
+                output["traceback"] = [f"{output['ename']}: {output['evalue']}"]
+                shortened += 1
+    return shortened
+
+
+# A file path on the machine that ran the notebook (a warning names where it was raised).
+INSTALL_PATH = re.compile(r"""(?:/work|/root|/home|/Users|/opt|/usr)/[^\s'"<>:]*/([^/\s'"<>:]+)""")
+
+
+def hide_install_paths(notebook: nbformat.NotebookNode) -> int:
+    """Replace each file path in the text outputs by the file's name alone; return how many.
+
+    Example
+    -------
+    >>> cell = nbformat.v4.new_code_cell("warn()")
+    >>> cell.outputs = [nbformat.v4.new_output("stream", name="stderr",
+    ...     text="/home/ann/.venv/lib/site-packages/numpy/linalg.py:9: Warning")]
+    >>> hide_install_paths(nbformat.v4.new_notebook(cells=[cell])), cell.outputs[0].text
+    (1, 'linalg.py:9: Warning')
+    """
+    hidden = 0
+    for cell in notebook.cells:
+        for output in cell.get("outputs", []):
+            texts = output.get("data", output)
+            for key in ("text", "text/plain", "text/html"):
+                if isinstance(texts.get(key), str):
+                    texts[key], found = INSTALL_PATH.subn(r"\1", texts[key])
+                    hidden += found
+    return hidden
 
 
 def forget_python_version(notebook: nbformat.NotebookNode) -> None:
