@@ -37,6 +37,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from quatlesson.animation import align_signs
+from quatlesson.practice import exp, log
 from quatlesson.quaternion import Quaternion
 
 #: Above this dot product (Ω below about 1.8°) the closed form divides by a tiny sin Ω;
@@ -117,39 +118,6 @@ def interpolation_frames(method: str, q0: Quaternion, q1: Quaternion, ts: object
     return [methods[method](q0, q1, t) for t in np.asarray(ts, dtype=float)]
 
 
-def log_unit(q: Quaternion) -> np.ndarray:
-    """The logarithm of a unit quaternion ``q = cos(θ/2) + sin(θ/2) a``: the 3-vector ``(θ/2) a``.
-
-    Examples
-    --------
-    >>> log_unit(Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True)).round(6) + 0.0
-    array([0.      , 0.      , 0.785398])
-    """
-    q._require_unit("log_unit")
-    vector = np.asarray(q.vector, dtype=float)
-    length = float(np.linalg.norm(vector))
-    if length == 0.0:
-        return np.zeros(3)
-    return math.atan2(length, q.w) * vector / length
-
-
-def exp_vector(v: object) -> Quaternion:
-    """The unit quaternion ``cos|v| + sin|v| v/|v|``, the inverse of :func:`log_unit`.
-
-    Examples
-    --------
-    >>> print(exp_vector((0, 0, math.pi / 4)))
-    0.707107 + 0.707107k
-    """
-    vector = np.asarray(v, dtype=float)
-    if vector.shape != (3,):
-        raise ValueError(f"exp_vector needs 3 numbers, got shape {vector.shape}")
-    length = float(np.linalg.norm(vector))
-    if length == 0.0:
-        return Quaternion(1.0, 0.0, 0.0, 0.0)
-    return Quaternion(math.cos(length), *(math.sin(length) * vector / length))
-
-
 def squad_controls(keys: Sequence[Quaternion]) -> list[Quaternion]:
     """The control quaternion of each key for squad (Shoemake's inner points).
 
@@ -166,14 +134,14 @@ def squad_controls(keys: Sequence[Quaternion]) -> list[Quaternion]:
     controls = [keys[0]]
     for before, key, after in zip(keys[:-2], keys[1:-1], keys[2:]):
         inverse = key.conjugate()
-        bend = -(log_unit(inverse * after) + log_unit(inverse * before)) / 4
-        controls.append(key * exp_vector(bend))
+        bend = -(log(inverse * after) + log(inverse * before)) / 4
+        controls.append((key * exp(bend)).normalized())
     return controls + [keys[-1]] if len(keys) > 1 else controls
 
 
 def _plain_slerp(p: Quaternion, q: Quaternion, t: float) -> Quaternion:
     """``p (p* q)^t`` with the signs as given (squad's inner slerps must not flip them)."""
-    return (p * exp_vector(t * log_unit((p.conjugate() * q).normalized()))).normalized()
+    return (p * exp(t * log((p.conjugate() * q).normalized()))).normalized()
 
 
 def squad_frames(keys: Sequence[Quaternion], steps: int) -> list[Quaternion]:

@@ -20,27 +20,11 @@ from __future__ import annotations
 import numpy as np
 
 from quatlesson.alternatives import gram_schmidt, repeat_rotation, snap_to_rotation
+from quatlesson.composition import rotate_with_products
 from quatlesson.quaternion import Quaternion
 
 #: The points measured by default: the ends of the x, y and z axes.
 AXIS_POINTS = np.eye(3)
-
-
-def sandwich(q: Quaternion, points: object) -> np.ndarray:
-    """``q p q*`` for each point (rows), for *any* quaternion ``q``, unit or not.
-
-    ``q.rotate`` refuses a drifted ``q``; this is what a program that skipped that check
-    would get: the rotation of ``q / |q|`` and a stretch by ``|q|²``.
-
-    Examples
-    --------
-    >>> sandwich(Quaternion(2.0, 0.0, 0.0, 0.0), [[1.0, 0.0, 0.0]])
-    array([[4., 0., 0.]])
-    """
-    if not isinstance(q, Quaternion):
-        raise TypeError(f"sandwich needs a Quaternion, got {type(q).__name__}")
-    rows = np.atleast_2d(np.asarray(points, dtype=float))
-    return np.array([(q * Quaternion.from_point(p) * q.conjugate()).vector for p in rows])
 
 
 def largest_distance(points: object, targets: object) -> float:
@@ -91,7 +75,7 @@ def point_errors(step: Quaternion, n_steps: int, points: object = AXIS_POINTS) -
     targets = exact.rotate(rows)
     rotated = {
         "matrix": rows @ drift.matrix.T,
-        "quaternion": sandwich(drift.quaternion, rows),
+        "quaternion": rotate_with_products(drift.quaternion, rows),  # q p q*, |q| as drifted
         "matrix, SVD": rows @ snap_to_rotation(drift.matrix).T,
         "matrix, Gram-Schmidt": rows @ gram_schmidt(drift.matrix).T,
         "quaternion, q / |q|": drift.quaternion.normalized().rotate(rows),

@@ -12,13 +12,12 @@ from quatlesson import Quaternion, same_rotation, slerp
 from quatlesson.animation import angle_frames, keyframe_frames, successive_angles
 from quatlesson.interpolation import (
     NEARLY_PARALLEL,
-    exp_vector,
     interpolation_frames,
-    log_unit,
     nlerp,
     slerp_closed_form,
     squad_frames,
 )
+from quatlesson.practice import exp, log
 from quatlesson.sphere import from_stereographic, stereographic, stereographic_path
 
 RNG = np.random.default_rng(15)
@@ -96,10 +95,10 @@ def test_interpolation_refuses_what_it_cannot_use():
         slerp_closed_form(Quaternion(2.0), Quaternion(1.0), 0.5)
 
 
-def test_log_and_exp_undo_each_other():
+def test_log_and_exp_undo_each_other_on_the_pairs_squad_uses():
     for q, _ in PAIRS:
         q = q if q.w >= 0 else -q
-        assert np.allclose(exp_vector(log_unit(q)).to_array(), q.to_array())
+        assert np.allclose(exp(log(q)).to_array(), q.to_array())
 
 
 KEYS = [

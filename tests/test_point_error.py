@@ -5,22 +5,23 @@ import pytest
 
 from quatlesson import Quaternion
 from quatlesson.alternatives import repeat_rotation
-from quatlesson.point_error import AXIS_POINTS, largest_distance, point_errors, sandwich
+from quatlesson.composition import rotate_with_products
+from quatlesson.point_error import AXIS_POINTS, largest_distance, point_errors
 
 STEP = Quaternion.from_axis_angle((1, 2, 3), 0.01)
 
 
-def test_sandwich_is_q_p_q_conjugate_even_for_a_drifted_q():
+def test_the_drifted_quaternion_is_applied_as_q_p_q_conjugate():
     q = Quaternion(0.9, 0.1, -0.2, 0.3)
     expected = q.norm() ** 2 * q.normalized().rotate(AXIS_POINTS)
-    assert np.allclose(sandwich(q, AXIS_POINTS), expected)
+    assert np.allclose(rotate_with_products(q, AXIS_POINTS), expected)
     with pytest.raises(ValueError, match="unit quaternion"):
         q.rotate(AXIS_POINTS)  # why the sandwich is needed
 
 
-def test_sandwich_refuses_a_tuple():
+def test_the_sandwich_refuses_a_tuple():
     with pytest.raises(TypeError, match="Quaternion"):
-        sandwich((1, 0, 0, 0), AXIS_POINTS)
+        rotate_with_products((1, 0, 0, 0), AXIS_POINTS)
 
 
 def test_largest_distance():
