@@ -695,6 +695,17 @@ def _finite_numbers(values: object, subject: str, layout: str) -> list[float]:
     """As many finite real numbers as ``layout`` names (``"(x, y, z)"``: three), or an
     error that begins with ``subject`` (``"point must be"``) and says what was wrong."""
     count = layout.count(",") + 1
+    # The common cases (plain numbers, or a numpy vector of them) without a new array:
+    # checkers and sliders make quaternions by the thousand, and that array costs more
+    # than the rotation itself.
+    plain = values
+    if isinstance(values, np.ndarray) and values.shape == (count,) and values.dtype.kind in "fiu":
+        plain = values.tolist()
+    if isinstance(plain, (tuple, list)) and len(plain) == count:
+        if all(type(c) is float or type(c) is int for c in plain):
+            numbers = [float(c) for c in plain]
+            if all(math.isfinite(c) for c in numbers):
+                return numbers
     wanted = f"{subject} {count} numbers {layout}"
     try:
         array = np.asarray(values, dtype=float)

@@ -47,6 +47,7 @@ True
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Callable
@@ -538,7 +539,9 @@ def same_up_to_sign(p: Quaternion, q: Quaternion, tol: float = TOLERANCE) -> boo
     >>> same_up_to_sign(Quaternion(0, 0, 0, -1), Quaternion(0, 0, 0, 1))
     True
     """
-    return close(p, q, tol) or close(p, -q, tol)
+    # close(p, q) or close(p, -q), reading each one's components once
+    a, b = _components(p), _components(q)
+    return bool(np.all(np.abs(a - b) <= tol) or np.all(np.abs(a + b) <= tol))
 
 
 def close(a: object, b: object, tol: float = TOLERANCE) -> bool:
@@ -806,10 +809,43 @@ def rotation_match(axis: np.ndarray, angle: Angle, q: Quaternion) -> str | None:
     >>> rotation_match(np.array([0, 0, 1.0]), Angle(90.0, "radians"), quarter_turn_z) is None
     True
     """
+    return matching_note(answer_rotations(axis, angle), q)
+
+
+def answer_rotations(axis: np.ndarray, angle: Angle) -> list[tuple[Quaternion, str]]:
+    """The rotation ``(axis, angle)`` under each reading of the angle that :class:`Angle`
+    allows, degrees first, each with the note of that reading (see :meth:`Angle.readings`).
+
+    Made once per answer, so that comparing it with the right rotation and with every
+    known mistake builds no quaternion again.
+
+    Examples
+    --------
+    >>> [note for _, note in answer_rotations(np.array([0, 0, 2.0]), Angle(3.0, None))]
+    ['', ' (Read as radians: 3 rad = 171.9°.)']
+    >>> [str(q) for q, _ in answer_rotations(np.array([0, 0, 2.0]), Angle(180, None))]
+    ['k']
+    """
     unit_axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-    return angle.match(
-        lambda radians: same_up_to_sign(Quaternion.from_axis_angle(unit_axis, radians), q)
-    )
+    return [
+        (Quaternion.from_axis_angle(unit_axis, radians), note) for radians, note in angle.readings()
+    ]
+
+
+def matching_note(rotations: list[tuple[Quaternion, str]], q: Quaternion) -> str | None:
+    """The note of the first of ``rotations`` (from :func:`answer_rotations`) that is the
+    rotation ``q`` (or ``-q``), or ``None`` when none is.
+
+    Examples
+    --------
+    >>> half_turn_z = Quaternion(0, 0, 0, 1)
+    >>> matching_note(answer_rotations(np.array([0, 0, 1.0]), Angle(180, None)), half_turn_z)
+    ''
+    """
+    for rotation, note in rotations:
+        if same_up_to_sign(rotation, q):
+            return note
+    return None
 
 
 _ANGLE_TEXT = re.compile(
@@ -889,7 +925,8 @@ def read_axis_angle(answer: object) -> tuple[np.ndarray, Angle] | Feedback:
     return angle if isinstance(angle, Feedback) else (axis, angle)
 
 
-def axis_angle_slips(right: Quaternion) -> list[tuple[Quaternion, Feedback]]:
+@functools.lru_cache(maxsize=128)  # the same few right rotations, answer after answer
+def axis_angle_slips(right: Quaternion) -> tuple[tuple[Quaternion, Feedback], ...]:
     """The slips any ``(axis, angle)`` answer for the rotation ``right`` may make: the
     inverse rotation (the axis negated with the same angle, or the angle negated), and
     half the angle (the factor 2 of ``w = cos(θ/2)`` forgotten).
@@ -910,7 +947,19 @@ def axis_angle_slips(right: Quaternion) -> list[tuple[Quaternion, Feedback]]:
         "half the angle (the factor 2 forgotten)",
         "w = cos(θ/2), so θ is twice the angle whose cosine is w: θ = 2·atan2(|v|, w).",
     )
-    return [(right.conjugate(), inverse), (Quaternion.from_axis_angle(axis, angle / 2), half)]
+    return ((right.conjugate(), inverse), (Quaternion.from_axis_angle(axis, angle / 2), half))
+
+
+@functools.lru_cache(maxsize=128)
+def turn_size(right: Quaternion) -> float:
+    """The angle (radians, 0 to π) that the rotation ``right`` turns; any norm of ``right``.
+
+    Examples
+    --------
+    >>> round(math.degrees(turn_size(Quaternion(1, 0, 0, 1))), 6)
+    90.0
+    """
+    return right.normalized().to_axis_angle()[1]
 
 
 def axis_angle_verdict(
@@ -938,7 +987,8 @@ def axis_angle_verdict(
     >>> axis_angle_verdict(np.array([0, 0, -1.0]), Angle(90, None), quarter_z, "", [], "").mistake
     'the rotation the other way (the inverse)'
     """
-    note = rotation_match(axis, angle, right)
+    rotations = answer_rotations(axis, angle)
+    note = matching_note(rotations, right)
     if note is not None:
         if not is_unit(axis):
             return mistake(
@@ -948,10 +998,11 @@ def axis_angle_verdict(
             )
         return Feedback(True, praise + note)
     for value, feedback in [*known_mistakes, *axis_angle_slips(right)]:
-        note = rotation_match(axis, angle, value)
+        note = matching_note(rotations, value)
         if note is not None:
             return Feedback(False, feedback.message + note, feedback.mistake)
-    if angle.match(lambda radians: _same_turn_size(radians, right)) is not None:
+    size = turn_size(right)
+    if angle.match(lambda radians: _same_turn_size(radians, size)) is not None:
         return mistake(
             "the right angle about another axis",
             "The axis is the direction of q's vector part, v / |v|, signs and all.",
@@ -959,8 +1010,7 @@ def axis_angle_verdict(
     return Feedback(False, hint)
 
 
-def _same_turn_size(radians: float, right: Quaternion) -> bool:
-    """True when a turn by ``radians`` is as large as the turn ``right`` (either way)."""
-    size = right.normalized().to_axis_angle()[1]
+def _same_turn_size(radians: float, size: float) -> bool:
+    """True when a turn by ``radians`` is as large as a turn by ``size`` (either way)."""
     turn = abs(math.remainder(radians, 2 * math.pi))
     return min(abs(turn - size), abs(turn - (2 * math.pi - size))) <= TOLERANCE

@@ -10,6 +10,7 @@ the answer the formula gives for ``-q``. The named mistakes are the ones of the 
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -70,7 +71,8 @@ QUIZ = {
 }
 
 
-def _reading_mistakes(q: Quaternion) -> list[Mistake]:
+@functools.lru_cache(maxsize=128)  # one q per exercise, read answer after answer
+def _reading_mistakes(q: Quaternion) -> tuple[Mistake, ...]:
     """The rotations that the classic slips give when reading ``q``."""
     unit = q.normalized()
     axis, angle = unit.to_axis_angle()
@@ -101,7 +103,7 @@ def _reading_mistakes(q: Quaternion) -> list[Mistake]:
                 ),
             )
         )
-    return slips
+    return tuple(slips)
 
 
 def judge_reading(answer: object, q: Quaternion, praise: str) -> Feedback:
