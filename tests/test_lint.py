@@ -10,9 +10,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def ruff(*arguments: str) -> subprocess.CompletedProcess:
+def ruff(command: str, *arguments: str) -> subprocess.CompletedProcess:
+    # --no-cache: a test writes nothing in the repository (two may run at once, see conftest.py)
     return subprocess.run(
-        [sys.executable, "-m", "ruff", *arguments],
+        [sys.executable, "-m", "ruff", command, "--no-cache", *arguments],
         cwd=ROOT,
         capture_output=True,
         text=True,

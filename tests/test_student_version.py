@@ -320,8 +320,8 @@ def student_edition_of(path: Path, folder: Path) -> tuple[dict, Path]:
     return json.loads(written.read_text(encoding="utf-8")), written.parent
 
 
-def test_the_sample_teachers_edition_passes_every_checker():
-    ran = run_notebook(sample_notebook(), SAMPLE.parent)
+def test_the_sample_teachers_edition_passes_every_checker(tmp_path):
+    ran = run_notebook(sample_notebook(), tmp_path)  # its kernel works outside the repository
     assert errors_by_cell(ran) == {}
     assert all(shows_correct(ran["cells"][n]) for n in check_cells(ran))
     assert len(check_cells(ran)) == 3
