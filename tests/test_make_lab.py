@@ -5,6 +5,11 @@ server) in a fresh copy of the repository, reads the address with its token from
 server's log as a user would, asks the server for notebook 00, and stops it.
 `make lab` opens the learner's edition (learn/, built on the first run); a second
 `make lab` keeps what the learner changed. `make teach` opens notebooks/.
+
+Written for a busy machine, with other tests running at once (make test runs two pytest
+workers, and the browser tests start servers and kernels of their own): each test works in
+its own copy, a port another process took in the meantime means a new port rather than a
+failure, every wait is generous, and a server is always stopped, with all its processes.
 """
 
 from __future__ import annotations
@@ -31,19 +36,34 @@ def free_port() -> int:
         return probe.getsockname()[1]
 
 
-def wait_for_address(log: Path, server: subprocess.Popen, timeout: float = 120) -> tuple:
-    deadline = time.monotonic() + timeout
+# Time for `make lab` to print its address, and for the server to answer, on a loaded
+# machine (unloaded: 3 s and a few ms).
+START_SECONDS = 240
+ANSWER_SECONDS = 120
+# What Jupyter says, and does, when the port it was given is taken (it was free when
+# free_port() chose it, but any process may take it before Jupyter binds it).
+PORT_TAKEN = "is not available"
+STARTS = 3
+
+
+def wait_for_address(log: Path, server: subprocess.Popen) -> tuple[int, str] | None:
+    """The port and token ``make`` printed; None when it stopped because its port was taken."""
+    deadline = time.monotonic() + START_SECONDS
     while time.monotonic() < deadline:
-        found = ADDRESS.search(log.read_text(errors="replace"))
+        text = log.read_text(errors="replace")
+        found = ADDRESS.search(text)
         if found:
             return int(found.group(1)), found.group(2)
-        assert server.poll() is None, "make lab stopped:\n" + log.read_text()[-3000:]
+        if server.poll() is not None:
+            if PORT_TAKEN in text:
+                return None
+            raise AssertionError("make stopped:\n" + text[-3000:])
         time.sleep(0.5)
-    raise AssertionError("make lab printed no address in time:\n" + log.read_text()[-3000:])
+    raise AssertionError("make printed no address in time:\n" + log.read_text()[-3000:])
 
 
 def get_json(url: str) -> dict:
-    with urllib.request.urlopen(url, timeout=30) as response:
+    with urllib.request.urlopen(url, timeout=ANSWER_SECONDS) as response:
         return json.loads(response.read())
 
 
@@ -60,33 +80,64 @@ def fresh_copy(target: Path) -> Path:
     for name in filter(None, listed):
         if (ROOT / name).is_file():
             (target / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(ROOT / name, target / name)  # keeps times: the venv stays current
+            try:
+                shutil.copy2(ROOT / name, target / name)  # keeps times: the venv stays current
+            except FileNotFoundError:
+                pass  # a new file deleted since it was listed: a clone would not have it
     # The venv running these tests (.venv, or another one given as make test VENV=...).
     (target / ".venv").symlink_to(Path(sys.prefix))
     return target
 
 
 def start(target: str, folder: Path, log: Path) -> tuple[subprocess.Popen, int, str]:
-    """Run `make <target>` in ``folder``; return the server, its port and its token."""
-    port = free_port()
+    """Run `make <target>` in ``folder``; return the server, its port and its token.
+
+    The port is chosen here and given in LAB_ARGS, as a teacher would; if another process
+    took it before Jupyter could, Jupyter stops (no other port is tried, so the test knows
+    which port to expect) and `make` runs again on a new one."""
     environment = dict(os.environ, JUPYTER_RUNTIME_DIR=str(log.parent / "runtime"))
-    with log.open("w") as output:
-        server = subprocess.Popen(
-            ["make", "--no-print-directory", target, f"LAB_ARGS=--port={port} --no-browser"],
-            cwd=folder,
-            env=environment,
-            stdout=output,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-        )
-    served_port, token = wait_for_address(log, server)
-    assert served_port == port
-    return server, port, token
+    for _ in range(STARTS):
+        port = free_port()
+        arguments = f"LAB_ARGS=--port={port} --ServerApp.port_retries=0 --no-browser"
+        with log.open("w") as output:
+            server = subprocess.Popen(
+                ["make", "--no-print-directory", target, arguments],
+                cwd=folder,
+                env=environment,
+                stdout=output,
+                stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
+        try:
+            address = wait_for_address(log, server)
+        except BaseException:
+            stop(server)
+            raise
+        if address is not None:
+            served_port, token = address
+            assert served_port == port
+            return server, port, token
+        stop(server)
+    raise AssertionError(f"make {target}: {STARTS} ports in a row were taken:\n{log.read_text()}")
 
 
 def stop(server: subprocess.Popen) -> None:
-    os.killpg(server.pid, signal.SIGTERM)
-    server.wait(timeout=60)
+    """Stop `make` and every process it started (the server, its kernels), and wait for them."""
+    group = server.pid
+    try:
+        os.killpg(group, signal.SIGTERM)
+    except ProcessLookupError:
+        return  # all gone already
+    deadline = time.monotonic() + ANSWER_SECONDS
+    while time.monotonic() < deadline:
+        server.poll()  # reaps make itself, so that its group can empty
+        try:
+            os.killpg(group, 0)
+        except ProcessLookupError:
+            return
+        time.sleep(0.2)
+    os.killpg(group, signal.SIGKILL)
+    server.wait(timeout=ANSWER_SECONDS)
 
 
 def served_folder(log: Path) -> str:
@@ -101,11 +152,14 @@ def test_make_lab_serves_the_learners_edition_on_localhost_with_a_token(tmp_path
         base = f"http://127.0.0.1:{port}"
         notebook = get_json(f"{base}/api/contents/00_start_here.ipynb?content=0&token={token}")
         assert notebook["type"] == "notebook"
-        with urllib.request.urlopen(f"{base}/lab/tree/00_start_here.ipynb?token={token}") as page:
+        page_url = f"{base}/lab/tree/00_start_here.ipynb?token={token}"
+        with urllib.request.urlopen(page_url, timeout=ANSWER_SECONDS) as page:
             assert page.status == 200
         # Without the token the server refuses: it is not open to anyone on the machine.
         try:
-            urllib.request.urlopen(f"{base}/api/contents/00_start_here.ipynb", timeout=30)
+            urllib.request.urlopen(
+                f"{base}/api/contents/00_start_here.ipynb", timeout=ANSWER_SECONDS
+            )
             refused = False
         except urllib.error.HTTPError as error:
             refused = error.code == 403
