@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from stable_ids import answer_id
 
 from quatlesson import Quaternion, i, j, k
 from quatlesson.exercises import Feedback, all_exercises, check
@@ -312,7 +313,7 @@ ODD_ANSWERS = [
 
 
 @pytest.mark.parametrize("exercise", all_exercises(), ids=lambda found: found.id)
-@pytest.mark.parametrize("answer", ODD_ANSWERS, ids=repr)
+@pytest.mark.parametrize("answer", ODD_ANSWERS, ids=answer_id)
 def test_odd_answers_get_a_clear_not_yet_from_every_exercise(exercise, answer):
     feedback = check(exercise.id, answer)
     assert isinstance(feedback, Feedback)

@@ -33,6 +33,9 @@ EXERCISES = ["compose", "undo-composition", "composed-axis-angle"]
 RIGHT_ORDER, WRONG_ORDER = "answer = q_y * q_x", "answer = q_x * q_y"
 # Short, so the endless loop does not hold the tests up.
 GRADE_ARGS = "--cell-seconds=10 --notebook-seconds=60 --output-mb=5"
+# One worker runs this module (make test runs pytest-xdist): the class is graded once,
+# not once on each worker that takes one of its tests.
+pytestmark = pytest.mark.xdist_group("test_grade")
 
 
 # ----- building the class's submissions ----------------------------------------------------

@@ -14,6 +14,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from scipy.spatial.transform import Rotation  # noqa: E402
+from stable_ids import answer_id  # noqa: E402
 
 from quatlesson import Quaternion, i, j, k  # noqa: E402
 from quatlesson.composition import (  # noqa: E402
@@ -219,7 +220,7 @@ def test_own_exercises_are_registered_with_their_descriptions():
 
 
 @pytest.mark.parametrize("exercise_id", OWN_EXERCISES)
-@pytest.mark.parametrize("answer", ODD_ANSWERS, ids=repr)
+@pytest.mark.parametrize("answer", ODD_ANSWERS, ids=answer_id)
 def test_odd_answers_get_a_not_yet_that_says_what_is_expected(exercise_id, answer):
     feedback = check(exercise_id, answer)
     assert not feedback.correct

@@ -21,6 +21,9 @@ sys.path.insert(0, str(ROOT / "tools"))
 import build_slides  # noqa: E402  (tools/ is a folder of scripts, not a package)
 
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+# One worker runs this module (make test runs pytest-xdist): the course's decks are built
+# once, not once on each worker that takes one of the tests that read them.
+pytestmark = pytest.mark.xdist_group("test_slides")
 # An address on the web for one of the libraries a deck runs on.
 WEB_LIBRARY = re.compile(
     r"""https?://[^"'\s)]*(reveal|mathjax|require|jquery|unpkg|jsdelivr|cdnjs)""", re.IGNORECASE
