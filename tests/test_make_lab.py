@@ -101,7 +101,9 @@ def start(target: str, folder: Path, log: Path) -> tuple[subprocess.Popen, int, 
         arguments = f"LAB_ARGS=--port={port} --ServerApp.port_retries=0 --no-browser"
         with log.open("w") as output:
             server = subprocess.Popen(
-                ["make", "--no-print-directory", target, arguments],
+                # STAMP= : the copy's .venv is the real one, linked; were pyproject.toml newer
+                # than its stamp, make would reinstall it, editable, from this scratch copy.
+                ["make", "--no-print-directory", target, arguments, "STAMP="],
                 cwd=folder,
                 env=environment,
                 stdout=output,
