@@ -8,10 +8,12 @@ browser downloads (``playwright install``) are never used.
 Fixtures (all general; ``tests/browser/test_rise.py`` reuses them):
 
 ``lab_root`` (session)
-    A temporary copy of ``notebooks/`` (or of ``$QUATLESSON_NOTEBOOKS``): the folder the
-    server serves. Running notebooks there never changes the repository's stored
-    notebooks. ``quatlesson`` imports from the venv's editable install, so the kernels
-    find it from any folder.
+    A temporary copy of ``notebooks/`` (or of ``$QUATLESSON_NOTEBOOKS``) without the slide
+    type ``"-"`` (as ``make notebooks`` stores them: jupyterlab-slideshow leaves such a cell
+    out), and the learner's edition built from it in ``lab_root / "learn"``, as `make lab`
+    builds it: the folder the server serves. Running notebooks there never changes the
+    repository's stored notebooks. ``quatlesson`` imports from the venv's install, so the
+    kernels find it from any folder.
 ``jupyter_lab`` (session)
     One JupyterLab server for the whole run, serving ``lab_root``:
     a :class:`helpers.JupyterLab` with ``url``, ``token``, ``root_dir``, ``lab_url(path)``,
@@ -24,10 +26,17 @@ Fixtures (all general; ``tests/browser/test_rise.py`` reuses them):
     browser's cache keeps JupyterLab's scripts between tests.
 ``page`` (function)
     A fresh Playwright ``Page`` in that context, closed after the test.
+``lab_session`` (session)
+    One page with JupyterLab loaded once (a :class:`helpers.LabSession`): notebooks open
+    in it as tabs, one at a time.
 ``open_notebook`` (function)
     ``open_notebook("01_complex_numbers.ipynb")`` opens that notebook of ``lab_root`` in
-    ``page`` and returns a :class:`helpers.NotebookInLab` whose kernel is idle. After the
-    test every kernel of the server is shut down, so each test starts from a fresh one.
+    the lab session's page and returns a :class:`helpers.NotebookInLab` whose kernel is
+    idle. After the test it is closed and the server's kernels are shut down.
+``ran_notebook`` (function)
+    ``ran_notebook("01_complex_numbers.ipynb")``: that notebook opened with a fresh kernel
+    and run with Run > Run All Cells. It stays open after the test: the next test asking
+    for the same notebook gets the same run (the browser tests are ordered by notebook).
 ``artifacts_dir`` (session)
     Where screenshots go: ``$QUATLESSON_ARTIFACTS`` or ``/tmp/quatlesson-browser-artifacts``,
     outside the repository.
@@ -35,26 +44,37 @@ Fixtures (all general; ``tests/browser/test_rise.py`` reuses them):
 
 from __future__ import annotations
 
+import json
 import os
+import sys
 from pathlib import Path
 
 import pytest
 
+from quatlesson.course.editions import build_learner_edition
+
 from .helpers import (
     CHROMIUM,
     INSTALL_HINT,
+    LEARNER_FOLDER,
     NOTEBOOKS,
-    NotebookInLab,
+    REPOSITORY,
+    WATCH_MS,
+    LabSession,
     copy_notebooks,
     launch_chromium,
     start_jupyter_lab,
+    watch_make_command_lab,
 )
+
+sys.path.insert(0, str(REPOSITORY / "tools"))
+from execute_notebooks import drop_default_slide_types  # noqa: E402
 
 SKIP_REASON = (
     f"browser tests skipped: {CHROMIUM} not found; to run them install Chromium: `{INSTALL_HINT}`"
 )
-SKIPPED = pytest.StashKey[int]()
-ARTIFACTS = pytest.StashKey[Path]()
+# Where screenshots go (see ``artifacts_dir``).
+ARTIFACTS = Path(os.environ.get("QUATLESSON_ARTIFACTS", "/tmp/quatlesson-browser-artifacts"))
 
 
 def browser_missing() -> str | None:
@@ -74,27 +94,43 @@ def browser_missing() -> str | None:
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     """Skip every ``browser``-marked test when Chromium (or Playwright) is missing."""
     reason = browser_missing()
-    marked = [item for item in items if item.get_closest_marker("browser")]
-    config.stash[SKIPPED] = len(marked) if reason else 0
     if reason:
-        for item in marked:
-            item.add_marker(pytest.mark.skip(reason=reason))
+        for item in items:
+            if item.get_closest_marker("browser"):
+                item.add_marker(pytest.mark.skip(reason=reason))
+    order_by_notebook(items)
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config: pytest.Config) -> None:
-    """Say in one clear line that the browser tests were skipped, and how to enable them."""
-    skipped = config.stash.get(SKIPPED, 0)
+    """Say in one clear line that the browser tests were skipped, and how to enable them.
+
+    Read from the test reports, which the main process has also when pytest-xdist's
+    workers ran the tests (they, not it, collect them).
+    """
+    reports = [
+        report
+        for outcome in ("passed", "failed", "skipped", "error", "xfailed")
+        for report in terminalreporter.stats.get(outcome, [])
+        if getattr(report, "nodeid", "").startswith("tests/browser/")
+    ]
+    reason = browser_missing()
+    skipped = [r for r in reports if r.skipped and reason and reason in str(r.longrepr)]
     if skipped:
-        terminalreporter.write_line(f"{skipped} {browser_missing()}", yellow=True, bold=True)
-    artifacts = config.stash.get(ARTIFACTS, None)
-    if artifacts is not None:
-        terminalreporter.write_line(f"browser test screenshots: {artifacts}/")
+        terminalreporter.write_line(f"{len(skipped)} {reason}", yellow=True, bold=True)
+    if len(skipped) < len(reports):
+        terminalreporter.write_line(f"browser test screenshots: {ARTIFACTS}/")
 
 
 @pytest.fixture(scope="session")
 def lab_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A scratch copy of notebooks/, served by ``jupyter_lab``."""
-    return copy_notebooks(NOTEBOOKS, tmp_path_factory.mktemp("lab") / "notebooks")
+    """A scratch copy of notebooks/ and the learner's edition, served by ``jupyter_lab``."""
+    root = copy_notebooks(NOTEBOOKS, tmp_path_factory.mktemp("lab") / "notebooks")
+    for path in root.glob("*.ipynb"):
+        notebook = json.loads(path.read_text(encoding="utf-8"))
+        if drop_default_slide_types(notebook):
+            path.write_text(json.dumps(notebook, indent=1), encoding="utf-8")
+    build_learner_edition(REPOSITORY / "notebooks", root / LEARNER_FOLDER)
+    return root
 
 
 @pytest.fixture(scope="session")
@@ -137,23 +173,78 @@ def page(browser_context):
     tab.close()
 
 
+@pytest.fixture(scope="session")
+def lab_session(browser_context, jupyter_lab):
+    """One page with JupyterLab for the notebooks of every test, one open at a time."""
+    session = LabSession(browser_context, jupyter_lab, viewport={"width": 1280, "height": 900})
+    yield session
+    session.close()
+
+
 @pytest.fixture
-def open_notebook(page, jupyter_lab):
-    """Open a notebook of ``lab_root`` in JupyterLab; its kernels are shut down afterwards."""
+def open_notebook(lab_session):
+    """Open a notebook of ``lab_root`` in JupyterLab; it is closed after the test."""
+    yield lab_session.open
+    lab_session.close()
 
-    def opener(path: str) -> NotebookInLab:
-        notebook = NotebookInLab(page, jupyter_lab, path)
-        notebook.open()
-        return notebook
 
-    yield opener
-    jupyter_lab.shutdown_kernels()
+@pytest.fixture
+def ran_notebook(lab_session):
+    """A notebook of ``lab_root`` after Run All; the next test may share the run."""
+    return lab_session.run
+
+
+def notebook_of(item: pytest.Item) -> str:
+    """The notebook a parametrized browser test is about ("" if none)."""
+    params = getattr(item, "callspec", None)
+    name = params.params.get("name", "") if params else ""
+    return name if isinstance(name, str) and name.endswith(".ipynb") else ""
+
+
+def order_by_notebook(items: list[pytest.Item]) -> None:
+    """Put the browser tests of one notebook next to each other, in place.
+
+    Those that share a notebook's run (``ran_notebook``) then come one after the other
+    and find it still open; the tests about no notebook keep their order, before them. Of
+    one notebook's tests, those of test_notebooks_in_lab.py come first: they check what
+    Run All showed before anything was moved.
+    """
+
+    def place(item: pytest.Item) -> tuple[str, int]:
+        shares_the_run = "ran_notebook" in item.fixturenames
+        first = item.path.name == "test_notebooks_in_lab.py"
+        return notebook_of(item), 0 if first else 1 if shares_the_run else 2
+
+    places = [index for index, item in enumerate(items) if item.get_closest_marker("browser")]
+    browser_items = [items[index] for index in places]
+    browser_items.sort(key=place)  # a stable sort: otherwise the modules' order is kept
+    for index, item in zip(places, browser_items):
+        items[index] = item
 
 
 @pytest.fixture(scope="session")
-def artifacts_dir(pytestconfig: pytest.Config) -> Path:
+def made_lab(browser, artifacts_dir, tmp_path_factory):
+    """``made_lab("lab")``: what the page of `make lab` (or "teach") showed, watched once.
+
+    See :func:`helpers.watch_make_command_lab`. Each command is run once for the session:
+    the tests of its quiet page and of its slideshow read the same watch.
+    """
+    seen = {}
+
+    def watch(command: str) -> dict:
+        if command not in seen:
+            folder = tmp_path_factory.mktemp(f"make-{command}")
+            screenshot = artifacts_dir / f"quiet_{command}.png"
+            # `make teach` reopens the deck left presenting: give it time on a busy machine.
+            wait = 30_000 if command == "teach" else WATCH_MS
+            seen[command] = watch_make_command_lab(browser, command, folder, screenshot, wait)
+        return seen[command]
+
+    return watch
+
+
+@pytest.fixture(scope="session")
+def artifacts_dir() -> Path:
     """Folder for screenshots and other artefacts of the browser tests (outside the repo)."""
-    folder = Path(os.environ.get("QUATLESSON_ARTIFACTS", "/tmp/quatlesson-browser-artifacts"))
-    folder.mkdir(parents=True, exist_ok=True)
-    pytestconfig.stash[ARTIFACTS] = folder
-    return folder
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    return ARTIFACTS

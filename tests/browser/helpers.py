@@ -18,6 +18,7 @@ from __future__ import annotations
 import ast
 import json
 import os
+import re
 import shutil
 import signal
 import socket
@@ -37,6 +38,9 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 # The notebooks under test: notebooks/ of the repository, or another folder of notebooks
 # (e.g. student/, or a scratch copy) named by $QUATLESSON_NOTEBOOKS.
 NOTEBOOKS = Path(os.environ.get("QUATLESSON_NOTEBOOKS", REPOSITORY / "notebooks")).resolve()
+# Where in the browser tests' served folder the learner's edition is (as `make lab` builds
+# learn/ beside notebooks/).
+LEARNER_FOLDER = "learn"
 # Debian's Chromium (``apt-get install chromium``); $QUATLESSON_CHROMIUM names another one.
 CHROMIUM = Path(os.environ.get("QUATLESSON_CHROMIUM", "/usr/bin/chromium"))
 CHROMIUM_ARGS = [
@@ -59,6 +63,8 @@ LAB_SETTINGS = {
         "checkForUpdates": False,
     },
     "@jupyterlab/notebook-extension/tracker": {"windowingMode": "none"},
+    # A run notebook is never saved: the stored notebooks a test compares with stay as copied.
+    "@jupyterlab/docmanager-extension/plugin": {"autosave": False},
 }
 
 # Which rendered element each kind of widget model gives, as checked in JupyterLab 4.6
@@ -271,38 +277,91 @@ JUPYTER_FOLDERS = ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DI
 def make_command_lab(command: str, folder: Path) -> Iterator[str]:
     """Run ``make <command>`` (lab or teach) as a user would; yield the URL of 00_start_here.
 
-    Its Jupyter folders are ``folder/<name in lower case>`` (e.g. ``folder /
+    It runs in a fresh copy of the repository, ``folder / "repository"`` (with the venv
+    running the tests linked in), so that `make lab` builds its learn/ there, not in the
+    repository. Its Jupyter folders are ``folder/<name in lower case>`` (e.g. ``folder /
     "jupyter_config_dir"``: write settings there before calling); its output goes to
     ``folder / "lab.log"``. The server is stopped afterwards.
     """
     sys.path.insert(0, str(REPOSITORY / "tests"))
-    from test_make_lab import wait_for_address
+    from test_make_lab import fresh_copy, wait_for_address
 
+    copy = fresh_copy(folder / "repository")
     port = free_port()
     fresh = {name: str(folder / name.lower()) for name in JUPYTER_FOLDERS}
     log = folder / "lab.log"
     with log.open("w") as output:
         server = subprocess.Popen(
+            # STAMP= : the copy's .venv is the tests' own, linked: never set up again here.
             [
                 "make",
                 "--no-print-directory",
                 command,
                 f"LAB_ARGS=--port={port} --no-browser",
-                # the venv running these tests: .venv, or another given as make test VENV=...
-                f"VENV={os.path.relpath(sys.prefix, REPOSITORY)}",
-            ],
-            cwd=REPOSITORY,
+                "STAMP=",
+            ],  # fmt: skip
+            cwd=copy,
             env=dict(os.environ, **fresh),
             stdout=output,
             stderr=subprocess.STDOUT,
             start_new_session=True,
         )
     try:
-        _, token = wait_for_address(log, server)
-        yield f"http://127.0.0.1:{port}/lab/tree/00_start_here.ipynb?reset&token={token}"
+        address = wait_for_address(log, server)
+        assert address is not None, f"make {command}: port {port} was taken"
+        yield f"http://127.0.0.1:{port}/lab/tree/00_start_here.ipynb?reset&token={address[1]}"
     finally:
         os.killpg(server.pid, signal.SIGTERM)
         server.wait(timeout=60)
+
+
+# What `make lab` and `make teach` are watched for, in one page each (see made_lab).
+POP_UPS = ".Toastify__toast, .jp-Dialog"
+DECK_ELEMENTS = ".jp-Deck, .jp-Deck-Remote, [data-command='deck:toggle']"
+WATCH_MS = 8000  # JupyterLab asks about news a moment after the page has loaded
+
+
+def left_presenting(config_dir: Path) -> None:
+    """The user settings a deck leaves behind while it runs (``active`` is saved there)."""
+    settings = config_dir / "lab" / "user-settings" / "jupyterlab-slideshow"
+    settings.mkdir(parents=True)
+    (settings / "plugin.jupyterlab-settings").write_text(json.dumps({"active": True}))
+
+
+def watch_make_command_lab(
+    browser, command: str, folder: Path, screenshot: Path, deck_timeout_ms: float = WATCH_MS
+) -> dict:
+    """Run ``make <command>`` as a user would and watch the page it opens; say what showed.
+
+    The Jupyter folders are fresh (``folder``), except that a deck was left presenting in
+    them. The page (1280x720) is watched for :data:`WATCH_MS` ms once the notebook shows.
+    Returns ``pop_ups`` (the texts of toasts and dialogs), ``presenting`` (did the
+    notebook open as a deck within ``deck_timeout_ms``) and ``deck_elements`` (how many
+    elements of the slideshow extension, its toolbar button included, the page has).
+    """
+    left_presenting(folder / "jupyter_config_dir")
+    with make_command_lab(command, folder) as url:
+        context = browser.new_context(viewport={"width": 1280, "height": 720})
+        page = context.new_page()
+        page.goto(url)
+        page.wait_for_selector(".jp-NotebookPanel .jp-Cell", timeout=60_000)
+        shown_at = time.monotonic()
+        try:
+            page.wait_for_selector(".jp-NotebookPanel.jp-Deck", timeout=deck_timeout_ms)
+            presenting = True
+        except Exception:  # Playwright's TimeoutError: no deck came up
+            presenting = False
+        # Also time for the kernel to finish starting: a server stopped while a kernel
+        # starts may hang on its way out.
+        page.wait_for_timeout(max(0, WATCH_MS - 1000 * (time.monotonic() - shown_at)))
+        page.screenshot(path=str(screenshot))
+        seen = {
+            "pop_ups": page.locator(POP_UPS).all_inner_texts(),
+            "presenting": presenting,
+            "deck_elements": page.locator(DECK_ELEMENTS).count(),
+        }
+        context.close()
+    return seen
 
 
 def launch_chromium(playwright):
@@ -349,6 +408,26 @@ PANEL = """
 }
 """
 
+APP_READY = "() => !!(window.jupyterapp && window.jupyterapp.shell)"
+# Commands are started, not awaited: an awaited command that opens a dialog would block.
+OPEN_DOCUMENT = (
+    "(path) => { window.jupyterapp.commands.execute("
+    "'docmanager:open', {path, factory: 'Notebook'}); }"
+)
+# Closed unsaved: the run's outputs are not the notebook's to keep.
+CLOSE_DOCUMENT = (
+    "(path) => { const panel = ("
+    + PANEL
+    + ")(path); if (panel) { panel.context.model.dirty = false; panel.dispose(); } }"
+)
+KERNEL_ID = (
+    "(path) => { const panel = ("
+    + PANEL
+    + """)(path);
+  const kernel = panel && panel.sessionContext.session && panel.sessionContext.session.kernel;
+  return kernel ? kernel.id : null; }"""
+)
+
 KERNEL_READY = """
 (args) => {
   const panel = document.getElementById(args.panelId);
@@ -384,14 +463,21 @@ const digest = (text) => {
   for (let i = 0; i < text.length; i++) { h = ((h * 33) ^ text.charCodeAt(i)) | 0; }
   return text.length + ':' + (h >>> 0).toString(16);
 };
+// An image's digest is kept with the address it was made from: the pixels behind one
+// address never change, and encoding every picture again at each look costs seconds.
+window.quatlessonDigests = window.quatlessonDigests || new WeakMap();
 const pixels = (element) => {
   if (element.tagName !== 'IMG') { return digest(element.toDataURL()); }
   if (!element.complete || !element.naturalWidth) { return 'loading'; }
+  const known = window.quatlessonDigests.get(element);
+  if (known && known.src === element.src) { return known.digest; }
   const canvas = document.createElement('canvas');
   canvas.width = element.naturalWidth;
   canvas.height = element.naturalHeight;
   canvas.getContext('2d').drawImage(element, 0, 0);
-  return digest(canvas.toDataURL());
+  const made = digest(canvas.toDataURL());
+  window.quatlessonDigests.set(element, {src: element.src, digest: made});
+  return made;
 };
 const textWithoutWidgets = (element) => {
   const copy = element.cloneNode(true);
@@ -528,11 +614,17 @@ class NotebookInLab:
     # ------------------------------------------------------------------ open and run
 
     def open(self, timeout: float = 90) -> None:
-        """Open the notebook in a fresh workspace and wait until its kernel is idle."""
-        self.page.goto(self.lab.lab_url(self.path))
-        self.page.wait_for_function(
-            "() => window.jupyterapp && window.jupyterapp.shell", timeout=timeout * 1000
-        )
+        """Open the notebook and wait until its kernel is idle.
+
+        In a page that already shows this server's JupyterLab the notebook opens in a new
+        tab of it (loading JupyterLab takes seconds); otherwise the page loads JupyterLab
+        on a fresh workspace with the notebook.
+        """
+        if self.page.url.startswith(self.lab.url + "lab") and self.page.evaluate(APP_READY):
+            self.page.evaluate(OPEN_DOCUMENT, self.path)
+        else:
+            self.page.goto(self.lab.lab_url(self.path))
+            self.page.wait_for_function(APP_READY, timeout=timeout * 1000)
         panel_id = f"(path) => {{ const panel = ({PANEL})(path); return panel && panel.id; }}"
         self.panel_id = self._poll(
             lambda: self.page.evaluate(panel_id, self.path),
@@ -546,6 +638,22 @@ class NotebookInLab:
             " || window.jupyterapp.commands.execute('application:toggle-left-area')"
         )
 
+    def close(self) -> None:
+        """Close the notebook's tab without saving it (and stop listening to the console)."""
+        self.page.remove_listener("console", self._record_console)
+        self.page.evaluate(CLOSE_DOCUMENT, self.path)
+        self._poll(
+            lambda: not self.page.evaluate(f"(path) => !!({PANEL})(path)", self.path),
+            30,
+            "the notebook's tab did not close",
+        )
+
+    def is_running(self) -> bool:
+        """Is the notebook still open, with its kernel alive and idle?"""
+        kernel = self.page.evaluate(KERNEL_ID, self.path)
+        alive = {found["id"] for found in self.lab.api("GET", "api/kernels")}
+        return kernel in alive and bool(self._in_page(KERNEL_READY))
+
     def _kernel_ready_or_choose(self) -> bool:
         """Accept JupyterLab's kernel chooser if a notebook has no kernelspec; is it idle?"""
         chooser = self.page.locator(".jp-Dialog", has_text="Select Kernel")
@@ -556,7 +664,8 @@ class NotebookInLab:
     def menu(self, menu: str, item: str) -> None:
         """Click ``item`` in the menu bar's ``menu`` (as a student would)."""
         self.page.locator(".lm-MenuBar-itemLabel", has_text=menu).click()
-        self.page.locator(".lm-Menu-itemLabel", has_text=item).first.click()
+        label = re.compile(f"^{re.escape(item)}…?$")  # "Run All Cells", not "Restart … Cells"
+        self.page.locator(".lm-Menu-itemLabel", has_text=label).first.click()
 
     def prompts(self) -> list[str | None]:
         """The input prompt of every cell ('[3]:', '[*]:', '[ ]:'); None for markdown cells."""
@@ -568,13 +677,31 @@ class NotebookInLab:
         Returns when every code cell has an execution count and the kernel is idle, or when
         execution stopped early (an error): then the cells left unrun are reported.
         """
+        self._clear_outputs()
+        self.menu("Kernel", "Restart Kernel and Run All Cells")
+        self.page.locator(".jp-Dialog .jp-mod-accept").click()
+        self._wait_for_run_all(timeout)
+
+    def run_all(self, timeout: float = 180) -> None:
+        """Clear the outputs, then Run > Run All Cells, and wait (see restart_and_run_all).
+
+        Right after :meth:`open` the kernel is a fresh one: this is then the same as
+        restarting it, without starting a second kernel.
+        """
+        self._clear_outputs()
+        self.menu("Run", "Run All Cells")
+        self._wait_for_run_all(timeout)
+
+    def _clear_outputs(self) -> None:
+        """Edit > Clear Outputs of All Cells: what is shown next is the run's own."""
         self.console_errors.clear()  # what came before is about the stored outputs
         self.menu("Edit", "Clear Outputs of All Cells")
         self._poll(
             lambda: all(p in (None, "[ ]:") for p in self.prompts()), 20, "outputs not cleared"
         )
-        self.menu("Kernel", "Restart Kernel and Run All Cells")
-        self.page.locator(".jp-Dialog .jp-mod-accept").click()
+
+    def _wait_for_run_all(self, timeout: float) -> None:
+        """Wait until every code cell has run, or say which never ran when the run stopped."""
         settled_since = None
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
@@ -713,17 +840,32 @@ class NotebookInLab:
         """Locators of every rendered Play widget, in page order."""
         return self.page.locator(f"#{self.panel_id} .jp-Cell-outputArea .widget-play").all()
 
-    def wait_until_settled(self, timeout: float = 10, quiet: float = 0.4) -> list[dict]:
-        """Wait until the kernel is idle and nothing shown has changed for ``quiet`` s."""
-        deadline = time.monotonic() + timeout
-        last, since = None, time.monotonic()
-        while time.monotonic() < deadline:
+    def wait_until_settled(
+        self,
+        timeout: float = 10,
+        quiet: float = 0.25,
+        changed_from: list[dict] | None = None,
+        patience: float = 2,
+    ) -> list[dict]:
+        """Wait until the kernel is idle and nothing shown has changed for ``quiet`` s.
+
+        With ``changed_from`` (the snapshot before a slider moved), a page still showing
+        exactly that is not taken as settled for ``patience`` s: the kernel may not have
+        had the new value yet.
+        """
+        start = time.monotonic()
+        last, since = None, start
+        while time.monotonic() < start + timeout:
             now = self.snapshot()
             if now != last:
                 last, since = now, time.monotonic()
-            elif time.monotonic() - since >= quiet and self._in_page(KERNEL_READY):
+            elif (
+                time.monotonic() - since >= quiet
+                and (now != changed_from or time.monotonic() - start >= patience)
+                and self._in_page(KERNEL_READY)
+            ):
                 return now
-            time.sleep(0.15)
+            time.sleep(0.08)
         return last
 
     def press_slider_key(self, slider) -> None:
@@ -770,3 +912,55 @@ class NotebookInLab:
         self.page.screenshot(path=str(path))
         self.page.set_viewport_size(old)
         return path
+
+
+class LabSession:
+    """One page showing one JupyterLab for every browser test, one notebook open at a time.
+
+    Loading JupyterLab in a page takes seconds, and so does a notebook's Restart and Run
+    All: :meth:`open` opens a notebook in the page that is already there, and :meth:`run`
+    gives the notebook *after* Run All, running it only when the last run is not the one
+    open (tests that check different things of the same run share it).
+    """
+
+    def __init__(self, context, lab: JupyterLab, viewport: dict[str, int]):
+        self.context = context
+        self.lab = lab
+        self.viewport = viewport
+        self.page = None
+        self.notebook: NotebookInLab | None = None
+        self.ran = False  # has self.notebook been run with Restart and Run All?
+
+    def open(self, path: str) -> NotebookInLab:
+        """Close what is open, open ``path`` with an idle kernel of its own; return it."""
+        self.close()
+        if self.page is None or self.page.is_closed():
+            self.page = self.context.new_page()
+        self.page.bring_to_front()
+        self.page.set_viewport_size(self.viewport)
+        self.notebook = NotebookInLab(self.page, self.lab, path)
+        self.notebook.open()
+        return self.notebook
+
+    def run(self, path: str) -> NotebookInLab:
+        """``path`` run top to bottom in a fresh kernel: the last run if still the one open."""
+        notebook = self.notebook
+        if self.ran and notebook and notebook.path == path and notebook.is_running():
+            self.page.bring_to_front()
+            self.page.set_viewport_size(self.viewport)
+            return notebook
+        notebook = self.open(path)
+        notebook.run_all()  # its kernel has just started: as good as restarted
+        self.ran = True
+        return notebook
+
+    def close(self) -> None:
+        """Close the open notebook, if any, and shut its server's kernels down."""
+        notebook, self.notebook, self.ran = self.notebook, None, False
+        if notebook is not None and not notebook.page.is_closed():
+            try:
+                notebook.close()
+            except Exception:  # a broken page: start again from a fresh one
+                notebook.page.close()
+                self.page = None
+        self.lab.shutdown_kernels()

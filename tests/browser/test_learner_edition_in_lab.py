@@ -1,9 +1,11 @@
 """The learner's edition (what `make lab` opens) in JupyterLab, in headless Chromium.
 
-For each notebook of the course, built into a learn/ folder of its own as `make lab`
-builds it: Restart and Run All reaches the last cell (an unanswered exercise does not stop
-it), each exercise cell says "not answered yet", no cell shows an error, and every slider
-still redraws what it drives. One JupyterLab server serves that folder for this module.
+For each notebook of the course, in the learner's edition the browser tests' server
+serves in ``learn/`` (built as `make lab` builds it, see conftest.py): Restart and Run All
+reaches the last cell (an unanswered exercise does not stop it), each exercise cell says
+"not answered yet", no cell shows an error, and every slider still redraws what it drives
+when its handle is moved with the keyboard (test_notebooks_in_lab.py drags the same
+widgets with the mouse, in the teacher's edition).
 
 Run one notebook: ``pytest tests/browser/test_learner_edition_in_lab.py -k 03_``.
 """
@@ -15,9 +17,9 @@ from pathlib import Path
 
 import pytest
 
-from quatlesson.course.editions import build_learner_edition, exercise_cells
+from quatlesson.course.editions import exercise_cells
 
-from .helpers import REPOSITORY, NotebookInLab, cell_tags, start_jupyter_lab
+from .helpers import LEARNER_FOLDER, REPOSITORY, NotebookInLab, cell_tags
 from .test_notebooks_in_lab import check_no_errors, check_sliders
 
 pytestmark = pytest.mark.browser
@@ -25,20 +27,6 @@ pytestmark = pytest.mark.browser
 COURSE = REPOSITORY / "notebooks"
 NAMES = sorted(path.name for path in COURSE.glob("*.ipynb"))
 NOT_ANSWERED = "… Not answered yet."
-
-
-@pytest.fixture(scope="module")
-def learn(tmp_path_factory) -> Path:
-    folder = tmp_path_factory.mktemp("learner") / "learn"
-    build_learner_edition(COURSE, folder)
-    return folder
-
-
-@pytest.fixture(scope="module")
-def learner_lab(learn, tmp_path_factory):
-    lab = start_jupyter_lab(learn, tmp_path_factory.mktemp("learner-lab-state"))
-    yield lab
-    lab.stop()
 
 
 def output_text(notebook: NotebookInLab, cell: int) -> str:
@@ -49,28 +37,25 @@ def output_text(notebook: NotebookInLab, cell: int) -> str:
 
 @pytest.mark.parametrize("name", NAMES, ids=[Path(n).stem for n in NAMES])
 def test_learners_edition_runs_all_to_the_last_cell_and_its_sliders_respond(
-    name, page, learner_lab, learn, artifacts_dir
+    name, open_notebook, lab_root, artifacts_dir
 ):
+    learn = lab_root / LEARNER_FOLDER
     expected_errors = {
         n for n, tags in enumerate(cell_tags(learn / name)) if "raises-exception" in tags
     }
-    notebook = NotebookInLab(page, learner_lab, name)
-    notebook.open()
-    try:
-        notebook.restart_and_run_all()  # fails, naming the cells never run, if Run All stops
-        prompts = [prompt for prompt in notebook.prompts() if prompt is not None]
-        assert prompts and prompts[-1][1:-2].isdigit(), f"{name}: last cell not run: {prompts}"
-        notebook.scroll_through()
-        problems = check_no_errors(notebook, expected_errors, "after Run All")
-        exercises = exercise_cells(json.loads((learn / name).read_text(encoding="utf-8")))
-        problems += [
-            f"exercise {exercise} (cell {cell}) does not say {NOT_ANSWERED!r}"
-            for exercise, cell in exercises.items()
-            if NOT_ANSWERED not in output_text(notebook, cell)
-        ]
-        notebook.screenshot(artifacts_dir / f"learn-{Path(name).stem}.png")
-        if not problems:
-            problems += check_sliders(notebook, quiet_cells=expected_errors)
-        assert not problems, f"learn/{name} in JupyterLab:\n" + "\n".join(problems)
-    finally:
-        learner_lab.shutdown_kernels()
+    notebook = open_notebook(f"{LEARNER_FOLDER}/{name}")
+    notebook.run_all()  # in a fresh kernel; fails, naming the cells never run, if it stops
+    prompts = [prompt for prompt in notebook.prompts() if prompt is not None]
+    assert prompts and prompts[-1][1:-2].isdigit(), f"{name}: last cell not run: {prompts}"
+    notebook.scroll_through()
+    problems = check_no_errors(notebook, expected_errors, "after Run All")
+    exercises = exercise_cells(json.loads((learn / name).read_text(encoding="utf-8")))
+    problems += [
+        f"exercise {exercise} (cell {cell}) does not say {NOT_ANSWERED!r}"
+        for exercise, cell in exercises.items()
+        if NOT_ANSWERED not in output_text(notebook, cell)
+    ]
+    notebook.screenshot(artifacts_dir / f"learn-{Path(name).stem}.png")
+    if not problems:
+        problems += check_sliders(notebook, quiet_cells=expected_errors, ways=("key",))
+    assert not problems, f"learn/{name} in JupyterLab:\n" + "\n".join(problems)

@@ -9,9 +9,10 @@ for that cell's picture to change; on every slide it measures the computed font 
 the text, which must be at least 20 px on a 1280x720 page (the course's deck styles in
 jupyter/overrides.json, installed by the Makefile into the venv's own JupyterLab).
 
-The notebooks are presented from a copy without the slide type ``"-"`` (removed as
-``make notebooks`` does, tools/execute_notebooks.py): jupyterlab-slideshow leaves a cell
-typed ``"-"`` out of the slides.
+The notebooks are presented from the browser tests' copy, which has no slide type ``"-"``
+(removed as ``make notebooks`` does, tools/execute_notebooks.py): jupyterlab-slideshow
+leaves a cell typed ``"-"`` out of the slides. Each deck is the run of the notebook that
+test_notebooks_in_lab.py checked just before (``ran_notebook``): one Run All for both.
 
 Last, `make lab` (the learner's edition) must never open presenting, not even when a deck
 was left running in the same Jupyter settings: the slideshow is switched off there.
@@ -27,14 +28,9 @@ from pathlib import Path
 
 import pytest
 
-from .helpers import NOTEBOOKS, PANEL, WIDGET_VIEW, make_command_lab
+from .helpers import NOTEBOOKS, PANEL, WIDGET_VIEW
 
 REPOSITORY = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPOSITORY / "tools"))
-sys.path.insert(0, str(REPOSITORY / "tests"))
-
-from execute_notebooks import drop_default_slide_types  # noqa: E402
-
 pytestmark = pytest.mark.browser
 
 SMALLEST_FONT_PX = 20  # body text on a 1280x720 projector
@@ -79,16 +75,47 @@ TEXT = (
     ".jp-RenderedMarkdown p, .jp-RenderedMarkdown li, .jp-InputArea .cm-line,"
     " .jp-OutputArea-output pre, .widget-label, .widget-readout"
 )
-ACTIVE_CELL = f"(path) => ({PANEL})(path).content.activeCellIndex"
 START_DECK = (
     f"(path) => {{ const panel = ({PANEL})(path); panel.content.activeCellIndex = 0;"
     " window.jupyterapp.commands.execute('deck:start'); }"
 )
-# Space in a deck: the next fragment or sub-slide, else the next slide.
-NEXT = (
-    "() => { window.jupyterapp.commands.execute("
-    "'deck:go', {direction: 'down', alternate: 'forward'}); }"
+# Space in a deck (the next fragment or sub-slide, else the next slide), again and again,
+# noting what each slide shows once the deck has restyled its cells; it stops on a slide
+# with a slider not yet moved (``args.moved``: Python moves it), or on the last slide
+# (Space goes nowhere: ``done``). One call for many slides: a call per slide costs more
+# than the slide itself.
+WALK = (
+    "async (args) => { const panel = ("
+    + PANEL
+    + """)(args.path);
+  const onScreen = ("""
+    + ON_SCREEN
+    + """);
+  const pause = (ms) => new Promise((done) => setTimeout(done, ms));
+  const cells = panel.content.widgets;
+  const slides = [];
+  while (slides.length < args.most) {
+    const before = panel.content.activeCellIndex;
+    window.jupyterapp.commands.execute('deck:go', {direction: 'down', alternate: 'forward'});
+    for (let waited = 0; panel.content.activeCellIndex === before; waited += 5) {
+      if (waited >= 3000) { return {slides, done: true}; }
+      await pause(5);
+    }
+    // The deck then restyles its cells: the active one is shown once it is on screen.
+    for (let waited = 0; waited < 1000; waited += 5) {
+      const active = cells[panel.content.activeCellIndex];
+      if (active && active.node.classList.contains('jp-deck-mod-onscreen')) { break; }
+      await pause(5);
+    }
+    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    const slide = onScreen(args);
+    slides.push(slide);
+    if (slide.sliders.some((cell) => !args.moved.includes(cell))) { break; }
+  }
+  return {slides, done: false};
+}"""
 )
+MOST_SLIDES = 1000  # a deck that never ends is a failure, not a hang
 
 
 def figures_of(notebook, cell: int) -> list[str]:
@@ -119,18 +146,12 @@ def stop_presenting(lab) -> None:
 
 
 @pytest.fixture(scope="module")
-def live_slides(lab_root: Path, jupyter_lab) -> Path:
-    """Copies of the notebooks, as `make notebooks` stores them (no slide type "-")."""
+def deck_styles(jupyter_lab):
+    """The course's deck styles are installed; no deck is left presenting afterwards."""
     assert INSTALLED_STYLES.is_file() and json.loads(INSTALLED_STYLES.read_text()) == json.loads(
         DECK_STYLES.read_text()
     ), f"{INSTALLED_STYLES} is not the course's {DECK_STYLES}: run `make test` (it installs it)"
-    folder = lab_root / "live-slides"
-    folder.mkdir(exist_ok=True)
-    for name in LIVE:
-        notebook = json.loads((lab_root / name).read_text(encoding="utf-8"))
-        drop_default_slide_types(notebook)
-        (folder / name).write_text(json.dumps(notebook, indent=1), encoding="utf-8")
-    yield folder
+    yield
     stop_presenting(jupyter_lab)
 
 
@@ -146,19 +167,19 @@ def present(notebook, pictures: Path) -> tuple[list[dict], dict[int, bool]]:
     slide = poll(
         lambda: (now := notebook._in_page(ON_SCREEN, text=TEXT)) and now["presenting"] and now, 30
     )
-    shown, moved = [], {}
-    while True:
-        shown.append(slide)
-        for cell in slide["sliders"]:
+    shown, moved = [slide], {}
+    while len(shown) < MOST_SLIDES:
+        for cell in shown[-1]["sliders"]:
             if cell not in moved:
                 moved[cell] = move_slider_on_slide(notebook, cell)
                 page.screenshot(path=str(pictures / f"live_{Path(path).stem}_cell{cell}.png"))
-        before = page.evaluate(ACTIVE_CELL, path)
-        page.evaluate(NEXT)
-        if not poll(lambda before=before: page.evaluate(ACTIVE_CELL, path) != before, 3):
-            return shown, moved  # the last slide: Space goes nowhere
-        page.wait_for_timeout(150)  # the deck restyles the cells after the move
-        slide = notebook._in_page(ON_SCREEN, text=TEXT)
+        walked = notebook._in_page(
+            WALK, path=path, text=TEXT, moved=list(moved), most=MOST_SLIDES - len(shown)
+        )
+        shown += walked["slides"]
+        if walked["done"]:
+            return shown, moved
+    raise AssertionError(f"{path}: the deck did not end after {MOST_SLIDES} slides")
 
 
 def move_slider_on_slide(notebook, cell: int) -> bool:
@@ -171,16 +192,18 @@ def move_slider_on_slide(notebook, cell: int) -> bool:
 
 @pytest.mark.parametrize("name", LIVE)
 def test_each_widget_moves_on_its_slide_and_the_text_is_readable(
-    name, live_slides, open_notebook, artifacts_dir
+    name, deck_styles, ran_notebook, artifacts_dir
 ):
-    notebook = open_notebook(f"live-slides/{name}")
-    notebook.restart_and_run_all()
+    notebook = ran_notebook(name)
     slider_cells = {notebook.cell_index_of(s) for s in notebook.sliders()}
+    viewport = notebook.page.viewport_size
     notebook.page.set_viewport_size({"width": 1280, "height": 720})
     try:
         shown, moved = present(notebook, artifacts_dir)
     finally:
         notebook.page.evaluate("() => { window.jupyterapp.commands.execute('deck:stop'); }")
+        notebook.page.wait_for_selector(".jp-Deck", state="detached", timeout=10_000)
+        notebook.page.set_viewport_size(viewport)
     assert all(slide["presenting"] for slide in shown)
     assert len(shown) > 1, f"{name}: the deck did not move on"
     assert set(moved) == slider_cells, (
@@ -196,28 +219,12 @@ def test_each_widget_moves_on_its_slide_and_the_text_is_readable(
 # --- the learner's JupyterLab never presents ------------------------------------------
 
 
-def left_presenting(config_dir: Path) -> None:
-    """The user settings a deck leaves behind while it runs (``active`` is saved there)."""
-    settings = config_dir / "lab" / "user-settings" / "jupyterlab-slideshow"
-    settings.mkdir(parents=True)
-    (settings / "plugin.jupyterlab-settings").write_text(json.dumps({"active": True}))
-
-
 @pytest.mark.parametrize(("command", "presents"), [("teach", True), ("lab", False)])
-def test_only_make_teach_presents(command, presents, browser, tmp_path):
+def test_only_make_teach_presents(command, presents, made_lab):
     """A deck left running in the Jupyter settings reopens in `make teach`, never in `make lab`."""
-    left_presenting(tmp_path / "jupyter_config_dir")
-    with make_command_lab(command, tmp_path) as url:
-        context = browser.new_context(viewport={"width": 1280, "height": 720})
-        page = context.new_page()
-        page.goto(url)
-        page.wait_for_selector(".jp-NotebookPanel .jp-Cell", timeout=60_000)
-        if presents:
-            page.wait_for_selector(".jp-NotebookPanel.jp-Deck", timeout=30_000)
-        # Time for a deck to appear, and for the kernel to finish starting: a server
-        # stopped while a kernel starts may hang on its way out.
-        page.wait_for_timeout(5000)
-        # The deck (and its toolbar button) come with the slideshow extension, if it loads.
-        found = page.locator(".jp-Deck, .jp-Deck-Remote, [data-command='deck:toggle']").count()
-        context.close()
-        assert bool(found) == presents, f"make {command}: {found} deck elements"
+    seen = made_lab(command)  # see helpers.watch_make_command_lab
+    assert seen["presenting"] == presents, f"make {command}: presenting {seen['presenting']}"
+    # The deck (and its toolbar button) come with the slideshow extension, if it loads.
+    assert bool(seen["deck_elements"]) == presents, (
+        f"make {command}: {seen['deck_elements']} deck elements"
+    )

@@ -1,7 +1,8 @@
 """Every notebook of the course, run in JupyterLab in headless Chromium, as a student sees it.
 
 For each notebook in notebooks/ (or in ``$QUATLESSON_NOTEBOOKS``), found by glob so that new
-notebooks are covered at once: restart the kernel and run all cells from the menus, then check that
+notebooks are covered at once: restart the kernel and run all cells from the menus (the
+run test_live_slides.py then presents), then check that
 
 - no cell shows an error or warning, inside widgets too, except the cells tagged
   ``raises-exception`` (read from the .ipynb), where an error is the point;
@@ -85,7 +86,7 @@ def move_slider(
             notebook.press_slider_key(slider)
         else:
             notebook.drag_slider(slider)
-        after = notebook.wait_until_settled()
+        after = notebook.wait_until_settled(changed_from=before)
         missing = missing_changes(before, after, cell)
         if not missing:
             return None, after
@@ -96,8 +97,10 @@ def move_slider(
     return problem, after
 
 
-def check_sliders(notebook: NotebookInLab, quiet_cells: set[int]) -> list[str]:
-    """Move every visible slider by keyboard then by mouse; return what failed.
+def check_sliders(
+    notebook: NotebookInLab, quiet_cells: set[int], ways: tuple[str, ...] = ("key", "drag")
+) -> list[str]:
+    """Move every visible slider in each of ``ways`` (keyboard, mouse); return what failed.
 
     A cell that starts showing an error after a move is reported with the slider that
     caused it, and added to ``quiet_cells`` (cells whose errors are already accounted for).
@@ -107,7 +110,7 @@ def check_sliders(notebook: NotebookInLab, quiet_cells: set[int]) -> list[str]:
     for slider in notebook.sliders():
         if not slider.is_visible():
             continue
-        for how in ("key", "drag"):
+        for how in ways:
             problem, state = move_slider(notebook, slider, how, state)
             if problem:
                 problems.append(problem)
@@ -178,17 +181,15 @@ def check_widgets_render(notebook: NotebookInLab, stored_views: list[int]) -> li
 
 
 @pytest.mark.parametrize("name", NOTEBOOK_NAMES, ids=[Path(n).stem for n in NOTEBOOK_NAMES])
-def test_notebook_runs_and_its_widgets_work(name, open_notebook, lab_root, artifacts_dir):
+def test_notebook_runs_and_its_widgets_work(name, ran_notebook, lab_root, artifacts_dir):
     tags = cell_tags(lab_root / name)
     expected_errors = {index for index, cell in enumerate(tags) if "raises-exception" in cell}
-    timings = {"open": time.monotonic()}
-    notebook = open_notebook(name)
+    timings = {"open and run all": time.monotonic()}
+    notebook = ran_notebook(name)
     problems = []
     moved = "no widget moved"
     shots = []
     try:
-        timings["run all"] = time.monotonic()
-        notebook.restart_and_run_all()
         timings["checks"] = time.monotonic()
         notebook.scroll_through()
         problems += check_no_errors(notebook, expected_errors, "after Run All")

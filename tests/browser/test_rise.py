@@ -173,6 +173,7 @@ def test_rise_presents_a_course_notebook_offline(rise_page, jupyter_lab, lab_roo
 @pytest.mark.xfail(
     IPYWIDGETS_MAJOR >= 8,
     strict=True,
+    raises=AssertionError,  # only "no slider rendered": a cell that never ran is a failure
     reason="ipywidgets 8 does not render inside jupyterlab-rise 0.43.1 (its page lacks "
     "@jupyterlab/console; upstream jupyterlab-contrib/rise#119); renders with ipywidgets 7.8.5",
 )
@@ -180,10 +181,25 @@ def test_widgets_render_inside_rise(rise_page, jupyter_lab, lab_root, artifacts_
     page, _ = rise_page
     open_slideshow(page, jupyter_lab, widget_notebook(lab_root))
     code = page.locator(".jp-CodeCell").first
-    code.locator(".jp-InputArea-editor").click(force=True)
-    page.keyboard.press("Shift+Enter")
     prompt = code.locator(".jp-InputPrompt")
-    wait_for(lambda: prompt.text_content().strip() == "[1]:", 60, "the cell did not run in RISE")
+
+    def started() -> bool:
+        return prompt.text_content().strip() in ("[*]:", "[1]:")
+
+    deadline = time.monotonic() + 60
+    while not started():
+        # Shift+Enter is lost while the slideshow is still starting: press it again.
+        if time.monotonic() > deadline:
+            raise RuntimeError("the cell did not run in RISE (waited 60 s)")
+        code.locator(".jp-InputArea-editor").click(force=True)
+        page.keyboard.press("Shift+Enter")
+        pressed = time.monotonic()
+        while not started() and time.monotonic() - pressed < 3:
+            time.sleep(0.1)
+    try:
+        wait_for(lambda: prompt.text_content().strip() == "[1]:", 60, "")
+    except AssertionError:
+        raise RuntimeError("the cell did not finish running in RISE (waited 60 s)") from None
     page.screenshot(path=str(artifacts_dir / "rise_widgets.png"))
     wait_for(lambda: page.locator(".widget-slider").count(), 10, "no slider rendered in RISE")
 
@@ -193,19 +209,21 @@ def test_widgets_render_inside_rise(rise_page, jupyter_lab, lab_root, artifacts_
 
 def test_presentation_mode_runs_widgets_live(open_notebook, lab_root, artifacts_dir):
     notebook = open_notebook(widget_notebook(lab_root))
-    notebook.page.evaluate(
-        "() => window.jupyterapp.commands.execute('application:toggle-presentation-mode')"
-    )
-    assert notebook.page.locator("body.jp-mod-presentationMode, .jp-mod-presentationMode").count()
-    notebook.restart_and_run_all()
-    [slider] = wait_for(notebook.sliders, 20, "no slider rendered in Presentation Mode")
-    before = notebook.wait_until_settled()
-    notebook.press_slider_key(slider)
-    after = notebook.wait_until_settled()
-    assert [c["readouts"] for c in after] != [c["readouts"] for c in before]
-    assert [c["figures"] for c in after] != [c["figures"] for c in before]
-    notebook.screenshot(artifacts_dir / "presentation_mode.png")
-    assert notebook.widget_failures() == {}
+    toggle = "() => window.jupyterapp.commands.execute('application:toggle-presentation-mode')"
+    notebook.page.evaluate(toggle)
+    try:
+        assert notebook.page.locator(".jp-mod-presentationMode").count()
+        notebook.restart_and_run_all()
+        [slider] = wait_for(notebook.sliders, 20, "no slider rendered in Presentation Mode")
+        before = notebook.wait_until_settled()
+        notebook.press_slider_key(slider)
+        after = notebook.wait_until_settled(changed_from=before)
+        assert [c["readouts"] for c in after] != [c["readouts"] for c in before]
+        assert [c["figures"] for c in after] != [c["figures"] for c in before]
+        notebook.screenshot(artifacts_dir / "presentation_mode.png")
+        assert notebook.widget_failures() == {}
+    finally:  # the page is shared with the next tests
+        notebook.page.evaluate(toggle)
 
 
 # ---------------------------------------------------------- the static deck, from a file
