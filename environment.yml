@@ -20,6 +20,7 @@ dependencies:
   - jupyterlab=4.6.7
   # the tests
   - pytest=9.2.0
+  - pytest-xdist=3.9.0
   - nbval=0.11.0
   - hypothesis=6.173.2
   - scipy=1.17.1
