@@ -41,9 +41,10 @@ lab: $(STAMP) $(LAB_DEFAULTS)
 teach: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) notebooks/00_start_here.ipynb
 
-# Every test, spread over the machine's cores by pytest-xdist (groups: see conftest.py).
-# TEST_WORKERS=0 runs them one after the other, in this one process.
-TEST_WORKERS ?= auto
+# Every test, spread over 4 pytest-xdist workers (groups: see conftest.py): the browser
+# tests mostly wait for a page or a kernel, so 4 keep 2 cores busy. TEST_WORKERS=auto is
+# one per core; TEST_WORKERS=0 runs them one after the other, in this one process.
+TEST_WORKERS ?= 4
 test: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
 

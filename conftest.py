@@ -4,9 +4,9 @@
 to any worker, except that the tests of one group always run together, in order, on one:
 
 - the cells of one notebook, as nbval checks them (they run in one kernel, top to bottom);
-- the browser tests (tests/browser/), in four groups by what they share (see
-  :func:`xdist_group_of`): each group's worker starts one Chromium, and one JupyterLab if
-  its tests need one.
+- the browser tests (tests/browser/), in groups by what they share (see
+  :func:`browser_group`): each worker that runs browser tests starts one Chromium, and one
+  JupyterLab if its tests need one, for all the groups it runs.
 
 A test module can keep its own tests together with ``pytest.mark.xdist_group("name")``.
 """
@@ -17,15 +17,22 @@ import pytest
 
 
 def browser_group(item: pytest.Item) -> str:
-    """The group of a browser test, by the fixtures it uses (``item.fixturenames`` holds
-    every fixture a test needs, also through other fixtures)."""
+    """The group of a browser test: its notebook's, or by the fixtures it uses.
+
+    The tests of one course notebook (in JupyterLab, in the learner's edition, on live
+    slides) form a group: two of them share one run of the notebook. The others go by
+    the fixtures they use (``item.fixturenames`` holds every fixture a test needs, also
+    through other fixtures).
+    """
+    params = getattr(item, "callspec", None)
+    notebook = params.params.get("name", "") if params else ""
+    if isinstance(notebook, str) and notebook.endswith(".ipynb"):
+        return f"browser-{notebook.removesuffix('.ipynb')}"
     fixtures = set(item.fixturenames)
     if "made_lab" in fixtures:
         return "browser-make"  # `make lab` and `make teach` start servers of their own
-    if "ran_notebook" in fixtures:
-        return "browser-teacher"  # the runs of the teacher's notebooks, shared by two tests
     if "jupyter_lab" in fixtures:
-        return "browser-lab"  # the learner's edition, RISE and Presentation Mode
+        return "browser-lab"  # RISE and Presentation Mode
     return "browser-static"  # static decks: a browser and files, no server
 
 
