@@ -465,18 +465,18 @@ const digest = (text) => {
 };
 // An image's digest is kept with the address it was made from: the pixels behind one
 // address never change, and encoding every picture again at each look costs seconds.
-window.quatlessonDigests = window.quatlessonDigests || new WeakMap();
+window.quatlessonSnapshotDigests = window.quatlessonSnapshotDigests || new WeakMap();
 const pixels = (element) => {
   if (element.tagName !== 'IMG') { return digest(element.toDataURL()); }
   if (!element.complete || !element.naturalWidth) { return 'loading'; }
-  const known = window.quatlessonDigests.get(element);
+  const known = window.quatlessonSnapshotDigests.get(element);
   if (known && known.src === element.src) { return known.digest; }
   const canvas = document.createElement('canvas');
   canvas.width = element.naturalWidth;
   canvas.height = element.naturalHeight;
   canvas.getContext('2d').drawImage(element, 0, 0);
   const made = digest(canvas.toDataURL());
-  window.quatlessonDigests.set(element, {src: element.src, digest: made});
+  window.quatlessonSnapshotDigests.set(element, {src: element.src, digest: made});
   return made;
 };
 const textWithoutWidgets = (element) => {
