@@ -46,7 +46,7 @@ teach: $(STAMP) $(LAB_DEFAULTS)
 # one per core; TEST_WORKERS=0 runs them one after the other, in this one process.
 TEST_WORKERS ?= 4
 test: $(STAMP) $(LAB_DEFAULTS)
-	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
+	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
 
 notebooks: $(STAMP)
 	$(RUN) $(BIN)/python tools/execute_notebooks.py notebooks/*.ipynb

@@ -47,10 +47,34 @@ def xdist_group_of(item: pytest.Item) -> str | None:
     return None
 
 
-@pytest.hookimpl(tryfirst=True)
-def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """Mark the notebooks' cells and the browser tests with their xdist group."""
+def time_rank(item: pytest.Item) -> tuple[int, int]:
+    """Where a test goes in the queue: the static decks (every deck of both editions: the
+    longest group), the browser tests of each notebook, the bigger notebooks first (they
+    take longest: up to a minute and a half), then the other browser tests, then the
+    rest. Workers take the groups in this order (make test runs pytest-xdist with
+    --no-loadscope-reorder), so the longest start at once and the short ones fill in at
+    the end."""
+    group = xdist_group_of(item) or ""
+    if group == "browser-static":
+        return 0, -(10**9)
+    params = getattr(item, "callspec", None)
+    notebook = params.params.get("name", "") if params else ""
+    if group.startswith("browser-") and isinstance(notebook, str) and notebook:
+        path = item.config.rootpath / "notebooks" / notebook
+        return 0, -(path.stat().st_size if path.exists() else 0)
+    return (1, 0) if group.startswith("browser-") else (2, 0)
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]):
+    """Mark the notebooks' cells and the browser tests with their xdist group, let the
+    other hooks (tests/browser/conftest.py orders its tests) run, then queue the tests
+    longest first (see :func:`time_rank`; a stable sort keeps the order of the rest)."""
+    ranks = {}
     for item in items:
+        ranks[item.nodeid] = time_rank(item)
         group = xdist_group_of(item)
         if group is not None:
             item.add_marker(pytest.mark.xdist_group(group))
+    yield
+    items.sort(key=lambda item: ranks.get(item.nodeid, (2, 0)))
