@@ -89,13 +89,29 @@ def fresh_copy(target: Path) -> Path:
     return target
 
 
+def make_environment(**variables: str) -> dict[str, str]:
+    """This process's environment for a `make` in a copy, with ``variables`` added.
+
+    Under `make test` the tests run inside make, whose command-line variables reach every
+    make started below it through MAKEFLAGS: `make test VENV=.venv-newest` would make the
+    copy's `make lab` look for .venv-newest, which the copy does not have. So the copy's
+    make starts afresh, as a user's would.
+    """
+    environment = {
+        name: value
+        for name, value in os.environ.items()
+        if name not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL", "MAKEOVERRIDES")
+    }
+    return environment | variables
+
+
 def start(target: str, folder: Path, log: Path) -> tuple[subprocess.Popen, int, str]:
     """Run `make <target>` in ``folder``; return the server, its port and its token.
 
     The port is chosen here and given in LAB_ARGS, as a teacher would; if another process
     took it before Jupyter could, Jupyter stops (no other port is tried, so the test knows
     which port to expect) and `make` runs again on a new one."""
-    environment = dict(os.environ, JUPYTER_RUNTIME_DIR=str(log.parent / "runtime"))
+    environment = make_environment(JUPYTER_RUNTIME_DIR=str(log.parent / "runtime"))
     for _ in range(STARTS):
         port = free_port()
         arguments = f"LAB_ARGS=--port={port} --ServerApp.port_retries=0 --no-browser"

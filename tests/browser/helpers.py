@@ -20,7 +20,6 @@ import json
 import os
 import re
 import shutil
-import signal
 import socket
 import subprocess
 import sys
@@ -284,7 +283,7 @@ def make_command_lab(command: str, folder: Path) -> Iterator[str]:
     ``folder / "lab.log"``. The server is stopped afterwards.
     """
     sys.path.insert(0, str(REPOSITORY / "tests"))
-    from test_make_lab import fresh_copy, wait_for_address
+    from test_make_lab import fresh_copy, make_environment, stop, wait_for_address
 
     copy = fresh_copy(folder / "repository")
     port = free_port()
@@ -301,7 +300,7 @@ def make_command_lab(command: str, folder: Path) -> Iterator[str]:
                 "STAMP=",
             ],  # fmt: skip
             cwd=copy,
-            env=dict(os.environ, **fresh),
+            env=make_environment(**fresh),
             stdout=output,
             stderr=subprocess.STDOUT,
             start_new_session=True,
@@ -311,8 +310,7 @@ def make_command_lab(command: str, folder: Path) -> Iterator[str]:
         assert address is not None, f"make {command}: port {port} was taken"
         yield f"http://127.0.0.1:{port}/lab/tree/00_start_here.ipynb?reset&token={address[1]}"
     finally:
-        os.killpg(server.pid, signal.SIGTERM)
-        server.wait(timeout=60)
+        stop(server)  # make, the server and its kernels, also when make stopped early
 
 
 # What `make lab` and `make teach` are watched for, in one page each (see made_lab).
