@@ -847,10 +847,17 @@ class NotebookInLab:
     ) -> list[dict]:
         """Wait until the kernel is idle and nothing shown has changed for ``quiet`` s.
 
-        With ``changed_from`` (the snapshot before a slider moved), a page still showing
-        exactly that is not taken as settled for ``patience`` s: the kernel may not have
-        had the new value yet.
+        With ``changed_from`` (the snapshot before a slider moved), a page whose figures and
+        texts still show exactly that is not taken as settled for ``patience`` s: the
+        slider's own readout changes at once, but the kernel may not have drawn yet.
         """
+
+        def drawn(snapshot: list[dict] | None) -> list[dict] | None:
+            """What the kernel draws: the snapshot without the sliders' readouts."""
+            if snapshot is None:
+                return None
+            return [{k: v for k, v in cell.items() if k != "readouts"} for cell in snapshot]
+
         start = time.monotonic()
         last, since = None, start
         while time.monotonic() < start + timeout:
@@ -859,7 +866,11 @@ class NotebookInLab:
                 last, since = now, time.monotonic()
             elif (
                 time.monotonic() - since >= quiet
-                and (now != changed_from or time.monotonic() - start >= patience)
+                and (
+                    changed_from is None
+                    or drawn(now) != drawn(changed_from)
+                    or time.monotonic() - start >= patience
+                )
                 and self._in_page(KERNEL_READY)
             ):
                 return now
