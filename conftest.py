@@ -16,6 +16,13 @@ from __future__ import annotations
 import pytest
 
 
+def notebook_of(item: pytest.Item) -> str:
+    """The course notebook a parametrized test is about (its ``name``), or ""."""
+    params = getattr(item, "callspec", None)
+    name = params.params.get("name", "") if params else ""
+    return name if isinstance(name, str) and name.endswith(".ipynb") else ""
+
+
 def browser_group(item: pytest.Item) -> str:
     """The group of a browser test: its notebook's, or by the fixtures it uses.
 
@@ -24,9 +31,8 @@ def browser_group(item: pytest.Item) -> str:
     the fixtures they use (``item.fixturenames`` holds every fixture a test needs, also
     through other fixtures).
     """
-    params = getattr(item, "callspec", None)
-    notebook = params.params.get("name", "") if params else ""
-    if isinstance(notebook, str) and notebook.endswith(".ipynb"):
+    notebook = notebook_of(item)
+    if notebook:
         return f"browser-{notebook.removesuffix('.ipynb')}"
     fixtures = set(item.fixturenames)
     if "made_lab" in fixtures:
@@ -57,9 +63,8 @@ def time_rank(item: pytest.Item) -> tuple[int, int]:
     group = xdist_group_of(item) or ""
     if group == "browser-static":
         return 0, -(10**9)
-    params = getattr(item, "callspec", None)
-    notebook = params.params.get("name", "") if params else ""
-    if group.startswith("browser-") and isinstance(notebook, str) and notebook:
+    notebook = notebook_of(item)
+    if group.startswith("browser-") and notebook:
         path = item.config.rootpath / "notebooks" / notebook
         return 0, -(path.stat().st_size if path.exists() else 0)
     return (1, 0) if group.startswith("browser-") else (2, 0)
