@@ -118,7 +118,10 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config: pytest.Config)
     if skipped:
         terminalreporter.write_line(f"{len(skipped)} {reason}", yellow=True, bold=True)
     if len(skipped) < len(reports):
-        terminalreporter.write_line(f"browser test screenshots: {ARTIFACTS}/")
+        terminalreporter.write_line(
+            f"browser test screenshots (of failing tests; QUATLESSON_SCREENSHOTS=all for every"
+            f" notebook): {ARTIFACTS}/"
+        )
 
 
 @pytest.fixture(scope="session")

@@ -52,6 +52,9 @@ CHROMIUM_ARGS = [
     "--no-first-run",
 ]
 INSTALL_HINT = "apt-get install chromium chromium-driver"
+# A picture of a whole notebook costs the browser a second or more: by default only a test
+# that fails takes one; with QUATLESSON_SCREENSHOTS=all every notebook run is pictured too.
+SCREENSHOTS_OF_PASSING_TESTS = os.environ.get("QUATLESSON_SCREENSHOTS") == "all"
 
 # JupyterLab settings for a quiet, predictable page: no news pop-up over the corner, no
 # update check, and every cell attached to the page (no lazy "windowing") so that what
@@ -494,6 +497,39 @@ SNAPSHOT = for_each_cell(
     prelude=DIGEST,
 )
 
+# The page function of NotebookInLab.wait_until_settled: look at the notebook every 80 ms
+# (SNAPSHOT's look) until it is the same for ``quietMs`` and the kernel is idle. With
+# ``changedFrom``, a look whose figures and texts are still those is not settled before
+# ``patienceMs``: the readouts change at once, the kernel draws later.
+SETTLE = (
+    "async (args) => {\n  const look = ("
+    + SNAPSHOT
+    + ");\n  const kernelReady = ("
+    + KERNEL_READY
+    + """);
+  const drawn = (snapshot) => JSON.stringify(snapshot.map(
+    (cell) => ({figures: cell.figures, texts: cell.texts})));
+  const pause = (ms) => new Promise((done) => setTimeout(done, ms));
+  const start = performance.now();
+  const before = args.changedFrom ? drawn(args.changedFrom) : null;
+  let last = null, lastText = null, since = start;
+  while (performance.now() - start < args.timeoutMs) {
+    const now = look(args);
+    const text = JSON.stringify(now);
+    const time = performance.now();
+    if (text !== lastText) {
+      last = now; lastText = text; since = time;
+    } else if (time - since >= args.quietMs
+               && (before === null || drawn(now) !== before || time - start >= args.patienceMs)
+               && kernelReady(args)) {
+      return now;
+    }
+    await pause(80);
+  }
+  return last;
+}"""
+)
+
 DOM_WIDGETS = for_each_cell(
     "Object.fromEntries(args.selectors.map("
     "s => [s, cell.querySelectorAll('.jp-Cell-outputArea ' + s).length]))"
@@ -850,32 +886,18 @@ class NotebookInLab:
         With ``changed_from`` (the snapshot before a slider moved), a page whose figures and
         texts still show exactly that is not taken as settled for ``patience`` s: the
         slider's own readout changes at once, but the kernel may not have drawn yet.
+        Returns the settled snapshot (see :meth:`snapshot`), or the last one after
+        ``timeout`` s. The waiting is done in the page, in one call (see ``SETTLE``): a
+        call from here for each look would cost more than the look.
         """
-
-        def drawn(snapshot: list[dict] | None) -> list[dict] | None:
-            """What the kernel draws: the snapshot without the sliders' readouts."""
-            if snapshot is None:
-                return None
-            return [{k: v for k, v in cell.items() if k != "readouts"} for cell in snapshot]
-
-        start = time.monotonic()
-        last, since = None, start
-        while time.monotonic() < start + timeout:
-            now = self.snapshot()
-            if now != last:
-                last, since = now, time.monotonic()
-            elif (
-                time.monotonic() - since >= quiet
-                and (
-                    changed_from is None
-                    or drawn(now) != drawn(changed_from)
-                    or time.monotonic() - start >= patience
-                )
-                and self._in_page(KERNEL_READY)
-            ):
-                return now
-            time.sleep(0.08)
-        return last
+        return self._in_page(
+            SETTLE,
+            figures=FIGURE_SELECTOR,
+            timeoutMs=1000 * timeout,
+            quietMs=1000 * quiet,
+            patienceMs=1000 * patience,
+            changedFrom=changed_from,
+        )
 
     def press_slider_key(self, slider) -> None:
         """Focus the slider's handle and press ArrowRight (ArrowLeft when at its maximum)."""
@@ -904,7 +926,7 @@ class NotebookInLab:
             target = (x + toward, y)
         self.page.mouse.move(x, y)
         self.page.mouse.down()
-        self.page.mouse.move(*target, steps=8)
+        self.page.mouse.move(*target, steps=4)  # a drag: the handle passes through values
         self.page.mouse.up()
 
     def screenshot(self, path: Path, width: int = 1280, max_height: int = 16000) -> Path:

@@ -16,9 +16,11 @@ run test_live_slides.py then presents), then check that
 - each Play widget, started, advances what it drives;
 - nothing shows an error after all this moving.
 
-A screenshot of each notebook after Run All is kept outside the repository
-(``$QUATLESSON_ARTIFACTS`` or ``/tmp/quatlesson-browser-artifacts/<notebook>.png``), and one
-more, ``<notebook>-at-failure.png``, of the page as it was when a check failed.
+When a check fails, a screenshot of the whole notebook as it was then is kept outside the
+repository (``$QUATLESSON_ARTIFACTS`` or
+``/tmp/quatlesson-browser-artifacts/<notebook>-at-failure.png``). With
+``QUATLESSON_SCREENSHOTS=all`` every notebook is also pictured after Run All
+(``<notebook>.png``): a whole-notebook picture costs the browser a second or more.
 """
 
 from __future__ import annotations
@@ -28,7 +30,13 @@ from pathlib import Path
 
 import pytest
 
-from .helpers import NOTEBOOKS, NotebookInLab, cell_tags, stored_widget_views
+from .helpers import (
+    NOTEBOOKS,
+    SCREENSHOTS_OF_PASSING_TESTS,
+    NotebookInLab,
+    cell_tags,
+    stored_widget_views,
+)
 
 NOTEBOOK_NAMES = sorted(path.name for path in NOTEBOOKS.glob("*.ipynb"))
 
@@ -189,26 +197,29 @@ def test_notebook_runs_and_its_widgets_work(name, ran_notebook, lab_root, artifa
     problems = []
     moved = "no widget moved"
     shots = []
+    passed = False
     try:
         timings["checks"] = time.monotonic()
         notebook.scroll_through()
         problems += check_no_errors(notebook, expected_errors, "after Run All")
         problems += check_widgets_render(notebook, stored_widget_views(lab_root / name))
-        timings["screenshot"] = time.monotonic()
-        shots.append(notebook.screenshot(artifacts_dir / f"{Path(name).stem}.png"))
+        if SCREENSHOTS_OF_PASSING_TESTS:
+            timings["screenshot"] = time.monotonic()
+            shots.append(notebook.screenshot(artifacts_dir / f"{Path(name).stem}.png"))
         if not problems:  # moving broken widgets would only repeat the same failures
             timings["widgets"] = time.monotonic()
             problems += check_sliders(notebook, quiet_cells=expected_errors)
             problems += check_plays(notebook)
             problems += check_no_errors(notebook, expected_errors, "after pressing Play")
             moved = f"{len(notebook.sliders())} sliders, {len(notebook.plays())} Play widgets moved"
+        passed = not problems
     finally:
-        if problems or not shots:  # also keep what the page showed when it went wrong
+        if not passed:  # keep what the page showed when it went wrong
             shots.append(notebook.screenshot(artifacts_dir / f"{Path(name).stem}-at-failure.png"))
         timings["end"] = time.monotonic()
         steps = list(timings.items())
         spent = ", ".join(f"{a} {t1 - t0:.1f} s" for (a, t0), (_, t1) in zip(steps, steps[1:]))
-        print(f"{name}: {moved}; {spent}; screenshots {', '.join(map(str, shots))}")
+        print(f"{name}: {moved}; {spent}; screenshots: {', '.join(map(str, shots)) or 'none'}")
     if problems and notebook.console_errors:
         # The first line of a console error is its message (the rest is a JS stack).
         logged = list(dict.fromkeys(text.splitlines()[0] for text in notebook.console_errors))
