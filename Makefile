@@ -10,7 +10,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Strict nbval needs stable output: a fixed hash seed, no outside matplotlib backend.
 RUN := env -u MPLBACKEND PYTHONHASHSEED=0
 
-.PHONY: lab teach test notebooks student student-repo slides teacher-slides solutions handout grade venv clean
+.PHONY: lab teach test test-notebook notebooks student student-repo slides teacher-slides solutions handout grade venv clean
 
 venv: $(STAMP)
 
@@ -47,6 +47,14 @@ teach: $(STAMP) $(LAB_DEFAULTS)
 TEST_WORKERS ?= 4
 test: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
+
+# Only the tests about one notebook, e.g. after editing it (about a minute; make test
+# runs the rest too): make test-notebook NOTEBOOK=03_rotating_a_point
+NOTEBOOK_NAME = $(basename $(notdir $(NOTEBOOK)))
+test-notebook: $(STAMP) $(LAB_DEFAULTS)
+	@test -n "$(NOTEBOOK)" || { echo "Say which notebook, e.g. make test-notebook NOTEBOOK=03_rotating_a_point"; exit 2; }
+	@test -f "notebooks/$(NOTEBOOK_NAME).ipynb" || { echo "No notebook notebooks/$(NOTEBOOK_NAME).ipynb; the notebooks are:"; ls notebooks/*.ipynb; exit 2; }
+	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks -k "$(NOTEBOOK_NAME)"
 
 notebooks: $(STAMP)
 	$(RUN) $(BIN)/python tools/execute_notebooks.py notebooks/*.ipynb

@@ -26,15 +26,19 @@ def notebook_of(item: pytest.Item) -> str:
 def browser_group(item: pytest.Item) -> str:
     """The group of a browser test: its notebook's, or by the fixtures it uses.
 
-    The tests of one course notebook (in JupyterLab, in the learner's edition, on live
-    slides) form a group: two of them share one run of the notebook. The others go by
+    The tests of one course notebook that share its run in JupyterLab (the notebook's
+    checks and its live slides) form a group; its other tests (its learner's edition, run
+    on its own) form another. The tests about no notebook go by
     the fixtures they use (``item.fixturenames`` holds every fixture a test needs, also
     through other fixtures).
     """
     notebook = notebook_of(item)
-    if notebook:
-        return f"browser-{notebook.removesuffix('.ipynb')}"
     fixtures = set(item.fixturenames)
+    if notebook:
+        stem = notebook.removesuffix(".ipynb")
+        # Those that share the notebook's run (ran_notebook) go to one worker; the others
+        # (the learner's edition's) may run beside them, on another.
+        return f"browser-{stem}" if "ran_notebook" in fixtures else f"browser-{stem}-own-run"
     if "made_lab" in fixtures:
         return "browser-make"  # `make lab` and `make teach` start servers of their own
     if "jupyter_lab" in fixtures:

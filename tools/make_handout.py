@@ -46,6 +46,7 @@ SETUP_FILES = (
 )
 TEACHER_TARGETS = (
     "teach",
+    "test-notebook",
     "notebooks",
     "student",
     "student-repo",
