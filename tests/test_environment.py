@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import re
+import subprocess
+import sys
 import tomllib
 from pathlib import Path
 
@@ -74,3 +76,11 @@ def test_environment_python_matches_requires_python():
     assert python == ["python=3.11"]
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     assert project["requires-python"] == ">=3.11"
+
+
+def test_reading_a_notebook_builds_no_iri_grammar():
+    """nbformat imports jsonschema; from 4.24 on, that builds rfc3987-syntax's grammar, a
+    second of work in every JupyterLab start and every process that reads a notebook."""
+    code = "import sys, nbformat, jupyter_server.serverapp; print('rfc3987_syntax' in sys.modules)"
+    imported = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert imported.stdout.strip() == "False", imported.stderr[-2000:]
