@@ -8,6 +8,7 @@ decks), nothing else. A missing or unknown name is explained, with the notebooks
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -69,11 +70,17 @@ def collected(*arguments: str) -> list[str]:
     return [line for line in result.stdout.splitlines() if "::" in line]
 
 
+def code_cells(notebook: Path) -> int:
+    """How many code cells a notebook has: nbval makes a test of each."""
+    cells = json.loads(notebook.read_text(encoding="utf-8"))["cells"]
+    return sum(cell["cell_type"] == "code" for cell in cells)
+
+
 def test_the_selection_is_every_test_about_the_notebook_and_no_other():
     chosen = collected("tests", "notebooks", "-k", NOTEBOOK)
     assert chosen and all(NOTEBOOK in test for test in chosen)
-    cells = collected(f"notebooks/{NOTEBOOK}.ipynb")
-    assert set(cells) <= set(chosen)  # every one of its nbval cells
+    cells = [test for test in chosen if test.startswith(f"notebooks/{NOTEBOOK}.ipynb::")]
+    assert len(cells) == code_cells(ROOT / "notebooks" / f"{NOTEBOOK}.ipynb")
     kinds = {test.split("::")[0] for test in chosen}
     for about_it in ("test_editions.py", "test_execute_notebooks.py", "test_student_version.py"):
         assert f"tests/{about_it}" in kinds
