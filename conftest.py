@@ -57,6 +57,27 @@ def xdist_group_of(item: pytest.Item) -> str | None:
     return None
 
 
+def order_by_notebook(items: list[pytest.Item]) -> None:
+    """Put the browser tests of one notebook next to each other, in place.
+
+    Those that share a notebook's run (``ran_notebook``) then come one after the other
+    and find it still open; the tests about no notebook keep their order, before them. Of
+    one notebook's tests, those of test_notebooks_in_lab.py come first: they check what
+    Run All showed before anything was moved.
+    """
+
+    def place(item: pytest.Item) -> tuple[str, int]:
+        shares_the_run = "ran_notebook" in item.fixturenames
+        first = item.path.name == "test_notebooks_in_lab.py"
+        return notebook_of(item), 0 if first else 1 if shares_the_run else 2
+
+    places = [index for index, item in enumerate(items) if item.get_closest_marker("browser")]
+    browser_items = [items[index] for index in places]
+    browser_items.sort(key=place)  # a stable sort: otherwise the modules' order is kept
+    for index, item in zip(places, browser_items):
+        items[index] = item
+
+
 def time_rank(item: pytest.Item) -> tuple[int, int]:
     """Where a test goes in the queue: the static decks (every deck of both editions: the
     longest group), the browser tests of each notebook, the bigger notebooks first (they
@@ -77,8 +98,10 @@ def time_rank(item: pytest.Item) -> tuple[int, int]:
 @pytest.hookimpl(wrapper=True)
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]):
     """Mark the notebooks' cells and the browser tests with their xdist group, let the
-    other hooks (tests/browser/conftest.py orders its tests) run, then queue the tests
-    longest first (see :func:`time_rank`; a stable sort keeps the order of the rest)."""
+    other hooks run (tests/browser/conftest.py skips the browser tests without Chromium),
+    put each notebook's browser tests together (:func:`order_by_notebook`), then queue
+    the tests longest first (see :func:`time_rank`; a stable sort keeps the order of the
+    rest)."""
     ranks = {}
     for item in items:
         ranks[item.nodeid] = time_rank(item)
@@ -86,4 +109,5 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
         if group is not None:
             item.add_marker(pytest.mark.xdist_group(group))
     yield
+    order_by_notebook(items)
     items.sort(key=lambda item: ranks.get(item.nodeid, (2, 0)))

@@ -9,12 +9,12 @@ decks), nothing else. A missing or unknown name is explained, with the notebooks
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from test_make_lab import make_environment
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = "03_rotating_a_point"
@@ -22,11 +22,10 @@ NOTEBOOK = "03_rotating_a_point"
 
 def make(*arguments: str) -> subprocess.CompletedProcess:
     """`make` in the repository, its set-up steps skipped (STAMP= LAB_DEFAULTS=)."""
-    env = {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL")}
     return subprocess.run(
         ["make", "--no-print-directory", *arguments, "STAMP=", "LAB_DEFAULTS="],
         cwd=ROOT,
-        env=env,
+        env=make_environment(),  # not make test's own variables (MAKEFLAGS)
         capture_output=True,
         text=True,
     )

@@ -98,7 +98,6 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
         for item in items:
             if item.get_closest_marker("browser"):
                 item.add_marker(pytest.mark.skip(reason=reason))
-    order_by_notebook(items)
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config: pytest.Config) -> None:
@@ -195,34 +194,6 @@ def open_notebook(lab_session):
 def ran_notebook(lab_session):
     """A notebook of ``lab_root`` after Run All; the next test may share the run."""
     return lab_session.run
-
-
-def notebook_of(item: pytest.Item) -> str:
-    """The notebook a parametrized browser test is about ("" if none)."""
-    params = getattr(item, "callspec", None)
-    name = params.params.get("name", "") if params else ""
-    return name if isinstance(name, str) and name.endswith(".ipynb") else ""
-
-
-def order_by_notebook(items: list[pytest.Item]) -> None:
-    """Put the browser tests of one notebook next to each other, in place.
-
-    Those that share a notebook's run (``ran_notebook``) then come one after the other
-    and find it still open; the tests about no notebook keep their order, before them. Of
-    one notebook's tests, those of test_notebooks_in_lab.py come first: they check what
-    Run All showed before anything was moved.
-    """
-
-    def place(item: pytest.Item) -> tuple[str, int]:
-        shares_the_run = "ran_notebook" in item.fixturenames
-        first = item.path.name == "test_notebooks_in_lab.py"
-        return notebook_of(item), 0 if first else 1 if shares_the_run else 2
-
-    places = [index for index, item in enumerate(items) if item.get_closest_marker("browser")]
-    browser_items = [items[index] for index in places]
-    browser_items.sort(key=place)  # a stable sort: otherwise the modules' order is kept
-    for index, item in zip(places, browser_items):
-        items[index] = item
 
 
 @pytest.fixture(scope="session")
