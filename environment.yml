@@ -1,7 +1,8 @@
 # The conda (Anaconda) and Binder environment of the course.
-# The same packages as pyproject.toml, at the versions pinned in constraints.txt, so
-# conda users see the outputs the notebooks store. repo2docker (Binder, JupyterHub) reads
-# this file and then runs postBuild, which installs the quatlesson package itself.
+# The same packages as pyproject.toml (and jsonschema, held back), at the versions pinned
+# in constraints.txt, so conda users see the outputs the notebooks store. repo2docker
+# (Binder, JupyterHub) reads this file and then runs postBuild, which installs the
+# quatlesson package itself.
 #   conda env create -f environment.yml
 #   conda activate quatlesson
 #   pip install --no-deps -e .
@@ -18,6 +19,9 @@ dependencies:
   - ipympl=0.10.0
   - ipykernel=7.4.0
   - jupyterlab=4.6.7
+  # not a dependency of the course's own: a newer jsonschema adds a second to every
+  # JupyterLab start (see constraints.txt)
+  - jsonschema=4.23.0
   # the tests
   - pytest=9.2.0
   - pytest-xdist=3.9.0

@@ -51,8 +51,13 @@ def environment_pins() -> dict[str, str]:
     return pins
 
 
+# Pinned in environment.yml as in constraints.txt, though pyproject.toml does not list them
+# (a dependency of a dependency, held back: see constraints.txt).
+HELD_BACK = {"jsonschema"}
+
+
 def test_environment_lists_the_same_packages_as_pyproject():
-    assert set(environment_pins()) == pyproject_packages()
+    assert set(environment_pins()) == pyproject_packages() | HELD_BACK
 
 
 def test_environment_pins_the_versions_of_constraints():

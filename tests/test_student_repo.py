@@ -63,10 +63,17 @@ def test_it_holds_the_students_edition_and_a_student_readme(repo):
 def test_its_environment_has_only_what_the_notebooks_need(repo):
     environment = yaml.safe_load((repo / "environment.yml").read_text(encoding="utf-8"))
     names = packages(environment)
-    assert names == {"python", "pip", *student_repo.NOTEBOOK_PACKAGES, "nbgitpuller"}
+    assert names == {
+        "python",
+        "pip",
+        *student_repo.NOTEBOOK_PACKAGES,
+        *student_repo.SPEED_PINS,
+        "nbgitpuller",
+    }
     assert not names & TEACHER_TOOLS
     pins = student_repo.pinned_versions(ROOT / "constraints.txt")
     assert f"numpy={pins['numpy']}" in environment["dependencies"]
+    assert f"jsonschema={pins['jsonschema']}" in environment["dependencies"]
 
 
 def test_post_build_installs_the_package_not_editable(repo):

@@ -31,6 +31,9 @@ from quatlesson.course.editions import write_student_edition
 ROOT = Path(__file__).resolve().parents[2]
 # What the notebooks import or need to be shown: pyproject.toml's own dependencies.
 NOTEBOOK_PACKAGES = ("numpy", "matplotlib", "ipywidgets", "ipympl", "ipykernel", "jupyterlab")
+# Pinned as constraints.txt pins them though the notebooks do not import them: a newer
+# jsonschema adds a second to every start of JupyterLab (see constraints.txt).
+SPEED_PINS = ("jsonschema",)
 NBGITPULLER = "nbgitpuller==1.3.0"  # the version seen working with JupyterLab 4.6 here
 README = Path(__file__).resolve().parent / "student_repo_README.md"
 
@@ -70,13 +73,15 @@ def environment_yml(pins: dict[str, str], python: str = "3.11") -> str:
 
     Example
     -------
-    >>> print(environment_yml({name: "1.0" for name in NOTEBOOK_PACKAGES}).splitlines()[0])
+    >>> pins = {name: "1.0" for name in NOTEBOOK_PACKAGES + SPEED_PINS}
+    >>> print(environment_yml(pins).splitlines()[0])
     # The environment of the class's repository (repo2docker: Binder, JupyterHub images).
     """
-    missing = [name for name in NOTEBOOK_PACKAGES if name not in pins]
+    packages = NOTEBOOK_PACKAGES + SPEED_PINS
+    missing = [name for name in packages if name not in pins]
     if missing:
         raise ValueError(f"constraints.txt pins no version of {missing}: add them there")
-    conda = "\n".join(f"  - {name}={pins[name]}" for name in NOTEBOOK_PACKAGES)
+    conda = "\n".join(f"  - {name}={pins[name]}" for name in packages)
     return (
         "# The environment of the class's repository (repo2docker: Binder, JupyterHub images).\n"
         "# Only what the notebooks need, at the versions the course was tested with; then\n"
