@@ -48,7 +48,7 @@ TEST_WORKERS ?= 4
 test: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
 
-# Only the tests about one notebook, e.g. after editing it (about a minute; make test
+# Only the tests about one notebook, e.g. after editing it (a minute or two; make test
 # runs the rest too): make test-notebook NOTEBOOK=03_rotating_a_point
 NOTEBOOK_NAME = $(basename $(notdir $(NOTEBOOK)))
 test-notebook: $(STAMP) $(LAB_DEFAULTS)
