@@ -306,6 +306,24 @@ def print_row(row: tuple) -> None:
         print(f"{name:48} Play: {fps:5.1f} frames/s shown (says {PLAY_TARGET_FPS:.0f}): {verdict}")
 
 
+def reference_loop_seconds(additions: int = 5_000_000) -> float:
+    """CPU seconds of a plain Python loop of ``additions`` additions: this machine's speed now.
+
+    The benchmark's figures follow the machine: printed after them, this tells a slow day
+    from a slow change (the README gives it for the day its figures were measured).
+
+    Examples
+    --------
+    >>> reference_loop_seconds(1000) < 1
+    True
+    """
+    started = time.process_time()
+    total = 0
+    for number in range(additions):
+        total += number
+    return time.process_time() - started
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--presses", type=int, default=10, help="key presses per slider")
@@ -331,6 +349,8 @@ def main() -> None:
                         sys.stdout.flush()
                 browser.close()
                 print(f"measured in {time.monotonic() - started:.0f} s")
+                speed = reference_loop_seconds()
+                print(f"this machine's speed: 5 million additions in a Python loop, {speed:.2f} s")
         finally:
             lab.stop()
 
