@@ -10,6 +10,8 @@ from pathlib import Path
 
 import yaml
 
+from quatlesson.course.student_repo import HELD_BACK
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -51,13 +53,8 @@ def environment_pins() -> dict[str, str]:
     return pins
 
 
-# Pinned in environment.yml as in constraints.txt, though pyproject.toml does not list them
-# (a dependency of a dependency, held back: see constraints.txt).
-HELD_BACK = {"jsonschema"}
-
-
 def test_environment_lists_the_same_packages_as_pyproject():
-    assert set(environment_pins()) == pyproject_packages() | HELD_BACK
+    assert set(environment_pins()) == pyproject_packages() | set(HELD_BACK)
 
 
 def test_environment_pins_the_versions_of_constraints():

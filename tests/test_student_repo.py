@@ -67,7 +67,7 @@ def test_its_environment_has_only_what_the_notebooks_need(repo):
         "python",
         "pip",
         *student_repo.NOTEBOOK_PACKAGES,
-        *student_repo.SPEED_PINS,
+        *student_repo.HELD_BACK,
         "nbgitpuller",
     }
     assert not names & TEACHER_TOOLS

@@ -31,9 +31,9 @@ from quatlesson.course.editions import write_student_edition
 ROOT = Path(__file__).resolve().parents[2]
 # What the notebooks import or need to be shown: pyproject.toml's own dependencies.
 NOTEBOOK_PACKAGES = ("numpy", "matplotlib", "ipywidgets", "ipympl", "ipykernel", "jupyterlab")
-# Pinned as constraints.txt pins them though the notebooks do not import them: a newer
-# jsonschema adds a second to every start of JupyterLab (see constraints.txt).
-SPEED_PINS = ("jsonschema",)
+# Held back as constraints.txt holds them, in every environment.yml, though the notebooks do
+# not import them: a newer jsonschema adds a second to every start of JupyterLab.
+HELD_BACK = ("jsonschema",)
 NBGITPULLER = "nbgitpuller==1.3.0"  # the version seen working with JupyterLab 4.6 here
 README = Path(__file__).resolve().parent / "student_repo_README.md"
 
@@ -73,11 +73,11 @@ def environment_yml(pins: dict[str, str], python: str = "3.11") -> str:
 
     Example
     -------
-    >>> pins = {name: "1.0" for name in NOTEBOOK_PACKAGES + SPEED_PINS}
+    >>> pins = {name: "1.0" for name in NOTEBOOK_PACKAGES + HELD_BACK}
     >>> print(environment_yml(pins).splitlines()[0])
     # The environment of the class's repository (repo2docker: Binder, JupyterHub images).
     """
-    packages = NOTEBOOK_PACKAGES + SPEED_PINS
+    packages = NOTEBOOK_PACKAGES + HELD_BACK
     missing = [name for name in packages if name not in pins]
     if missing:
         raise ValueError(f"constraints.txt pins no version of {missing}: add them there")
