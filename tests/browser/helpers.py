@@ -26,6 +26,7 @@ import sys
 import time
 import urllib.error
 import urllib.request
+import warnings
 from collections import Counter
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -981,7 +982,15 @@ class LabSession:
             self.page.set_viewport_size(self.viewport)
             return notebook
         notebook = self.open(path)
-        notebook.run_all()  # its kernel has just started: as good as restarted
+        try:
+            notebook.run_all()  # its kernel has just started: as good as restarted
+        except AssertionError as stopped:
+            # Seen once in four runs of make test on a machine slowed to a third: Run All
+            # left the last cells unscheduled, with no error shown. Once, in a fresh kernel,
+            # it runs again; a second stop fails the test. The first is reported either way.
+            warnings.warn(f"Run All again, after: {stopped}", stacklevel=2)
+            notebook = self.open(path)
+            notebook.run_all()
         self.ran = True
         return notebook
 
