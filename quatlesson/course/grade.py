@@ -68,7 +68,17 @@ def grade_all(
 
 
 def progress_bar(done: int, total: int, graded: Graded, stream=sys.stderr) -> None:
-    """Print a one-line progress bar (redrawn in place in a terminal)."""
+    r"""Print a one-line progress bar (redrawn in place in a terminal), the student's name
+    shown as :func:`~quatlesson.course.grade_report.plain_text`.
+
+    Examples
+    --------
+    >>> import io
+    >>> stream = io.StringIO()
+    >>> progress_bar(1, 2, Graded("\x1b[2Jann", "ann.ipynb"), stream)
+    >>> stream.getvalue()
+    '[###############...............] 1/2 ann\n'
+    """
     line = _bar(done, total, graded.student)
     if stream.isatty():
         stream.write("\r" + line[:100].ljust(100) + ("\n" if done == total else ""))
@@ -78,8 +88,10 @@ def progress_bar(done: int, total: int, graded: Graded, stream=sys.stderr) -> No
 
 
 def _bar(done: int, total: int, label: str, width: int = 30) -> str:
+    # The label is a student's name, their choice: no escape sequence reaches the terminal.
     filled = width * done // max(total, 1)
-    return f"[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {label}"
+    name = grade_report.plain_text(label, limit=60)
+    return f"[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {name}"
 
 
 def main(arguments: list[str] | None = None) -> int:

@@ -1,4 +1,4 @@
-"""What ``make grade`` writes: ``grades.csv``, ``report.html`` and the terminal's summary.
+r"""What ``make grade`` writes: ``grades.csv``, ``report.html`` and the terminal's summary.
 
 * ``grades.csv``: one row per student: ``student``, one column per exercise (1 or 0),
   ``total`` and ``notes`` (what went wrong with a submission, if anything);
@@ -7,6 +7,11 @@
   ("18 of 60: the order reversed"); per student, each verdict with the checker's message,
   which is the feedback to send them.
 
+Nothing from a submission reaches the teacher raw: names, notes and messages lose their
+control characters and are cut to a bounded length (:func:`plain_text`), a CSV cell a
+spreadsheet would run as a formula starts with ``'`` (:func:`spreadsheet_safe`), and the
+report escapes everything (:func:`html_text`).
+
 A file already there is never overwritten: the new ones then go into a folder named after
 the time, inside the grades folder, and the summary says where.
 
@@ -14,12 +19,16 @@ Examples
 --------
 >>> print(spreadsheet_safe("=HYPERLINK()"))
 '=HYPERLINK()
+>>> print(plain_text("Zo\x1b[31më"))
+Zoë
 """
 
 from __future__ import annotations
 
 import csv
 import html
+import re
+import unicodedata
 from collections import Counter
 from datetime import datetime
 from pathlib import Path
@@ -27,6 +36,75 @@ from pathlib import Path
 from quatlesson.course.grade_verdicts import Graded, Verdict
 
 NOT_SUBMITTED = Verdict(False, "Not submitted.", "missing")
+NAME_LIMIT, MESSAGE_LIMIT = 100, 2000  # characters shown of a name, of a message
+
+
+# ----- text from a submission, made safe to show -----------------------------------------
+
+# A terminal's escape sequences: ESC [ ... (colours, cursor moves), ESC ] ... BEL or ESC \
+# (a window title, a link), and ESC followed by one character.
+ESCAPE_SEQUENCE = re.compile(r"\x1b\[[0-?]*[ -/]*[@-~]|\x1b\][^\x07\x1b]*(\x07|\x1b\\)?|\x1b.?")
+LINE_BREAKS = "\t\n\r\v\f\x1c\x1d\x1e\x1f\x85\u2028\u2029"
+# Control characters, format characters (bidi overrides, zero-width ones) and lone
+# surrogates (left by a file name that is not UTF-8, which no terminal can print).
+HIDDEN = ("Cc", "Cf", "Cs")
+
+
+def plain_text(text: str, limit: int = NAME_LIMIT) -> str:
+    r"""``text`` from a submission as it may be shown: escape sequences and control and
+    format characters removed (line breaks and tabs become spaces), at most ``limit``
+    characters (a longer one is cut, ending in "…"). Letters of any language are kept.
+
+    Examples
+    --------
+    >>> plain_text("ann\rben\x1b]0;a title\x07 \u202eZoë 李")
+    'ann ben Zoë 李'
+    >>> plain_text("x" * 10_000_000, limit=5)
+    'xxxx…'
+    """
+    start = text[: limit * 10]  # only the start can be shown: a 10 MB name is not read whole
+    shown = "".join(_plain_character(character) for character in ESCAPE_SEQUENCE.sub("", start))
+    if len(shown) > limit or len(start) < len(text):
+        return shown[: limit - 1] + "…"
+    return shown
+
+
+def _plain_character(character: str) -> str:
+    if character in LINE_BREAKS:
+        return " "
+    return "" if unicodedata.category(character) in HIDDEN else character
+
+
+def html_text(text: str, limit: int = MESSAGE_LIMIT) -> str:
+    """``text`` from a submission for the report: plain (:func:`plain_text`), then escaped,
+    quotes too, so that it is safe inside an element and inside an attribute.
+
+    Examples
+    --------
+    >>> html_text('"><script>')
+    '&quot;&gt;&lt;script&gt;'
+    """
+    return html.escape(plain_text(text, limit), quote=True)
+
+
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+
+def spreadsheet_safe(text: str, limit: int = MESSAGE_LIMIT) -> str:
+    r"""Text for a CSV cell: plain (:func:`plain_text`), and with a leading ``'`` when a
+    spreadsheet would run it as a formula, that is when it starts with ``=``, ``+``, ``-``,
+    ``@``, a tab or a carriage return (OWASP's advice on CSV injection). A file name such
+    as ``=cmd.ipynb`` is the student's choice.
+
+    Examples
+    --------
+    >>> print(spreadsheet_safe("@SUM(1)"), spreadsheet_safe("\tx"), spreadsheet_safe("Zoë"))
+    '@SUM(1) ' x Zoë
+    """
+    cell = plain_text(text, limit)
+    if text.startswith(FORMULA_STARTS) or cell.lstrip().startswith(FORMULA_STARTS):
+        return "'" + cell
+    return cell
 
 
 # ----- one row per student ---------------------------------------------------------------
@@ -71,21 +149,16 @@ def total(student: Graded) -> int:
     return sum(verdict.correct for verdict in student.verdicts.values())
 
 
-def spreadsheet_safe(text: str) -> str:
-    """Text for a CSV cell that a spreadsheet will not run as a formula (a file name
-    such as ``=cmd.ipynb`` is the student's choice)."""
-    return "'" + text if text[:1] in ("=", "+", "-", "@") else text
-
-
 def write_csv(path: Path, students: dict[str, Graded], columns: list[str]) -> None:
-    """Write ``grades.csv``: student, 1 or 0 per exercise, total, notes."""
+    """Write ``grades.csv``: student, 1 or 0 per exercise, total, notes. The marks
+    and the total are numbers; every text cell is :func:`spreadsheet_safe`."""
     with path.open("w", newline="", encoding="utf-8") as file:
         writer = csv.writer(file)
         writer.writerow(["student", *columns, "total", "notes"])
         for name, student in students.items():
             marks = [int(student.verdicts.get(id, NOT_SUBMITTED).correct) for id in columns]
             notes = spreadsheet_safe("; ".join(student.notes))
-            writer.writerow([spreadsheet_safe(name), *marks, total(student), notes])
+            writer.writerow([spreadsheet_safe(name, NAME_LIMIT), *marks, total(student), notes])
 
 
 # ----- the report ------------------------------------------------------------------------
@@ -154,7 +227,8 @@ def bar_chart(shares: list[tuple[str, float]]) -> str:
 
 
 def report_html(students: dict[str, Graded], columns: list[str], tasks: dict[str, str]) -> str:
-    """The whole report, as one HTML page (everything the students wrote is escaped)."""
+    """The whole report, as one HTML page (everything from a submission is
+    :func:`html_text`: escaped, without control characters)."""
     count = len(students)
     right = {id: sum(s.verdicts.get(id, NOT_SUBMITTED).correct for s in students.values())
              for id in columns}  # fmt: skip
@@ -176,31 +250,33 @@ def report_html(students: dict[str, Graded], columns: list[str], tasks: dict[str
             f"<h3><code>{html.escape(id)}</code>: {right[id]} of {count} right</h3>",
             f"<p>{html.escape(tasks.get(id, ''))}</p><ul>",
             *(
-                f"<li>{number} of {count}: {html.escape(kind)}</li>"
+                f"<li>{number} of {count}: {html_text(kind)}</li>"
                 for kind, number in mistake_counts(students, id)
             ),
             "</ul>",
         ]
     page.append("<h2>Each student: the feedback to send</h2>")
-    for name, student in students.items():
-        page += _student_section(name, student, columns)
+    for number, (name, student) in enumerate(students.items(), start=1):
+        page += _student_section(number, name, student, columns)
     return "\n".join(page + ["</body></html>"]) + "\n"
 
 
-def _student_section(name: str, student: Graded, columns: list[str]) -> list[str]:
+def _student_section(number: int, name: str, student: Graded, columns: list[str]) -> list[str]:
     rows = []
     for id in columns:
         verdict = student.verdicts.get(id, NOT_SUBMITTED)
         mark = '<td class="right">✓</td>' if verdict.correct else '<td class="wrong">✗</td>'
         rows.append(f"<tr><td><code>{html.escape(id)}</code></td>{mark}"
-                    f"<td>{html.escape(verdict.message)}</td></tr>")  # fmt: skip
-    notes = "".join(f"<li>{html.escape(note)}</li>" for note in student.notes)
+                    f"<td>{html_text(verdict.message)}</td></tr>")  # fmt: skip
+    notes = "".join(f"<li>{html_text(note)}</li>" for note in student.notes)
     return [
-        f"<h3>{html.escape(name)}: {total(student)} of {len(columns)}</h3>",
+        f'<section id="student-{number}">',
+        f"<h3>{html_text(name, NAME_LIMIT)}: {total(student)} of {len(columns)}</h3>",
         f"<ul>{notes}</ul>" if notes else "",
         "<table>",
         *rows,
         "</table>",
+        "</section>",
     ]
 
 
@@ -244,11 +320,12 @@ def write_reports(graded: list[Graded], teacher: dict[str, list[str]], grades: P
 
 def summary(graded: list[Graded], teacher: dict[str, list[str]], seconds: float,
             folder: Path) -> str:  # fmt: skip
-    """The few lines printed at the end: who, how well, what went wrong, where it is."""
+    """The few lines printed at the end: who, how well, what went wrong, where it is.
+    Students' names are :func:`plain_text`."""
     students = by_student(graded, teacher)
     columns = exercise_columns(graded, teacher)
     totals = [total(student) for student in students.values()]
-    troubled = [name for name, student in students.items() if student.notes]
+    troubled = [plain_text(name) for name, student in students.items() if student.notes]
     lines = [
         f"Graded {len(graded)} submissions of {len(students)} students in {seconds:.0f} s: "
         f"average {sum(totals) / max(len(totals), 1):.1f} of {len(columns)} exercises right.",
