@@ -2,8 +2,8 @@
 
 Nothing from a submission reaches the teacher raw: the terminal gets no control characters,
 ``grades.csv`` no cell a spreadsheet would run as a formula, ``report.html`` nothing
-unescaped. The submissions are ``Graded`` objects built here, so no kernel runs and the
-tests take a moment.
+unescaped; and what the grader flagged is shown in each. The submissions are ``Graded``
+objects built here, so no kernel runs and the tests take a moment.
 """
 
 from __future__ import annotations
@@ -13,6 +13,8 @@ import io
 import unicodedata
 from html.parser import HTMLParser
 from pathlib import Path
+
+import pytest
 
 from quatlesson.course.grade import progress_bar
 from quatlesson.course.grade_report import (
@@ -40,9 +42,10 @@ FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
 
 
 def hostile_graded(text: str) -> Graded:
-    """A submission whose name, note and checker's message are all ``text``."""
+    """A submission whose name, note, checker's message and flag are all ``text``."""
     message = Verdict(False, f"The exercise cell raised an error: {text}", "error")
     graded = Graded(text, f"{text}.ipynb", "n.ipynb", verdicts={"x": message}, notes=[text])
+    graded.flags = [text]  # set, not passed: Graded may not have the field yet
     return graded
 
 
@@ -93,12 +96,19 @@ def test_a_huge_name_is_cut_on_the_terminal():
     assert "x…" in lines[0]
 
 
+def test_the_summary_says_how_many_submissions_were_flagged():
+    output = terminal_output(the_class())
+    assert f"{len(HOSTILE)} submissions flagged for the teacher: see report.html" in output
+    quiet = terminal_output([Graded("ann", "ann.ipynb", "n.ipynb")])
+    assert "flagged" not in quiet
+
+
 # ----- grades.csv --------------------------------------------------------------------------
 
 
 def test_no_csv_cell_runs_as_a_formula_or_holds_control_characters(tmp_path):
     rows = csv_rows(the_class(), tmp_path)
-    assert list(rows[0]) == ["student", "x", "total", "notes"]
+    assert list(rows[0]) == ["student", "x", "total", "notes", "flags"]
     for row in rows:
         for column, cell in row.items():
             assert not cell.startswith(FORMULA_STARTS), (column, cell)
@@ -108,7 +118,7 @@ def test_no_csv_cell_runs_as_a_formula_or_holds_control_characters(tmp_path):
     by_name = {row["student"]: row for row in rows}
     assert '\'=HYPERLINK("http://evil","click")' in by_name
     sum_row = by_name["'@SUM(1)"]
-    assert sum_row["notes"] == "'@SUM(1)"
+    assert sum_row["notes"] == sum_row["flags"] == "'@SUM(1)"
     assert by_name["Zoë 李"]["x"] == by_name["Zoë 李"]["total"] == "1", "marks are numbers"
 
 
@@ -164,3 +174,21 @@ def test_the_report_escapes_everything_and_stays_valid():
     text = "".join(structure.text)
     assert '"><script>alert(1)</script>: 0 of 1' in text, "the name is shown as written"
     assert "Zoë 李: 1 of 1" in text
+
+
+def test_the_report_lists_the_flagged_submissions_for_the_teacher():
+    page = report(the_class())
+    assert "Flagged for the teacher" in page
+    flagged = page.split('<h2 id="flagged">Flagged for the teacher</h2>')[1].split("<h2>")[0]
+    structure = parsed(flagged)
+    assert len(structure.links) == len(HOSTILE), "one link to each flagged student"
+    assert set(structure.links) <= {"#" + id for id in parsed(page).ids}
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;" in flagged
+    assert "Zoë" not in flagged, "an honest submission is not flagged"
+
+
+@pytest.mark.parametrize("name", ['"><script>', "x' onmouseover='alert(1)", "#top"])
+def test_no_student_text_is_in_an_attribute(name):
+    structure = parsed(report([hostile_graded(name)]))
+    assert structure.ids == ["flagged", "student-1"]
+    assert structure.links == ["#student-1"]

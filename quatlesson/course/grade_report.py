@@ -1,11 +1,12 @@
 r"""What ``make grade`` writes: ``grades.csv``, ``report.html`` and the terminal's summary.
 
 * ``grades.csv``: one row per student: ``student``, one column per exercise (1 or 0),
-  ``total`` and ``notes`` (what went wrong with a submission, if anything);
-* ``report.html``: per exercise, the share of the class that got it right, with a bar
-  chart (inline SVG, so it opens offline), and the named mistakes counted
-  ("18 of 60: the order reversed"); per student, each verdict with the checker's message,
-  which is the feedback to send them.
+  ``total``, ``notes`` (what went wrong with a submission, if anything) and ``flags``
+  (signs of tampering the grader saw);
+* ``report.html``: the submissions flagged for the teacher, if any; per exercise, the share
+  of the class that got it right, with a bar chart (inline SVG, so it opens offline), and
+  the named mistakes counted ("18 of 60: the order reversed"); per student, each verdict
+  with the checker's message, which is the feedback to send them.
 
 Nothing from a submission reaches the teacher raw: names, notes and messages lose their
 control characters and are cut to a bounded length (:func:`plain_text`), a CSV cell a
@@ -107,6 +108,18 @@ def spreadsheet_safe(text: str, limit: int = MESSAGE_LIMIT) -> str:
     return cell
 
 
+def flags_of(graded: Graded) -> list[str]:
+    """What the grader saw in a submission that the teacher should look at (a redefined
+    ``check``, ...): its ``flags``, none if it has none.
+
+    Examples
+    --------
+    >>> flags_of(Graded("ann", "ann.ipynb"))
+    []
+    """
+    return list(getattr(graded, "flags", []))
+
+
 # ----- one row per student ---------------------------------------------------------------
 
 
@@ -134,6 +147,7 @@ def by_student(graded: list[Graded], teacher: dict[str, list[str]]) -> dict[str,
         merged.verdicts.update(one.verdicts)
         merged.notes += one.notes
         merged.seconds += one.seconds
+        merged.flags = flags_of(merged) + flags_of(one)
     handed_in = [notebook for notebook in teacher if notebook in {g.notebook for g in graded}]
     for student, merged in students.items():
         theirs = {one.notebook for one in graded if one.student == student}
@@ -150,15 +164,17 @@ def total(student: Graded) -> int:
 
 
 def write_csv(path: Path, students: dict[str, Graded], columns: list[str]) -> None:
-    """Write ``grades.csv``: student, 1 or 0 per exercise, total, notes. The marks
+    """Write ``grades.csv``: student, 1 or 0 per exercise, total, notes, flags. The marks
     and the total are numbers; every text cell is :func:`spreadsheet_safe`."""
     with path.open("w", newline="", encoding="utf-8") as file:
         writer = csv.writer(file)
-        writer.writerow(["student", *columns, "total", "notes"])
+        writer.writerow(["student", *columns, "total", "notes", "flags"])
         for name, student in students.items():
             marks = [int(student.verdicts.get(id, NOT_SUBMITTED).correct) for id in columns]
             notes = spreadsheet_safe("; ".join(student.notes))
-            writer.writerow([spreadsheet_safe(name, NAME_LIMIT), *marks, total(student), notes])
+            flags = spreadsheet_safe("; ".join(flags_of(student)))
+            writer.writerow([spreadsheet_safe(name, NAME_LIMIT), *marks, total(student),
+                             notes, flags])  # fmt: skip
 
 
 # ----- the report ------------------------------------------------------------------------
@@ -242,6 +258,7 @@ def report_html(students: dict[str, Graded], columns: list[str], tasks: dict[str
         f"<p>Written {datetime.now():%Y-%m-%d %H:%M}. "
         f"Average {sum(map(total, students.values())) / max(count, 1):.1f} of {len(columns)} "
         "exercises right.</p>",
+        *_flagged_section(students),
         "<h2>The class, exercise by exercise</h2>",
         bar_chart([(id, right[id] / max(count, 1)) for id in columns]),
     ]
@@ -259,6 +276,25 @@ def report_html(students: dict[str, Graded], columns: list[str], tasks: dict[str
     for number, (name, student) in enumerate(students.items(), start=1):
         page += _student_section(number, name, student, columns)
     return "\n".join(page + ["</body></html>"]) + "\n"
+
+
+def _flagged_section(students: dict[str, Graded]) -> list[str]:
+    """The students whose submissions were flagged, each with what the grader saw, linked
+    to their section (its id is their number, so nothing a student wrote is in an id)."""
+    items = [
+        f'<li><a href="#student-{number}">{html_text(name, NAME_LIMIT)}</a><ul>'
+        + "".join(f"<li>{html_text(flag)}</li>" for flag in flags_of(student))
+        + "</ul></li>"
+        for number, (name, student) in enumerate(students.items(), start=1)
+        if flags_of(student)
+    ]
+    if not items:
+        return []
+    return [
+        '<h2 id="flagged">Flagged for the teacher</h2>',
+        "<p>The grader saw these in the submissions: look at them before you trust the marks.</p>",
+        f"<ul>{''.join(items)}</ul>",
+    ]
 
 
 def _student_section(number: int, name: str, student: Graded, columns: list[str]) -> list[str]:
@@ -320,17 +356,21 @@ def write_reports(graded: list[Graded], teacher: dict[str, list[str]], grades: P
 
 def summary(graded: list[Graded], teacher: dict[str, list[str]], seconds: float,
             folder: Path) -> str:  # fmt: skip
-    """The few lines printed at the end: who, how well, what went wrong, where it is.
-    Students' names are :func:`plain_text`."""
+    """The few lines printed at the end: who, how well, what went wrong, what was flagged,
+    where it is. Students' names are :func:`plain_text`."""
     students = by_student(graded, teacher)
     columns = exercise_columns(graded, teacher)
     totals = [total(student) for student in students.values()]
     troubled = [plain_text(name) for name, student in students.items() if student.notes]
+    flagged = sum(bool(flags_of(one)) for one in graded)
     lines = [
         f"Graded {len(graded)} submissions of {len(students)} students in {seconds:.0f} s: "
         f"average {sum(totals) / max(len(totals), 1):.1f} of {len(columns)} exercises right.",
     ]
     if troubled:
         lines.append(f"With notes (see grades.csv): {', '.join(troubled)}.")
+    if flagged:
+        submissions = "submission" if flagged == 1 else "submissions"
+        lines.append(f"{flagged} {submissions} flagged for the teacher: see report.html.")
     lines.append(f"Wrote {folder / 'grades.csv'} and {folder / 'report.html'}.")
     return "\n".join(lines)
