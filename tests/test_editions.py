@@ -10,15 +10,20 @@ import re
 import shutil
 from pathlib import Path
 
+import nbformat
 import pytest
 from notebook_runs import (
     CORRECT,
+    HELP_TAG,
     NOT_ANSWERED,
     NOTEBOOKS,
     ROOT,
     errors_by_cell,
+    help_cell,
+    help_replies,
     run_notebook,
     shown_text,
+    tagged,
 )
 
 from quatlesson.course.editions import (
@@ -228,6 +233,20 @@ def test_the_learners_edition_of_a_notebook_runs_to_the_end_not_answered(path, l
         if NOT_ANSWERED not in shown_text(ran["cells"][index])
     ]
     assert not silent, f"{path.name}: these exercises do not say {NOT_ANSWERED!r}: {silent}"
+    # The same kernel, after Run All, asked hint(id) and solution(id) of every exercise.
+    [asked] = [cell for cell in ran["cells"] if tagged(cell, HELP_TAG)] or [{}]
+    assert list(help_replies(asked)) == list(exercise_cells(notebook)), path.name
+
+
+def test_asking_for_help_fails_when_the_notebook_does_not_offer_hint_and_solution():
+    """The help asked after Run All: a NameError, or a reply that is no help, is an error."""
+    asked = help_cell(["dot-product"], "student")
+    asked["outputs"] = [nbformat.v4.new_output("error", ename="NameError", evalue="name 'hint'")]
+    assert errors_by_cell({"cells": [asked]}) == {0: "NameError: name 'hint'"}
+    reply = {"dot-product": ("Hint 1 of 3 for 'dot-product': ...", "Worked solution of ...")}
+    asked["outputs"] = [nbformat.v4.new_output("execute_result", data={"text/plain": repr(reply)})]
+    [problem] = errors_by_cell({"cells": [asked]}).values()
+    assert "solution('dot-product') said 'Worked solution of ...'" in problem
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda path: path.name)

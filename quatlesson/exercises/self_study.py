@@ -7,8 +7,9 @@ folder, which is the notebook's own folder (see :func:`quatlesson.course.edition
 - in the **learner's edition** (``learn/``), every ``check`` that says correct is recorded
   in ``progress.json`` there, and ``solution(id)`` shows the worked solution;
 - in the **student's** and the **teacher's** edition nothing is written to disk:
-  ``progress()`` counts this kernel's correct checks, and ``solution(id)`` says the
-  solutions are not part of the edition (the teacher's edition has them in its cells).
+  ``progress()`` counts this kernel's correct checks. ``solution(id)`` says where the
+  solution is: in the teacher's edition, in the exercise's own cell; in the student's
+  (homework) edition, nowhere yet: the teacher releases the solutions after the deadline.
 
 None of these functions raises on what a student types: a wrong id, a number or None
 gets a message saying what is expected.
@@ -194,6 +195,9 @@ def hint(exercise_id: str) -> Note:
 def solution(exercise_id: str) -> Note:
     """The worked solution of an exercise, in the learner's edition only.
 
+    In the student's edition (homework) it says, without raising, that the worked
+    solutions come from the teacher after the deadline.
+
     Examples
     --------
     >>> print(solution(None))
@@ -211,7 +215,8 @@ def solution(exercise_id: str) -> Note:
     if edition.kind != "learner":
         return Note(
             "Solutions are not part of this edition of the course (the student's edition). "
-            f"hint({exercise!r}) gives hints, one step at a time."
+            "Worked solutions are not available in this edition: your teacher releases them "
+            f"after the deadline. Until then, hint({exercise!r}) gives hints, one step at a time."
         )
     path = edition.folder / STATE_FOLDER / SOLUTIONS_FILE
     try:
