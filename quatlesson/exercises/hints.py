@@ -1,7 +1,9 @@
 """The hints of every exercise, two or three steps each, in the order ``hint(id)`` gives them.
 
 A hint points the way and never gives the answer: a test reads every hint with its
-exercise's own checker and fails if any of them would pass.
+exercise's own checker and fails if any of them would pass. The hints of exercises that
+can be handed out graded (the problem set's) give the method only, no value of the answer:
+they are shipped in graded hand-outs too.
 """
 
 from __future__ import annotations
@@ -240,7 +242,8 @@ HINTS: dict[str, tuple[str, ...]] = {
         "the two matters.",
         "Try it: compare from_euler for the given angles with from_euler for yaw = 0 and "
         "a few rolls (up to the sign of the quaternion).",
-        "Mind the sign: at pitch = +90° the yaw and the roll turn in opposite senses.",
+        "Mind the sign: try a positive and a negative roll, and keep the one whose "
+        "quaternion matches.",
     ),
     "ps-small-step": (
         "Doing s sixty times is s to the power 60, which must be q.",
@@ -249,7 +252,8 @@ HINTS: dict[str, tuple[str, ...]] = {
     "ps-slerp-closed-form": (
         "cos Ω = q0 · q1, the dot product of the two 4-vectors: here cos Ω = cos 45°.",
         "The weights are sin((1 − t)Ω)/sin Ω for q0 and sin(tΩ)/sin Ω for q1, with t = 1/3.",
-        "Check: the result should turn by a third of the 90°, about x.",
+        "Check: the result has norm 1 and lies between q0 and q1 (positive dot products "
+        "with both).",
     ),
     "ps-sphere-opposite": (
         "Recover q from p: w = (1 − |p|²)/(1 + |p|²) and (x, y, z) = 2p/(1 + |p|²).",
@@ -263,6 +267,7 @@ HINTS: dict[str, tuple[str, ...]] = {
     "ps-gimbal-axes-angle": (
         "The outer (yaw) ring's axis is z; the inner (roll) ring's axis is the object's x.",
         "Yaw turns about z and roll about the roll axis itself: neither changes the angle.",
-        "So only the pitch counts: x pitched by 25° out of the horizontal.",
+        "So only the pitch counts: turn x by the pitch alone and measure its angle with z "
+        "(as lines).",
     ),
 }
