@@ -65,8 +65,9 @@ student: $(STAMP)
 
 # The class's repository, for Binder, a JupyterHub or nbgitpuller: the student's edition, a
 # student README, only what the notebooks need, the package installed non-editably.
+# GRADED/PRACTICE as for make handout.
 student-repo: $(STAMP)
-	$(BIN)/python -m quatlesson.course.student_repo notebooks student-repo
+	$(BIN)/python -m quatlesson.course.student_repo notebooks student-repo $(HANDOUT_CHOICE)
 
 # The decks to post: a static reveal.js deck per notebook of the student's edition, so no
 # solution is on any slide, in slides/ (works offline).
@@ -82,8 +83,11 @@ solutions: $(STAMP)
 	$(RUN) $(BIN)/python tools/build_slides.py --solutions notebooks solutions
 
 # One archive for students: the student notebooks, the package, the environment files.
+# Graded notebooks (default 09_problem_set) ship without their checkers' answers; choose with
+# make handout GRADED="09_problem_set 00_start_here" or PRACTICE=09_problem_set
+HANDOUT_CHOICE = $(if $(GRADED),--graded $(GRADED)) $(if $(PRACTICE),--practice $(PRACTICE))
 handout: student
-	$(BIN)/python tools/make_handout.py student handout
+	$(BIN)/python tools/make_handout.py student handout $(HANDOUT_CHOICE)
 
 # Grade handed-in notebooks: make grade SUBMISSIONS=folder [GRADES=grades] [GRADE_ARGS=--jobs=2]
 grade: $(STAMP)

@@ -7,9 +7,11 @@ each one in a fresh kernel, as a student's `make test` does.
 
 from __future__ import annotations
 
+import cmath
 import importlib.util
 import json
 import os
+import re
 import subprocess
 import sys
 import zipfile
@@ -17,8 +19,9 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from fresh_venv import fresh_venv
 
-from quatlesson.course.editions import write_student_edition
+from quatlesson.course.editions import read_course, write_student_edition
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
@@ -29,10 +32,16 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
 
 @pytest.fixture(scope="module")
-def archive(tmp_path_factory) -> Path:
-    work = tmp_path_factory.mktemp("handout")
-    write_student_edition(ROOT / "notebooks", work / "student")
-    return make_handout.make_handout(work / "student", work / "handout")
+def student(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("handout") / "student"
+    write_student_edition(ROOT / "notebooks", folder)
+    return folder
+
+
+@pytest.fixture(scope="module")
+def archive(student) -> Path:
+    """The hand-out as `make handout` builds it: the problem set graded (the default)."""
+    return make_handout.make_handout(student, student.parent / "handout")
 
 
 @pytest.fixture(scope="module")
@@ -208,3 +217,200 @@ def test_the_handouts_notebooks_run_up_to_the_exercises(unpacked):
     )
     assert result.returncode == 0, result.stdout[-4000:]
     assert f"{len(NOTEBOOKS) + 1} passed" in result.stdout
+
+
+# --- no answer key in anything given to students (issue 22) ----------------------------
+
+GRADED = "09_problem_set"
+
+
+def answer_keys() -> list[str]:
+    """What gives the graded answers away: the teacher's table of exact answers, the
+    names of the problem set's answer constants and of its judges."""
+    from quatlesson.exercises import problem_set
+
+    names = [name for name in vars(problem_set) if name.endswith("_ANSWER")]
+    names += [
+        name
+        for name, value in vars(problem_set).items()
+        if name.startswith("judge_") and value.__module__ == problem_set.__name__
+    ]
+    assert len(names) >= 26  # 12 answer constants, 14 judges
+    return ["EXACT_ANSWERS", *names]
+
+
+def graded_solutions() -> dict[str, str]:
+    """The worked solution of each graded exercise, from the teacher's notebook."""
+    course = read_course(ROOT / "notebooks")
+    return course[f"{GRADED}.ipynb"].solutions
+
+
+def right_answers() -> dict[str, object]:
+    """Each graded exercise's right answer, computed by running the teacher's solution."""
+    notebook = nbformat.read(ROOT / "notebooks" / f"{GRADED}.ipynb", as_version=4)
+    imports = next(cell.source for cell in notebook.cells if cell.cell_type == "code")
+    answers = {}
+    for exercise, code in graded_solutions().items():
+        scope: dict = {}
+        exec(imports.replace("%matplotlib inline", ""), scope)  # noqa: S102 (the teacher's)
+        exec(code, scope)  # noqa: S102
+        answers[exercise] = scope["answer"]
+    return answers
+
+
+def wrong_twin(answer: object) -> object:
+    """A wrong answer of the same form as ``answer``: same kind, same length or norm."""
+    from quatlesson import Quaternion
+
+    nudge = Quaternion.from_axis_angle((1, 2, 3), 0.3)
+    if isinstance(answer, Quaternion):
+        return nudge * answer
+    if isinstance(answer, complex):
+        return answer * cmath.exp(0.3j)
+    if isinstance(answer, tuple) and len(answer) == 2:  # (axis, angle)
+        return (tuple(answer[0]), float(answer[1]) + 7)
+    if isinstance(answer, (int, float)):
+        return float(answer) + 7
+    return tuple(nudge.rotate(tuple(answer)))  # a point: same length, turned
+
+
+def as_json(answer: object) -> dict:
+    """An answer as JSON the hand-out's own Python turns back into the same answer."""
+    from quatlesson import Quaternion
+
+    if isinstance(answer, Quaternion):
+        return {"quaternion": [float(part) for part in answer]}
+    if isinstance(answer, complex):
+        return {"complex": [answer.real, answer.imag]}
+    if isinstance(answer, tuple) and len(answer) == 2:
+        return {"axis_angle": [[float(v) for v in answer[0]], float(answer[1])]}
+    if isinstance(answer, (int, float)):
+        return {"number": float(answer)}
+    return {"point": [float(v) for v in answer]}
+
+
+# Run by the hand-out's own Python: the oracle loop of the issue (every numeric constant of
+# the package's modules, range(-360, 361), simple tuples) and the teacher's right answers
+# with a wrong twin each. It prints, for each graded exercise, how many candidates
+# `check` calls correct and the whole verdict on the right answer and on its twin.
+ORACLE = r"""
+import itertools, json, pkgutil, sys, importlib
+import numpy as np
+import quatlesson
+from quatlesson import Quaternion
+from quatlesson.exercises import check
+
+def answer(data):
+    (kind, value), = data.items()
+    if kind == "quaternion": return Quaternion(*value)
+    if kind == "complex": return complex(*value)
+    if kind == "axis_angle": return (tuple(value[0]), value[1])
+    if kind == "number": return value
+    return tuple(value)
+
+def numeric(value, depth=0):
+    if isinstance(value, (bool, np.bool_)): return []
+    if isinstance(value, (int, float, complex, np.number, Quaternion)): return [value]
+    if isinstance(value, np.ndarray) and value.size <= 4: return [value]
+    if isinstance(value, (tuple, list)) and depth < 2:
+        found = [value] if len(value) <= 4 else []
+        return found + [v for item in value for v in numeric(item, depth + 1)]
+    return []
+
+candidates = list(range(-360, 361))
+candidates += list(itertools.product((-1, 0, 1), repeat=3))
+candidates += [Quaternion(*parts) for parts in itertools.product((-1, 0, 0.5, 1), repeat=4)]
+for module in pkgutil.walk_packages(quatlesson.__path__, "quatlesson."):
+    if module.name.endswith("__main__"): continue
+    for value in vars(importlib.import_module(module.name)).values():
+        candidates += numeric(value)
+
+def verdict(feedback):
+    return [type(feedback).__name__, feedback.correct, feedback.message, feedback.mistake,
+            feedback.answered, str(feedback), feedback._repr_html_()]
+
+given = json.loads(sys.argv[1])
+report = {"package": quatlesson.__file__, "candidates": len(candidates)}
+for exercise, (right, twin) in given.items():
+    right, twin = answer(right), answer(twin)
+    report[exercise] = {
+        "called correct": sum(bool(check(exercise, c).correct) for c in candidates + [right]),
+        "right": verdict(check(exercise, right)),
+        "twin": verdict(check(exercise, twin)),
+    }
+print(json.dumps(report))
+"""
+
+
+def test_no_teachers_test_answer_constant_or_solution_is_shipped(archive, unpacked):
+    shipped = {p.name for p in (unpacked / "tests").glob("test_*.py")}
+    assert shipped == {*make_handout.SHIPPED_TESTS, "test_notebooks_run.py"}
+    for teachers in ("test_checker_truth.py", "test_problem_set.py", "test_exercises.py"):
+        assert teachers not in shipped
+    answer_lines = {
+        line.strip()
+        for code in graded_solutions().values()
+        for line in code.splitlines()
+        if line.strip().startswith("answer =")
+    }
+    assert len(answer_lines) == 14
+    keys = answer_keys()
+    with zipfile.ZipFile(archive) as packed:
+        files = {name: packed.read(name) for name in packed.namelist()}
+    for where, data in files.items():
+        text = data.decode("utf-8", errors="replace")
+        assert not [key for key in keys if re.search(rf"\b{key}\b", text)], where
+        assert not [line for line in answer_lines if line in text], where
+        if where.endswith("solutions.json"):
+            assert json.loads(text) == {}, where
+
+
+def test_the_graded_checkers_are_replaced_and_the_readme_says_so(unpacked):
+    stand_in = (unpacked / "quatlesson/exercises/problem_set.py").read_text(encoding="utf-8")
+    assert "register_graded(" in stand_in and "judge_" not in stand_in
+    assert (unpacked / "quatlesson/exercises/start.py").read_bytes() == (
+        ROOT / "quatlesson/exercises/start.py"
+    ).read_bytes()  # a practice notebook keeps its checkers
+    readme = (unpacked / "README.md").read_text(encoding="utf-8")
+    assert "`09_problem_set` is graded homework" in readme and "{graded" not in readme
+
+
+def test_no_call_in_a_graded_handout_tells_right_from_wrong(unpacked, tmp_path):
+    """The oracle loop of issue 22, run in a fresh venv on the installed hand-out."""
+    from quatlesson.exercises import check as teachers_check
+
+    given = {}
+    for exercise, right in right_answers().items():
+        twin = wrong_twin(right)
+        assert teachers_check(exercise, right).correct, exercise
+        assert not teachers_check(exercise, twin).correct, exercise
+        given[exercise] = [as_json(right), as_json(twin)]
+    python, _ = fresh_venv(tmp_path / "venv")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    env = {**handout_env(unpacked), "HOME": str(tmp_path)}
+    run = subprocess.run(
+        [str(python), "-c", ORACLE, json.dumps(given)],
+        cwd=elsewhere, env=env, capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert run.returncode == 0, run.stderr[-3000:]
+    report = json.loads(run.stdout)
+    assert Path(report["package"]).is_relative_to(unpacked)  # the hand-out's own package
+    assert report["candidates"] > 1000
+    for exercise in given:
+        assert report[exercise]["called correct"] == 0, exercise
+        assert report[exercise]["right"] == report[exercise]["twin"], exercise
+
+
+def test_a_notebook_handed_out_as_practice_keeps_its_checkers(student):
+    files = make_handout.handout_contents(student, practice=[GRADED])
+    name = "quatlesson/exercises/problem_set.py"
+    assert files[name] == (ROOT / name).read_bytes()
+    assert b"no notebook is graded homework" in files["README.md"]
+
+
+def test_grading_a_notebook_that_shares_its_checkers_is_refused(student):
+    with pytest.raises(ValueError, match="basics.*also rotate-2d"):
+        make_handout.handout_contents(student, graded=["05_sample_question"])
+    with pytest.raises(ValueError, match="no notebook '99_nothing'"):
+        make_handout.handout_contents(student, graded=["99_nothing"])

@@ -15,11 +15,11 @@ import os
 import shutil
 import subprocess
 import sys
-import sysconfig
 from pathlib import Path
 
 import pytest
 import yaml
+from fresh_venv import fresh_venv
 
 from quatlesson.course import student_repo
 
@@ -110,15 +110,7 @@ def test_repo2docker_plans_a_conda_build_then_post_build(repo):
 def test_the_package_imports_from_anywhere_once_installed(repo, tmp_path):
     """Non-editable: it works with the repository folder gone and HOME elsewhere."""
     copy = shutil.copytree(repo, tmp_path / "checkout")
-    venv = tmp_path / "venv"
-    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)
-    python = venv / "bin" / "python"
-    site = subprocess.run(
-        [str(python), "-c", "import sysconfig; print(sysconfig.get_path('purelib'))"],
-        capture_output=True, text=True, check=True,
-    ).stdout.strip()  # fmt: skip
-    # The course venv's packages (numpy, pip, setuptools...) after the fresh venv's own.
-    Path(site, "course_venv.pth").write_text(sysconfig.get_path("purelib") + "\n")
+    python, site = fresh_venv(tmp_path / "venv")
     subprocess.run(
         [str(python), "-m", "pip", "install", "--quiet", "--no-deps",
          "--disable-pip-version-check", str(copy)],
@@ -136,3 +128,21 @@ def test_the_package_imports_from_anywhere_once_installed(repo, tmp_path):
     assert where.returncode == 0, where.stderr[-2000:]
     [path] = json.loads(where.stdout)
     assert Path(path).is_relative_to(site), f"imported {path}, not the installed copy"
+
+
+def test_the_problem_set_is_graded_by_default_so_its_answers_stay_out(repo):
+    """Issue 22: the repository holds no checker of a graded notebook, no teacher's test."""
+    stand_in = (repo / "quatlesson/exercises/problem_set.py").read_text(encoding="utf-8")
+    assert "register_graded(" in stand_in and "_ANSWER" not in stand_in
+    assert not (repo / "tests").exists()
+    readme = (repo / "README.md").read_text(encoding="utf-8")
+    assert "`09_problem_set` is graded homework" in readme
+
+
+def test_a_notebook_handed_out_as_practice_keeps_its_checkers(tmp_path):
+    repo = student_repo.write_student_repo(
+        ROOT / "notebooks", tmp_path / "practice", practice=["09_problem_set"]
+    )
+    name = "quatlesson/exercises/problem_set.py"
+    assert (repo / name).read_bytes() == (ROOT / name).read_bytes()
+    assert student_repo.main([str(ROOT / "notebooks"), str(tmp_path / "x"), "--graded", "7"]) == 1

@@ -4,7 +4,9 @@ Used by ``make student-repo``. It writes one folder (``student-repo/`` by defaul
 as a Git repository of its own:
 
 - ``notebooks/``: the student's edition (as ``make student``: no solution, none on request);
-- ``quatlesson/`` and ``pyproject.toml``: the helper package with its checkers;
+- ``quatlesson/`` and ``pyproject.toml``: the helper package with its checkers, less those
+  of the notebooks handed out graded (``--graded``, by default the problem set; see
+  :mod:`quatlesson.course.handing_out`), whose checkers only check an answer's form;
 - ``README.md``: for the student (how to open, answer, check, get a hint, see progress);
 - ``environment.yml``: only what the notebooks need, at the course's pinned versions, and
   nbgitpuller (so the hub's links that pull this repository work); no test, slide or
@@ -17,16 +19,24 @@ as a Git repository of its own:
 repo2docker (Binder, and the image builders of most hubs) reads ``environment.yml`` and
 then runs ``postBuild``. An existing folder is never overwritten: the command refuses.
 
-Usage: python -m quatlesson.course.student_repo notebooks student-repo
+Usage: python -m quatlesson.course.student_repo notebooks student-repo [--graded NAME ...]
+       [--practice NAME ...]
 """
 
 from __future__ import annotations
 
+import argparse
 import shutil
 import sys
 from pathlib import Path
 
 from quatlesson.course.editions import write_student_edition
+from quatlesson.course.handing_out import (
+    add_choice_options,
+    graded_notebooks,
+    readme_for,
+    students_package,
+)
 
 ROOT = Path(__file__).resolve().parents[2]
 # What the notebooks import or need to be shown: pyproject.toml's own dependencies.
@@ -95,10 +105,19 @@ def environment_yml(pins: dict[str, str], python: str = "3.11") -> str:
     )
 
 
-def write_student_repo(source: Path | str, target: Path | str, root: Path = ROOT) -> Path:
+def write_student_repo(
+    source: Path | str,
+    target: Path | str,
+    root: Path = ROOT,
+    graded: list[str] | None = None,
+    practice: list[str] = (),
+) -> Path:
     """Write the class's repository from the teacher's notebooks in ``source`` into ``target``.
 
-    Raises ``FileExistsError`` when ``target`` exists: nothing of a teacher's is overwritten.
+    ``graded`` and ``practice`` name the notebooks handed out graded or as practice (see
+    :func:`quatlesson.course.handing_out.graded_notebooks`: by default the problem set is
+    graded, and its checkers are not in the repository). Raises ``FileExistsError`` when
+    ``target`` exists: nothing of a teacher's is overwritten.
 
     Example
     -------
@@ -115,13 +134,16 @@ def write_student_repo(source: Path | str, target: Path | str, root: Path = ROOT
             "then run the command again"
         )
     write_student_edition(source, target / "notebooks")
-    shutil.copytree(
-        root / "quatlesson", target / "quatlesson", ignore=shutil.ignore_patterns("__pycache__")
-    )
+    names = [path.stem for path in sorted(Path(source).glob("*.ipynb"))]
+    chosen = graded_notebooks(names, graded, practice)
+    for name, data in students_package(target / "notebooks", chosen, root).items():
+        (target / name).parent.mkdir(parents=True, exist_ok=True)
+        (target / name).write_bytes(data)
     shutil.copy(root / "pyproject.toml", target / "pyproject.toml")
     (target / "jupyter").mkdir()
     shutil.copy(root / "jupyter" / "overrides.json", target / "jupyter" / "overrides.json")
-    shutil.copy(README, target / "README.md")
+    readme = readme_for(README.read_text(encoding="utf-8"), chosen)
+    (target / "README.md").write_text(readme, encoding="utf-8")
     pins = pinned_versions(root / "constraints.txt")
     (target / "environment.yml").write_text(environment_yml(pins), encoding="utf-8")
     post_build = target / "postBuild"
@@ -131,12 +153,17 @@ def write_student_repo(source: Path | str, target: Path | str, root: Path = ROOT
 
 
 def main(arguments: list[str] | None = None) -> int:
-    arguments = sys.argv[1:] if arguments is None else arguments
-    if len(arguments) != 2:
-        print(__doc__.split("Usage:")[1].strip(), file=sys.stderr)
-        return 2
+    parser = argparse.ArgumentParser(
+        prog="python -m quatlesson.course.student_repo", description=__doc__.split("\n")[0]
+    )
+    parser.add_argument("source", type=Path, help="the teacher's notebooks")
+    parser.add_argument("target", type=Path, help="the folder to write (must not exist)")
+    add_choice_options(parser)
+    options = parser.parse_args(sys.argv[1:] if arguments is None else arguments)
     try:
-        repo = write_student_repo(arguments[0], arguments[1])
+        repo = write_student_repo(
+            options.source, options.target, graded=options.graded, practice=options.practice
+        )
     except (FileExistsError, FileNotFoundError, ValueError) as error:
         print(f"student-repo: {error}", file=sys.stderr)
         return 1
