@@ -30,8 +30,11 @@ from quatlesson.course.editions import (
     STUB,
     build_learner_edition,
     exercise_cells,
+    foreign_wording,
+    make_edition_notebook,
     read_edition,
     solution_cells,
+    write_student_edition,
 )
 
 SAMPLE = ROOT / "tests" / "data" / "sample_exercises.ipynb"
@@ -271,3 +274,57 @@ def test_a_copy_of_the_teachers_notebooks_elsewhere_is_the_teachers_edition(tmp_
     assert read_edition(tmp_path).exercises == {
         "01_sample": ["rotate-2d", "rotate-point", "sample-question"]
     }
+
+
+# ----- each edition's text is its own -----------------------------------------------------
+
+
+def markdown(text: str, *tags: str) -> dict:
+    return {"cell_type": "markdown", "metadata": {"tags": list(tags)}, "source": text}
+
+
+def test_a_cell_tagged_for_some_editions_is_in_those_only():
+    cells = [
+        markdown("Everyone reads this."),
+        markdown("solution(id) shows its worked solution.", "edition-learner", "edition-teacher"),
+        markdown("Your teacher releases them after the deadline.", "edition-student"),
+    ]
+    for edition, kept in [("learner", [0, 1]), ("student", [0, 2])]:
+        notebook = {"cells": [dict(cell) for cell in cells]}
+        make_edition_notebook(notebook, edition=edition)
+        assert notebook["cells"] == [cells[n] for n in kept], edition
+        assert foreign_wording(notebook, edition) == []
+    untagged = markdown(cells[2]["source"])
+    assert foreign_wording({"cells": [untagged]}, "learner") == [
+        "cell 0 says 'your teacher releases them after the deadline' (meant for the student's)"
+    ]
+
+
+def test_the_old_wording_of_the_teachers_edition_is_caught():
+    said = markdown("Replace the solution by your own code, as in the student version.")
+    assert foreign_wording({"cells": [said]}, "student") == [
+        "cell 0 says 'replace the solution' (meant for the teacher's)",
+        "cell 0 says 'the student version' (meant for no edition)",
+    ]
+
+
+@pytest.fixture(scope="module")
+def student(tmp_path_factory) -> Path:
+    """The student's edition of the course, written once for this module."""
+    folder = tmp_path_factory.mktemp("edition") / "student"
+    write_student_edition(ROOT / "notebooks", folder)
+    return folder
+
+
+@pytest.mark.parametrize("edition", ["learner", "student", "teacher"])
+def test_no_edition_says_what_is_meant_for_another(edition, learn, student):
+    folder = {"learner": learn, "student": student, "teacher": ROOT / "notebooks"}[edition]
+    said = {
+        path.name: foreign_wording(json.loads(path.read_text(encoding="utf-8")), edition)
+        for path in sorted(folder.glob("*.ipynb"))
+    }
+    assert len(said) == len(NOTEBOOKS)
+    assert {name: lines for name, lines in said.items() if lines} == {}, (
+        f"the {edition}'s edition says what is meant for another (see ONE_EDITION_WORDING; "
+        "tag the cell edition-<name> for the editions it is meant for)"
+    )

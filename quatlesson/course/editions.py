@@ -19,7 +19,13 @@
   and that cell's outputs cleared. ``check`` reads ``answer = ...`` as "not answered yet"
   (a verdict, not an error), so Run All goes through every cell. The outputs of the cells
   that show ``progress(...)`` are cleared too: the teacher's copy shows every exercise done.
-  Every other cell, and every other line of the file, is left as it was.
+  Every other cell, and every other line of the file, is left as it was, except:
+
+- **cells for some editions only.** A cell tagged ``edition-teacher``, ``edition-learner``
+  or ``edition-student`` (one tag or more) is in those editions only: each edition's text
+  is its own, e.g. what ``solution(id)`` does. ``notebooks/`` holds every cell, since it is
+  the source. :data:`ONE_EDITION_WORDING` lists wording true in some editions only; a build
+  warns of any left in a cell of another edition (:func:`foreign_wording`).
 
 Each edition folder holds ``.quatlesson/edition.json``, which says which edition it is and
 which exercises each notebook has. The learner's edition also keeps there the worked
@@ -71,6 +77,19 @@ _BEGIN_LINE = re.compile(r"^(?P<indent>\s*)#+\s*BEGIN SOLUTION\s*$")
 _END_LINE = re.compile(r"^\s*#+\s*END SOLUTION\s*$")
 _CHECK_CALL = re.compile(r"""\bcheck\(\s*["'](?P<id>[^"']+)["']""")
 _PROGRESS_CALL = re.compile(r"\bprogress\(")
+EDITION_TAG = "edition-"  # + an edition's name: a cell in that edition only
+
+# Wording true in some editions only, and those editions. A cell saying one of these
+# belongs, by its edition-* tags, to those editions; the tests of the editions and each
+# build check that no other edition says it.
+ONE_EDITION_WORDING = {
+    "replace the solution": ("teacher",),  # only the teacher's cells hold solutions
+    "raise NotImplementedError()": (),  # an old stub: every edition has `answer = ...`
+    "the student version": (),  # an old name: the student's edition
+    "the folder `notebooks/`": ("teacher", "learner"),  # in a hand-out it is the student's
+    "shows its worked solution": ("teacher", "learner"),  # solution(id) shows it
+    "your teacher releases them after the deadline": ("student",),  # solution(id), homework
+}
 
 
 class SolutionMarkerError(ValueError):
@@ -240,12 +259,64 @@ def exercise_cells(notebook: dict) -> dict[str, int]:
     return found
 
 
-def make_edition_notebook(notebook: dict, name: str = "notebook") -> dict[str, str]:
+def editions_of(cell: dict) -> tuple[str, ...]:
+    """The editions a cell is in: those its ``edition-*`` tags name, or every edition.
+
+    Examples
+    --------
+    >>> editions_of({"metadata": {"tags": ["edition-student"]}})
+    ('student',)
+    >>> editions_of({"metadata": {}})
+    ('learner', 'student', 'teacher')
+    """
+    tags = cell.get("metadata", {}).get("tags", [])
+    named = tuple(edition for edition in EDITIONS if EDITION_TAG + edition in tags)
+    return named or EDITIONS
+
+
+def foreign_wording(notebook: dict, edition: str) -> list[str]:
+    """What the cells of ``edition`` say that is meant for other editions only.
+
+    Parameters
+    ----------
+    notebook : dict
+        A notebook as read from its JSON; only the cells of ``edition`` count.
+    edition : str
+        "learner", "student" or "teacher".
+
+    Returns
+    -------
+    list of str
+        One line per cell and phrase of :data:`ONE_EDITION_WORDING` not meant for
+        ``edition``, such as ``cell 3 says 'replace the solution' (meant for the teacher's)``.
+
+    Examples
+    --------
+    >>> cell = {"cell_type": "markdown", "source": "Replace the solution by your code."}
+    >>> foreign_wording({"cells": [cell]}, "learner")
+    ["cell 0 says 'replace the solution' (meant for the teacher's)"]
+    >>> foreign_wording({"cells": [cell]}, "teacher")
+    []
+    """
+    found = []
+    for index, cell in enumerate(notebook.get("cells", [])):
+        text = _source_text(cell).lower()
+        for phrase, editions in ONE_EDITION_WORDING.items():
+            if edition in editions_of(cell) and edition not in editions and phrase.lower() in text:
+                meant = " and ".join(f"the {name}'s" for name in editions) or "no edition"
+                found.append(f"cell {index} says {phrase!r} (meant for {meant})")
+    return found
+
+
+def make_edition_notebook(
+    notebook: dict, name: str = "notebook", edition: str = "student"
+) -> dict[str, str]:
     """Make a notebook (a dict as read from its JSON) into its learner's or student's edition.
 
-    In place: each solution cell gets the stub, no outputs and no execution count, and so
-    does the output of each cell calling ``progress(``. Returns the solutions taken out,
-    {exercise id: solution code}. ``name`` is used in error messages.
+    In place: the cells tagged for other editions only are dropped (see
+    :func:`editions_of`); each solution cell gets the stub, no outputs and no execution
+    count, and so does the output of each cell calling ``progress(``. Returns the solutions
+    taken out, {exercise id: solution code}. ``name`` is used in error messages.
 
     Raises
     ------
@@ -268,6 +339,8 @@ def make_edition_notebook(notebook: dict, name: str = "notebook") -> dict[str, s
     >>> cell["outputs"], cell["execution_count"]
     ([], None)
     """
+    if any(edition not in editions_of(cell) for cell in notebook.get("cells", [])):
+        notebook["cells"] = [cell for cell in notebook["cells"] if edition in editions_of(cell)]
     solutions = {}
     for index, cell, source in _code_cells(notebook):
         if has_solution(source):
@@ -292,8 +365,10 @@ def make_edition_notebook(notebook: dict, name: str = "notebook") -> dict[str, s
     return solutions
 
 
-def edition_text(text: str, name: str = "notebook") -> tuple[str, dict[str, str]]:
-    """The edition of a notebook file's text, in the same JSON layout, and its solutions.
+def edition_text(
+    text: str, name: str = "notebook", edition: str = "student"
+) -> tuple[str, dict[str, str]]:
+    """The ``edition`` of a notebook file's text, in the same JSON layout, and its solutions.
 
     A notebook with nothing to change comes back exactly as it was.
 
@@ -305,7 +380,7 @@ def edition_text(text: str, name: str = "notebook") -> tuple[str, dict[str, str]
     """
     notebook = _parse(text, name)
     original = json.dumps(notebook)
-    solutions = make_edition_notebook(notebook, name)
+    solutions = make_edition_notebook(notebook, name, edition)
     if json.dumps(notebook) == original:
         return text, solutions
     return _dump_like(notebook, text), solutions
@@ -358,15 +433,17 @@ def cells_digest(text: str) -> str | None:
 
 @dataclass(frozen=True)
 class EditionNotebook:
-    """One notebook's edition: its file text, its solutions, its exercise ids in order."""
+    """One notebook's edition: its file text, its solutions, its exercise ids in order, and
+    the wording in it meant for other editions (:func:`foreign_wording`)."""
 
     text: str
     solutions: dict[str, str]
     exercises: list[str]
+    foreign_wording: list[str]
 
 
-def read_course(source_dir: Path | str) -> dict[str, EditionNotebook]:
-    """The edition of every ``*.ipynb`` in ``source_dir``, by file name, all checked first.
+def read_course(source_dir: Path | str, edition: str = "student") -> dict[str, EditionNotebook]:
+    """The ``edition`` of every ``*.ipynb`` in ``source_dir``, by file name, all checked first.
 
     Examples
     --------
@@ -380,10 +457,17 @@ def read_course(source_dir: Path | str) -> dict[str, EditionNotebook]:
         raise FileNotFoundError(f"no folder of notebooks at {source_dir}")
     course = {}
     for path in sorted(source_dir.glob("*.ipynb")):
-        text, solutions = edition_text(path.read_text(encoding="utf-8"), str(path))
-        exercises = list(exercise_cells(_parse(text, str(path))))
-        course[path.name] = EditionNotebook(text, solutions, exercises)
+        text, solutions = edition_text(path.read_text(encoding="utf-8"), str(path), edition)
+        notebook = _parse(text, str(path))
+        exercises = list(exercise_cells(notebook))
+        wording = [f"{path.name}: {line}" for line in foreign_wording(notebook, edition)]
+        course[path.name] = EditionNotebook(text, solutions, exercises, wording)
     return course
+
+
+def _warnings(course: dict[str, EditionNotebook]) -> list[str]:
+    """One line per cell of the edition that says what is meant for another edition."""
+    return [f"warning: {line}" for notebook in course.values() for line in notebook.foreign_wording]
 
 
 def _exercise_map(course: dict[str, EditionNotebook]) -> dict[str, list[str]]:
@@ -418,7 +502,8 @@ def write_student_edition(source_dir: Path | str, target_dir: Path | str) -> lis
 
     Every notebook is checked before anything is written, so a marker error leaves the
     target folder as it was. The target is rewritten every time: it is for handing out,
-    not for working in. No solutions are written anywhere.
+    not for working in. No solutions are written anywhere. Wording meant for other
+    editions (:func:`foreign_wording`) is reported on stderr, one line a cell.
 
     Returns
     -------
@@ -433,8 +518,10 @@ def write_student_edition(source_dir: Path | str, target_dir: Path | str) -> lis
     []
     """
     source_dir, target_dir = Path(source_dir), Path(target_dir)
-    course = read_course(source_dir)
+    course = read_course(source_dir, "student")
     _check_target(source_dir, target_dir)
+    for line in _warnings(course):
+        print(line, file=sys.stderr)
     written = []
     for name, notebook in course.items():
         target = target_dir / name
@@ -458,7 +545,8 @@ def build_learner_edition(source_dir: Path | str, target_dir: Path | str) -> lis
     -------
     list of str
         One line for each notebook that needs the learner's attention (a course update
-        written beside their own), then a one-line summary.
+        written beside their own), a warning for each cell that says what is meant for
+        another edition (:func:`foreign_wording`), then a one-line summary.
 
     Examples
     --------
@@ -469,10 +557,10 @@ def build_learner_edition(source_dir: Path | str, target_dir: Path | str) -> lis
     the learner's edition, 0 notebooks (nothing changed)
     """
     source_dir, target_dir = Path(source_dir), Path(target_dir)
-    course = read_course(source_dir)
+    course = read_course(source_dir, "learner")
     _check_target(source_dir, target_dir)
     built = _read_built(target_dir)
-    lines, counts = [], {}
+    lines, counts = _warnings(course), {}
     for name, notebook in course.items():
         what, record, line = _update_one(target_dir, name, notebook.text, built.get(name))
         built[name] = record
