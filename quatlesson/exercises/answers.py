@@ -130,6 +130,30 @@ def _is_real(value: object) -> bool:
     )
 
 
+#: The longest text read as an answer. No number, quaternion or angle of the course is
+#: near it, and refusing longer text up front keeps every reader quick, whatever was typed.
+MAX_TEXT_CHARS = 300
+
+
+def _too_long(answer: object) -> bool:
+    return isinstance(answer, str) and len(answer) > MAX_TEXT_CHARS
+
+
+def too_long(text: str, what: str, example: str) -> Feedback:
+    """The ``Feedback`` for a text answer longer than ``MAX_TEXT_CHARS``, which is not read.
+
+    Examples
+    --------
+    >>> print(too_long("1" * 1000, "a number", "1.5"))
+    ✗ Not yet. An answer of 1,000 characters is too long to read: type a number itself, e.g. 1.5.
+    """
+    return Feedback(
+        False,
+        f"An answer of {len(text):,} characters is too long to read: type {what} itself, "
+        f"e.g. {example}.",
+    )
+
+
 def expected(what: str, example: str, answer: object, why: str = "") -> Feedback:
     """The ``Feedback`` for an answer of the wrong kind: what was expected, what was given.
 
@@ -328,6 +352,8 @@ def read_numbers(answer: object, count: int, what: str, example: str) -> np.ndar
     >>> print(read_numbers([1, 2, 3], 2, "a point (x, y)", "(1, 2)"))
     ✗ Not yet. Expected a point (x, y), e.g. (1, 2); got a list of 3 numbers, not 2 numbers.
     """
+    if _too_long(answer):
+        return too_long(answer, what, example)
     if isinstance(answer, np.ndarray) and answer.dtype.kind in "iuf" and answer.ndim == 1:
         values = [float(v) for v in answer]
     elif isinstance(answer, str) and _numbers_from_text(answer) is not None:
@@ -379,6 +405,8 @@ def read_number(answer: object, what: str = "a number", example: str = "1.5") ->
     >>> print(read_number(float("nan")))
     ✗ Not yet. Expected a number, e.g. 1.5; got NaN (not a number).
     """
+    if _too_long(answer):
+        return too_long(answer, what, example)
     number = parse_number(answer) if isinstance(answer, str) else answer
     if _is_real(number) and math.isfinite(number):
         return float(number)
@@ -488,6 +516,8 @@ def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | 
         if isinstance(values, Feedback):
             return expected(what, _EXAMPLE_QUATERNION, answer, "whose parts are not all finite")
         return Quaternion(*values)
+    if _too_long(answer):
+        return too_long(answer, what, _EXAMPLE_QUATERNION)
     if isinstance(answer, str):
         parsed = parse_quaternion(answer)
         numbers = _numbers_from_text(answer)
@@ -625,6 +655,8 @@ def read_vector3(
                 "xi + yj + zk",
             )
         return read_numbers(list(answer)[1:], 3, what, example)
+    if _too_long(answer):
+        return too_long(answer, what, example)
     if isinstance(answer, str) and _numbers_from_text(answer) is None:
         parsed = parse_quaternion(answer)  # text such as 'j + 2k'
         if parsed is not None:
@@ -691,6 +723,8 @@ def read_point2d(answer: object) -> complex | Feedback:
     (-2+1j)
     """
     what, example = "a point of the plane", "(-1, 3) or the complex number -1 + 3j"
+    if _too_long(answer):
+        return too_long(answer, what, example)
     if isinstance(answer, (complex, np.complexfloating)):
         z = complex(answer)
         if math.isfinite(z.real) and math.isfinite(z.imag):
@@ -848,12 +882,27 @@ def matching_note(rotations: list[tuple[Quaternion, str]], q: Quaternion) -> str
     return None
 
 
+# Matched against the text with its spaces collapsed (see _single_spaced), so each gap is at
+# most one space, " ?": six optional gaps of any length in a row would make the match try
+# every way of sharing out a run of spaces among them, in time growing as the run's length
+# to the fifth power.
 _ANGLE_TEXT = re.compile(
-    r"^\s*(?P<sign>[+-]?)\s*(?P<number>(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)?\s*\*?\s*"
-    r"(?P<pi>pi|π)?\s*(?:/\s*(?P<divisor>\d+(?:\.\d*)?))?\s*"
-    r"(?P<unit>°|deg|degrees?|rad|radians?)?\s*$",
+    r"(?P<sign>[+-]?) ?(?P<number>(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)? ?\*? ?"
+    r"(?P<pi>pi|π)? ?(?:/ ?(?P<divisor>\d+(?:\.\d*)?))? ?"
+    r"(?P<unit>°|deg|degrees?|rad|radians?)?",
     re.IGNORECASE,
 )
+
+
+def _single_spaced(text: str) -> str:
+    """``text`` with no space at either end and each run of spaces (tabs, newlines) one space.
+
+    Examples
+    --------
+    >>> _single_spaced("  pi \t / 2 ")
+    'pi / 2'
+    """
+    return " ".join(text.split())
 
 
 def read_angle(answer: object) -> Angle | Feedback:
@@ -868,6 +917,8 @@ def read_angle(answer: object) -> Angle | Feedback:
     Angle(value=90.0, unit=None)
     """
     what, example = "an angle", "90 (degrees), '90°' or 'pi/2'"
+    if _too_long(answer):
+        return too_long(answer, what, example)
     if isinstance(answer, str):
         return _parse_angle(answer, what, example)
     number = read_number(answer, what, example)
@@ -875,7 +926,8 @@ def read_angle(answer: object) -> Angle | Feedback:
 
 
 def _parse_angle(text: str, what: str, example: str) -> Angle | Feedback:
-    match = _ANGLE_TEXT.match(text.replace("−", "-"))  # the typographic minus, as printed
+    # The typographic minus, as the notebooks print it, is a minus.
+    match = _ANGLE_TEXT.fullmatch(_single_spaced(text.replace("−", "-")))
     if not match or not (match["number"] or match["pi"]):
         return expected(what, example, text, "which does not read as an angle")
     number = float(match["number"]) if match["number"] else 1.0
