@@ -32,10 +32,14 @@ $(LAB_DEFAULTS): jupyter/overrides.json $(STAMP)
 # LAB_ARGS adds JupyterLab options, e.g. make lab LAB_ARGS=--port=9999
 # jupyter/learner/ switches the live slides off here: a deck a teacher left running is
 # saved in the user's Jupyter settings and would otherwise reopen in the learner's page.
+# The address printed (and opened) is 00_start_here.ipynb's own, with the token; the page's
+# layout is the course's own, kept in learn/.quatlesson/workspaces, not another project's.
 LEARNER_CONFIG := JUPYTER_CONFIG_PATH=$(CURDIR)/jupyter/learner$(if $(JUPYTER_CONFIG_PATH),:$(JUPYTER_CONFIG_PATH))
 lab: $(STAMP) $(LAB_DEFAULTS)
 	$(BIN)/python -m quatlesson.course.editions learner notebooks learn
-	$(RUN) $(LEARNER_CONFIG) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) learn/00_start_here.ipynb
+	$(RUN) $(LEARNER_CONFIG) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) \
+	  --ServerApp.root_dir=learn --LabApp.default_url=/lab/tree/00_start_here.ipynb \
+	  --LabApp.workspaces_dir=learn/.quatlesson/workspaces $(LAB_ARGS)
 
 # The teacher's edition: notebooks/ itself, with the solutions.
 teach: $(STAMP) $(LAB_DEFAULTS)

@@ -3,8 +3,9 @@
 The test runs the README's command (on a free port, so it never meets a teacher's own
 server) in a fresh copy of the repository, reads the address with its token from the
 server's log as a user would, asks the server for notebook 00, and stops it.
-`make lab` opens the learner's edition (learn/, built on the first run); a second
-`make lab` keeps what the learner changed. `make teach` opens notebooks/.
+`make lab` opens the learner's edition (learn/, built on the first run), its address
+being notebook 00's own page (not the Launcher); a second `make lab` keeps what the learner
+changed. `make teach` opens notebooks/.
 
 Written for a busy machine, with other tests running at once (make test runs two pytest
 workers, and the browser tests start servers and kernels of their own): each test works in
@@ -27,7 +28,9 @@ import urllib.request
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-ADDRESS = re.compile(r"http://127\.0\.0\.1:(\d+)/lab\?token=([0-9a-f]+)")
+# The address a server prints: JupyterLab's page, or (make lab) notebook 00's page in it.
+ADDRESS = re.compile(r"http://127\.0\.0\.1:(\d+)/lab(?:/tree/[^?\s]+)?\?token=([0-9a-f]+)")
+START_PAGE = "/lab/tree/00_start_here.ipynb?token="
 
 
 def free_port() -> int:
@@ -168,6 +171,7 @@ def test_make_lab_serves_the_learners_edition_on_localhost_with_a_token(tmp_path
     server, port, token = start("lab", clone, log)
     try:
         base = f"http://127.0.0.1:{port}"
+        assert f"{base}{START_PAGE}{token}" in log.read_text()  # the address to click
         notebook = get_json(f"{base}/api/contents/00_start_here.ipynb?content=0&token={token}")
         assert notebook["type"] == "notebook"
         page_url = f"{base}/lab/tree/00_start_here.ipynb?token={token}"
