@@ -94,22 +94,27 @@ def package_folder() -> Path:
 
 def readable_folders() -> list[Path]:
     """Besides the system's, the folders the kernel may read: the Python (its installation
-    and the venv) and the course's package.
+    and the venv).
 
     Examples
     --------
     >>> Path(sys.prefix).resolve() in readable_folders()
     True
     """
-    folders = [Path(sys.base_prefix), Path(sys.prefix), package_folder()]
-    return list(dict.fromkeys(folder.resolve() for folder in folders))
+    return list(dict.fromkeys(Path(folder).resolve() for folder in (sys.base_prefix, sys.prefix)))
 
 
 def sandbox_command(
-    scratch: Path, command: list[str], environment: dict[str, str] | None = None
+    scratch: Path,
+    command: list[str],
+    environment: dict[str, str] | None = None,
+    package: Path | None = None,
 ) -> list[str]:
     """The command line that runs ``command`` inside the sandbox, in ``scratch``, with the
     variables of ``environment`` set there (over those it is started with).
+
+    The course's package is seen where it is installed: ``package`` (a copy as students
+    get it, without the answers of graded notebooks) or, without one, the package itself.
 
     Examples
     --------
@@ -129,10 +134,36 @@ def sandbox_command(
     arguments += ["--dev", "/dev", "--proc", "/proc", "--tmpfs", "/tmp", "--tmpfs", "/dev/shm"]
     for folder in readable_folders():
         arguments += ["--ro-bind", str(folder), str(folder)]
+    arguments += ["--ro-bind", str(package or package_folder()), str(package_folder())]
     arguments += ["--bind", str(scratch), str(scratch), "--chdir", str(scratch)]
     for name, value in (environment or {}).items():
         arguments += ["--setenv", name, value]
     return arguments + ["--", *command]
+
+
+def write_students_package(folder: Path, graded: list[str], notebooks: Path) -> Path:
+    """Write into ``folder`` the package as students get it when the ``graded`` notebooks
+    (of the teacher's ``notebooks``) are handed out graded: their checkers replaced by ones
+    that only check an answer's form (:mod:`quatlesson.course.handing_out`). The kernels
+    import this copy, so no answer of a graded notebook is within their reach.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from quatlesson.course.grade_submissions import REPOSITORY_NOTEBOOKS
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     copy = write_students_package(Path(folder), ["09_problem_set"], REPOSITORY_NOTEBOOKS)
+    ...     "_ANSWER =" in (copy / "exercises" / "problem_set.py").read_text()
+    False
+    """
+    from quatlesson.course.handing_out import PACKAGE, students_package
+
+    root = package_folder().parent
+    for name, content in students_package(notebooks, graded, root).items():
+        path = folder / Path(name).relative_to(PACKAGE)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(content)
+    return folder
 
 
 def have_bwrap() -> bool:
@@ -170,14 +201,14 @@ print(json.dumps(seen))
 def entries_to_hide(hidden: list[Path], most: int = 50) -> list[Path]:
     """What the sandbox must not show of the ``hidden`` folders: their entries (at most
     ``most`` of each), less those on the way to a folder the kernel may read (a Python
-    installed in the home folder, say).
+    installed in the home folder, say, or the package in the repository).
 
     Examples
     --------
     >>> Path(sys.prefix) in entries_to_hide([Path(sys.prefix).parent])
     False
     """
-    readable = readable_folders()
+    readable = [*readable_folders(), package_folder()]
     found = []
     for folder in hidden:
         try:
