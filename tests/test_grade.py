@@ -10,29 +10,26 @@ files that are no notebook at all.
 
 from __future__ import annotations
 
-import csv
 import html
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import grading_helpers
 import pytest
+from grading_helpers import REPOSITORY, SOLUTION, code_cell, grade_with_make, small_notebook, write
 
 from quatlesson.course.grade_probe import plain_data, read_answer_json
 from quatlesson.course.grade_report import output_folder
 from quatlesson.course.grade_submissions import find_submissions, read_code_cells
 from quatlesson.exercises import check
 
-REPOSITORY = Path(__file__).resolve().parents[1]
 NOTEBOOK = "04_composing_rotations.ipynb"
 EXERCISES = ["compose", "undo-composition", "composed-axis-angle"]
 RIGHT_ORDER, WRONG_ORDER = "answer = q_y * q_x", "answer = q_x * q_y"
-# Short, so the endless loop does not hold the tests up.
-GRADE_ARGS = "--cell-seconds=10 --notebook-seconds=60 --output-mb=5"
 # One worker runs this module (make test runs pytest-xdist): the class is graded once,
 # not once on each worker that takes one of its tests.
 pytestmark = pytest.mark.xdist_group("test_grade")
@@ -42,7 +39,7 @@ pytestmark = pytest.mark.xdist_group("test_grade")
 
 
 def teacher_notebook() -> dict:
-    return json.loads((REPOSITORY / "notebooks" / NOTEBOOK).read_text(encoding="utf-8"))
+    return grading_helpers.teacher_notebook(NOTEBOOK)
 
 
 def student_edition(folder: Path) -> Path:
@@ -58,20 +55,6 @@ def student_edition(folder: Path) -> Path:
         ["make", "student", "STAMP="], cwd=tree, check=True, capture_output=True, timeout=300
     )
     return tree / "student" / NOTEBOOK
-
-
-def code_cell(source: str) -> dict:
-    return {"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
-            "source": source}  # fmt: skip
-
-
-def small_notebook(*sources: str) -> dict:
-    return {
-        "cells": [code_cell(source) for source in sources],
-        "metadata": {},
-        "nbformat": 4,
-        "nbformat_minor": 5,
-    }
 
 
 SETUP = (
@@ -107,7 +90,6 @@ def tampering(student: dict, teacher: dict) -> dict:
     return notebook
 
 
-SOLUTION = re.compile(r"### BEGIN SOLUTION\n.*?### END SOLUTION\n", re.DOTALL)
 OLD_STUB = "# YOUR CODE HERE\nraise NotImplementedError()\n"
 
 
@@ -119,10 +101,6 @@ def old_student_form(teacher: dict) -> dict:
         source = "".join(cell["source"]) if isinstance(cell["source"], list) else cell["source"]
         cell["source"] = SOLUTION.sub(OLD_STUB, source)
     return notebook
-
-
-def write(path: Path, notebook: dict) -> None:
-    path.write_text(json.dumps(notebook, indent=1), encoding="utf-8")
 
 
 def build_class(folder: Path, student: Path) -> Path:
@@ -161,17 +139,8 @@ def graded(tmp_path_factory):
     """The class folder, graded once by `make grade`: (submissions, rows, report, output)."""
     folder = tmp_path_factory.mktemp("class")
     submissions = build_class(folder, student_edition(folder))
-    grades = folder / "grades"
-    done = subprocess.run(
-        ["make", "-C", str(REPOSITORY), "grade", f"SUBMISSIONS={submissions}",
-         f"GRADES={grades}", f"GRADE_ARGS={GRADE_ARGS}", "STAMP="],
-        capture_output=True, text=True, timeout=600,
-    )  # fmt: skip
-    assert done.returncode == 0, done.stderr[-3000:]
-    with (grades / "grades.csv").open(encoding="utf-8") as file:
-        rows = {row["student"]: row for row in csv.DictReader(file)}
-    report = (grades / "report.html").read_text(encoding="utf-8")
-    return submissions, rows, report, done.stdout + done.stderr
+    rows, report, output = grade_with_make(submissions, folder / "grades")
+    return submissions, rows, report, output
 
 
 def marks(row: dict) -> list[int]:
@@ -186,7 +155,7 @@ def test_the_csv_has_a_row_per_student_and_a_column_per_exercise(graded):
     names = {"right", "partly", "blank", "blank-old", "tampering", "loop", "flood", "memory",
              "crash", "deleter", "liar", "corrupt", "empty", "essay"}  # fmt: skip
     assert set(rows) == names
-    assert list(rows["right"]) == ["student", *EXERCISES, "total", "notes"]
+    assert list(rows["right"]) == ["student", *EXERCISES, "total", "notes", "flags"]
 
 
 def test_the_teachers_edition_scores_full_marks(graded):

@@ -29,14 +29,19 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from quatlesson.course.grade_probe import ANSWER_MIME, probe_code
+from quatlesson.course.grade_probe import (
+    ANSWER_MIME,
+    CORRECT_MARK,
+    FLAGS_MIME,
+    read_flags_json,
+    recorder_code,
+    recording_code,
+    tampering_probe_code,
+)
 from quatlesson.course.grade_submissions import exercise_calls
 from quatlesson.course.limited_kernel import OUTPUT_CUT
 
 KERNEL_NAME = "quatlesson-grader"
-
-#: What the grader records when the probe sent no answer (the notebook broke the probe).
-NOTHING_SENT = json.dumps({"type": "other", "description": "no answer sent by the kernel"})
 
 #: The only variables of the teacher's environment the kernel gets.
 KEPT_ENVIRONMENT = ("PATH", "HOME", "LANG", "LC_ALL", "LC_CTYPE", "TZ")
@@ -56,14 +61,44 @@ class Limits:
 
 @dataclass
 class Run:
-    """What running one notebook gave: per exercise id, the probe's JSON or the error its
-    cell raised; the notes on what went wrong; how long it took."""
+    """What running one notebook gave: per exercise id, the JSON of the answer recorded or
+    the error its cell raised, and the exercises whose ``check`` call never ran; the notes
+    on what went wrong; how long it took; for each code cell run, whether it printed the
+    course's ✓; and the flags for the teacher (what the notebook changed of the checking).
+    """
 
     answers: dict[str, str] = field(default_factory=dict)
     errors: dict[str, str] = field(default_factory=dict)
+    not_reached: set[str] = field(default_factory=set)
     notes: list[str] = field(default_factory=list)
     stopped: str = ""
     seconds: float = 0.0
+    ticked: list[bool] = field(default_factory=list)
+    flags: list[str] = field(default_factory=list)
+
+    def record(self, exercise_ids: list[str], error: str, answers: dict[str, str]) -> None:
+        """Keep what one exercise cell gave, for each of its exercises: the error the cell
+        raised; else the answer recorded (the last one recorded in the notebook counts);
+        else, when none was ever recorded, that its ``check`` call did not run.
+
+        Examples
+        --------
+        >>> run = Run()
+        >>> run.record(["compose"], "", {"compose": "1"})
+        >>> run.record(["compose", "undo-composition"], "", {})  # if False: check(...)
+        >>> run.answers, run.not_reached
+        ({'compose': '1'}, {'undo-composition'})
+        """
+        for id in exercise_ids:
+            self.not_reached.discard(id)
+            if error:
+                self.answers.pop(id, None)
+                self.errors[id] = error
+            elif id in answers:
+                self.errors.pop(id, None)
+                self.answers[id] = answers[id]
+            elif id not in self.answers and id not in self.errors:
+                self.not_reached.add(id)
 
 
 class Stopped(Exception):
@@ -141,26 +176,43 @@ def run_notebook(path: Path, cells: list[str], limits: Limits, spec_folder: Path
 
 
 def _run_cells(client, manager, cells, limits: Limits, run: Run, started: float) -> None:
+    """The grader's recorder first, then each cell with its answers recorded, then the
+    grader's look at what the notebook changed (:mod:`quatlesson.course.grade_probe`)."""
     budget = _OutputBudget(limits.output_mb)
-    notebook_deadline = started + limits.notebook_seconds
-    for number, code in enumerate(cells, start=1):
-        where = f"code cell {number}"
-        deadline = min(time.monotonic() + limits.cell_seconds, notebook_deadline)
-        try:
-            error, _ = _execute(client, manager, code, deadline, budget)
-            calls = exercise_calls(code)
-            for id, argument in calls:
-                # The last cell of an exercise counts, as the last one run in the notebook.
-                run.answers.pop(id, None), run.errors.pop(id, None)
-                if error:
-                    run.errors[id] = error
-                    continue
-                _, answer = _execute(client, manager, probe_code(argument), deadline, budget)
-                run.answers[id] = answer if isinstance(answer, str) else NOTHING_SENT
-            if error and not calls:
-                run.notes.append(f"{where}: {error}")
-        except Stopped as reason:
-            raise Stopped(f"stopped at {where}: {reason}") from None
+    where = "the grader's first cell"
+    try:
+        setup = _execute(client, manager, recorder_code(), _deadline(limits, started), budget)
+        if setup.error:
+            run.notes.append(f"the grader's recorder did not start: {setup.error}")
+        for number, code in enumerate(cells, start=1):
+            where = f"code cell {number}"
+            deadline = _deadline(limits, started)
+            output = _execute(client, manager, recording_code(code), deadline, budget)
+            exercise_ids = list(dict.fromkeys(id for id, _ in exercise_calls(code)))
+            run.record(exercise_ids, output.error, output.answers)
+            run.ticked.append(output.ticked)
+            if output.error and not exercise_ids:
+                run.notes.append(f"{where}: {output.error}")
+        where = "the grader's last cell"
+        deadline = _deadline(limits, started)
+        run.flags += _execute(client, manager, tampering_probe_code(), deadline, budget).flags
+    except Stopped as reason:
+        raise Stopped(f"stopped at {where}: {reason}") from None
+
+
+def _deadline(limits: Limits, started: float) -> float:
+    """When the next cell must be done by: its own time limit, or the notebook's."""
+    return min(time.monotonic() + limits.cell_seconds, started + limits.notebook_seconds)
+
+
+@dataclass
+class _CellOutput:
+    """What the kernel sent while it ran one cell, of what the grader reads."""
+
+    error: str = ""
+    answers: dict[str, str] = field(default_factory=dict)
+    flags: list[str] = field(default_factory=list)
+    ticked: bool = False
 
 
 class _OutputBudget:
@@ -185,10 +237,12 @@ def _texts(content: dict) -> list[str]:
     return [text for text in texts if isinstance(text, str)]
 
 
-def _execute(client, manager, code: str, deadline: float, budget: _OutputBudget):
-    """Run ``code``; return (its error as "Name: message" or "", the probe's JSON or None)."""
+def _execute(client, manager, code: str, deadline: float, budget: _OutputBudget) -> _CellOutput:
+    """Run ``code``; return its error (as "Name: message", or ""), the answers the recorder
+    sent (JSON, by exercise id), the flags the grader's probe sent, and whether it printed
+    the course's ✓."""
     message_id = client.execute(code, allow_stdin=False)
-    error, answer = "", None
+    output = _CellOutput()
     while True:
         left = deadline - time.monotonic()
         if left <= 0:
@@ -205,10 +259,25 @@ def _execute(client, manager, code: str, deadline: float, budget: _OutputBudget)
         budget.spend(content)
         if kind == "stream" and OUTPUT_CUT in content.get("text", ""):
             budget.exhausted()
-        if kind == "error":
-            error = f"{content.get('ename', 'Error')}: {content.get('evalue', '')}"
-            error = error.removesuffix(": ")[:300]
-        elif kind == "display_data" and ANSWER_MIME in content.get("data", {}):
-            answer = content["data"][ANSWER_MIME]
-        elif kind == "status" and content.get("execution_state") == "idle":
-            return error, answer
+        if kind == "status" and content.get("execution_state") == "idle":
+            return output
+        _keep(output, kind, content)
+
+
+def _keep(output: _CellOutput, kind: str, content: dict) -> None:
+    """Keep from one message what the grader reads. The kernel is the student's: any part
+    of the message may be of any type."""
+    if kind == "error":
+        error = f"{content.get('ename', 'Error')}: {content.get('evalue', '')}"
+        output.error = error.removesuffix(": ")[:300]
+    output.ticked = output.ticked or any(CORRECT_MARK in text for text in _texts(content))
+    data = content.get("data")
+    if kind != "display_data" or not isinstance(data, dict):
+        return
+    if isinstance(data.get(FLAGS_MIME), str):
+        output.flags += read_flags_json(data[FLAGS_MIME])
+    metadata = content.get("metadata")
+    about = metadata.get(ANSWER_MIME) if isinstance(metadata, dict) else None
+    exercise = about.get("exercise") if isinstance(about, dict) else None
+    if isinstance(exercise, str) and isinstance(data.get(ANSWER_MIME), str):
+        output.answers[exercise] = data[ANSWER_MIME]

@@ -2,10 +2,14 @@
 
 A folder of submissions is either flat (``alice.ipynb``, ``bob.ipynb``: a student is a
 file's stem) or nbgrader's layout, ``submitted/<student>/<assignment>/*.ipynb`` (a student
-is the folder's name). An exercise cell is a code cell that calls
-``check("<id>", answer)``; the exercises a notebook should have are those of the teacher's
-notebook it is a copy of (the one with the same file name, or else the one with which it
-shares the most exercises), so a deleted exercise cell still counts, as 0.
+is the folder's name). A file is opened only if it is a regular file: a link, a named pipe
+or a device gets a row saying so, and so does a file or folder that cannot be read.
+
+An exercise cell is a code cell that calls ``check("<id>", answer)``, found in the cell's
+syntax tree (so comments, layout and ``print(check(...))`` change nothing); the exercises a
+notebook should have are those of the teacher's notebook it is a copy of (the one with the
+same file name, or else the one with which it shares the most exercises), so a deleted
+exercise cell still counts, as 0.
 
 Examples
 --------
@@ -15,8 +19,11 @@ Examples
 
 from __future__ import annotations
 
+import ast
 import json
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,10 +33,8 @@ MAX_NOTEBOOK_BYTES = 50 * 1024 * 1024
 #: Files that nbgrader and Jupyter put beside submissions, which are not submissions.
 NOT_SUBMISSIONS = {"timestamp.txt", ".ipynb_checkpoints", ".DS_Store"}
 
-_CHECK_CALL = re.compile(
-    r"^\s*check\(\s*(?P<quote>[\"'])(?P<id>[\w.-]+)(?P=quote)\s*,\s*(?P<argument>.+?)\s*\)\s*$",
-    re.MULTILINE,
-)
+#: What a submission that is a link gets, instead of being read.
+A_LINK = "a link, not a notebook: hand in the notebook itself"
 
 
 class NotANotebook(ValueError):
@@ -38,10 +43,11 @@ class NotANotebook(ValueError):
 
 @dataclass(frozen=True)
 class Submission:
-    """One submitted file: whose it is, and where."""
+    """One submitted file: whose it is, where, and why it could not be found, if so."""
 
     student: str
     path: Path
+    problem: str = ""
 
 
 # ----- finding them ------------------------------------------------------------------------
@@ -68,18 +74,54 @@ def find_submissions(folder: Path) -> list[Submission]:
         )
     if folder.name != "submitted" and (folder / "submitted").is_dir():
         return find_submissions(folder / "submitted")  # an nbgrader course folder
+    try:
+        entries = _entries(folder)
+    except OSError as error:
+        raise FileNotFoundError(
+            f"the folder of submissions {folder} could not be read ({_reason(error)})"
+        ) from None
     found = []
-    for entry in sorted(folder.iterdir()):
-        if entry.name in NOT_SUBMISSIONS or entry.name.startswith("."):
-            continue
-        if entry.is_dir():  # nbgrader: <student>/<assignment>/*.ipynb, or <student>/*.ipynb
-            notebooks = sorted(entry.glob("*.ipynb")) + sorted(entry.glob("*/*.ipynb"))
-            found += [Submission(entry.name, path) for path in notebooks] or [
-                Submission(entry.name, entry)
-            ]
+    for entry in entries:
+        if _is_folder(entry):  # nbgrader: <student>/<assignment>/*.ipynb, or <student>/*.ipynb
+            found += _student_folder(Path(entry.path))
         else:
-            found.append(Submission(entry.stem, entry))
+            found.append(Submission(Path(entry.name).stem, Path(entry.path)))
     return found
+
+
+def _entries(folder: Path) -> list[os.DirEntry]:
+    """The entries of ``folder`` that may be submissions, in name order."""
+    with os.scandir(folder) as scanned:
+        entries = [entry for entry in scanned if entry.name not in NOT_SUBMISSIONS]
+    return sorted((e for e in entries if not e.name.startswith(".")), key=lambda e: e.name)
+
+
+def _is_folder(entry: os.DirEntry) -> bool:
+    """A real folder: a link to one is not followed (it is a submission, refused as a link)."""
+    try:
+        return entry.is_dir(follow_symlinks=False)
+    except OSError:
+        return False
+
+
+def _student_folder(folder: Path) -> list[Submission]:
+    """The notebooks of one student's folder and of its assignment folders; the folder
+    itself (which then gets a row saying why) when it has none or cannot be read."""
+    try:
+        entries = _entries(folder)
+        notebooks = [Path(e.path) for e in entries if e.name.endswith(".ipynb")]
+        for assignment in (Path(e.path) for e in entries if _is_folder(e)):
+            notebooks += [Path(e.path) for e in _entries(assignment) if e.name.endswith(".ipynb")]
+    except OSError as error:
+        problem = f"this folder could not be read ({_reason(error)})"
+        return [Submission(folder.name, folder, problem)]
+    found = [Submission(folder.name, path) for path in notebooks]
+    return found or [Submission(folder.name, folder)]  # its row says it has no notebook
+
+
+def _reason(error: OSError) -> str:
+    """What went wrong, in the system's words (``Permission denied``)."""
+    return error.strerror or type(error).__name__
 
 
 # ----- reading one -------------------------------------------------------------------------
@@ -101,14 +143,8 @@ def read_code_cells(path: Path) -> list[str]:
     ...
     quatlesson.course.grade_submissions.NotANotebook: not a notebook: not valid JSON (line 1)
     """
-    if path.is_dir():
-        raise NotANotebook("no notebook (.ipynb) in this folder")
-    if path.suffix != ".ipynb":
-        raise NotANotebook(f"not a notebook: a {path.suffix or 'plain'} file, not .ipynb")
-    if path.stat().st_size > MAX_NOTEBOOK_BYTES:
-        raise NotANotebook(f"not read: larger than {MAX_NOTEBOOK_BYTES // 2**20} MB")
     try:
-        notebook = json.loads(path.read_bytes().decode("utf-8"))
+        notebook = json.loads(read_notebook_bytes(path).decode("utf-8"))
     except UnicodeDecodeError:
         raise NotANotebook("not a notebook: not text (UTF-8)") from None
     except json.JSONDecodeError as error:
@@ -123,6 +159,69 @@ def read_code_cells(path: Path) -> list[str]:
     return [_source(cell) for cell in cells if isinstance(cell, dict) and _is_code(cell)]
 
 
+def read_notebook_bytes(path: Path) -> bytes:
+    """The bytes of the submitted file at ``path``, read only if it is a regular file.
+
+    A link (even to a notebook), a folder, a named pipe or a device is not opened for
+    reading, and a file larger than ``MAX_NOTEBOOK_BYTES`` is not read to its end. Raises
+    :class:`NotANotebook`, saying what the file is or what went wrong (never ``OSError``).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     link = Path(folder) / "x.ipynb"
+    ...     link.symlink_to("/dev/zero")
+    ...     try:
+    ...         read_notebook_bytes(link)
+    ...     except NotANotebook as problem:
+    ...         print(problem)
+    a link, not a notebook: hand in the notebook itself
+    """
+    try:
+        return _read_regular_file(path)
+    except OSError as error:
+        raise NotANotebook(f"not read: {_reason(error)}") from None
+
+
+def _read_regular_file(path: Path) -> bytes:
+    _refuse_unless_regular(path, os.lstat(path).st_mode)  # what it is, before opening it
+    # Not following a link, and not waiting for a writer if it became a pipe meanwhile.
+    flags = os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC
+    descriptor = os.open(path, flags)
+    try:
+        _refuse_unless_regular(path, os.fstat(descriptor).st_mode)  # what was opened
+        content = _read_at_most(descriptor, MAX_NOTEBOOK_BYTES + 1)
+    finally:
+        os.close(descriptor)
+    if len(content) > MAX_NOTEBOOK_BYTES:
+        raise NotANotebook(f"not read: larger than {MAX_NOTEBOOK_BYTES // 2**20} MB")
+    return content
+
+
+def _refuse_unless_regular(path: Path, mode: int) -> None:
+    if stat.S_ISLNK(mode):
+        raise NotANotebook(A_LINK)
+    if stat.S_ISDIR(mode):
+        raise NotANotebook("no notebook (.ipynb) in this folder")
+    if path.suffix != ".ipynb":
+        raise NotANotebook(f"not a notebook: a {path.suffix or 'plain'} file, not .ipynb")
+    if not stat.S_ISREG(mode):
+        kind = "a named pipe" if stat.S_ISFIFO(mode) else "a device or socket"
+        raise NotANotebook(f"not a notebook: {kind}, not a file")
+
+
+def _read_at_most(descriptor: int, size: int) -> bytes:
+    chunks, left = [], size
+    while left > 0:
+        chunk = os.read(descriptor, min(left, 1 << 20))
+        if not chunk:
+            break
+        chunks.append(chunk)
+        left -= len(chunk)
+    return b"".join(chunks)
+
+
 def _is_code(cell: dict) -> bool:
     return cell.get("cell_type") == "code"
 
@@ -134,17 +233,91 @@ def _source(cell: dict) -> str:
     return source if isinstance(source, str) else ""
 
 
-def exercise_calls(code: str) -> list[tuple[str, str]]:
-    """The ``(exercise id, argument)`` of each ``check("<id>", argument)`` line of a cell.
+@dataclass(frozen=True)
+class CheckCall:
+    """One ``check("<id>", answer)`` call of a cell: the exercise id, the answer's source,
+    and where the answer is, as offsets ``start`` and ``end`` in the cell's UTF-8 bytes."""
+
+    exercise_id: str
+    answer: str
+    start: int
+    end: int
+
+
+def check_calls(code: str) -> list[CheckCall]:
+    """Every call of ``check`` in ``code`` whose exercise id is written out as text, in the
+    order of the code.
+
+    Read from the cell's syntax tree, so a comment, a ``;``, ``print(check(...))``,
+    ``x = check(...)``, keyword arguments and any layout are all the same call. A cell that
+    is not valid Python has none (it raises an error when run anyway).
 
     Examples
     --------
-    >>> exercise_calls("check('compose', q_y * q_x)")
+    >>> call, = check_calls('print(check(exercise_id="compose", answer=q))  # done')
+    >>> call.exercise_id, call.answer, call.start, call.end
+    ('compose', 'q', 42, 43)
+    >>> check_calls("check(name, 1)"), check_calls("check('compose', ")
+    ([], [])
+    """
+    try:
+        tree = ast.parse(code)
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
+        return []  # ValueError: a null character; RecursionError: nested too deep
+    source = code.encode("utf-8", "surrogatepass")
+    starts = _line_starts(source)
+    found = [_check_call(node, source, starts) for node in ast.walk(tree) if _is_check(node)]
+    return sorted((call for call in found if call is not None), key=lambda call: call.start)
+
+
+def exercise_calls(code: str) -> list[tuple[str, str]]:
+    """The ``(exercise id, answer's source)`` of each ``check("<id>", answer)`` of a cell.
+
+    Examples
+    --------
+    >>> exercise_calls("check('compose', q_y * q_x)  # my answer")
     [('compose', 'q_y * q_x')]
     >>> exercise_calls("print('no check here')")
     []
     """
-    return [(found["id"], found["argument"]) for found in _CHECK_CALL.finditer(code)]
+    return [(call.exercise_id, call.answer) for call in check_calls(code)]
+
+
+def _is_check(node: ast.AST) -> bool:
+    """A call of ``check`` or ``something.check``."""
+    if not isinstance(node, ast.Call):
+        return False
+    function = node.func
+    return (isinstance(function, ast.Name) and function.id == "check") or (
+        isinstance(function, ast.Attribute) and function.attr == "check"
+    )
+
+
+def _check_call(call: ast.Call, source: bytes, starts: list[int]) -> CheckCall | None:
+    exercise_id = _argument(call, 0, "exercise_id")
+    answer = _argument(call, 1, "answer")
+    if not (isinstance(exercise_id, ast.Constant) and isinstance(exercise_id.value, str)):
+        return None
+    if answer is None:
+        return None
+    start = starts[answer.lineno - 1] + answer.col_offset
+    end = starts[answer.end_lineno - 1] + answer.end_col_offset
+    text = source[start:end].decode("utf-8", "surrogatepass")
+    return CheckCall(exercise_id.value, text, start, end)
+
+
+def _argument(call: ast.Call, position: int, keyword: str) -> ast.expr | None:
+    """The argument of ``call`` at ``position`` or named ``keyword``, if it is plain to see."""
+    if any(isinstance(argument, ast.Starred) for argument in call.args[: position + 1]):
+        return None  # check(*arguments): which one is which is not known before running
+    if position < len(call.args):
+        return call.args[position]
+    return next((named.value for named in call.keywords if named.arg == keyword), None)
+
+
+def _line_starts(source: bytes) -> list[int]:
+    """The offset of each line's start, the lines ending as Python's parser ends them."""
+    return [0] + [found.end() for found in re.finditer(rb"\r\n|\r|\n", source)]
 
 
 # ----- the teacher's notebooks: which exercises to expect ----------------------------------

@@ -2,7 +2,10 @@
 
 The answer of each exercise comes from the student's kernel as JSON
 (:mod:`quatlesson.course.grade_probe`) and is judged here, in the grader's process, by the
-course's own ``check``: what the notebook itself printed plays no part.
+course's own ``check``: what the notebook itself printed plays no part. Each ``check`` has
+``CHECK_SECONDS`` to give its verdict. What the notebook changed of the checking, and a ✓
+stored in the file that its run here did not print, are flagged for the teacher (the
+grade is still the one its own answers earn).
 
 Examples
 --------
@@ -13,17 +16,21 @@ Examples
 
 from __future__ import annotations
 
+import json
+import signal
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from quatlesson.course.grade_kernel import Limits, Run, run_notebook
-from quatlesson.course.grade_probe import Unreadable, read_answer_json
+from quatlesson.course.grade_probe import CORRECT_MARK, Unreadable, read_answer_json
 from quatlesson.course.grade_submissions import (
     NotANotebook,
     Submission,
     exercise_calls,
     matching_notebook,
     read_code_cells,
+    read_notebook_bytes,
 )
 from quatlesson.exercises import Feedback, check
 
@@ -42,7 +49,8 @@ class Verdict:
 
 @dataclass
 class Graded:
-    """One submitted file, graded: the teacher's notebook it is a copy of, its verdicts."""
+    """One submitted file, graded: the teacher's notebook it is a copy of, its verdicts,
+    the notes on what went wrong and the flags for the teacher."""
 
     student: str
     file: str
@@ -50,6 +58,13 @@ class Graded:
     verdicts: dict[str, Verdict] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
     seconds: float = 0.0
+    #: What the teacher should look at: what the notebook changed of the checking, ticks
+    #: stored in the file that its run did not print.
+    flags: list[str] = field(default_factory=list)
+
+
+#: The longest the course's ``check`` may take over one answer, in seconds.
+CHECK_SECONDS = 10.0
 
 
 # ----- judging ---------------------------------------------------------------------------
@@ -86,13 +101,23 @@ def judge(exercise_id: str, run: Run) -> Verdict:
                 "numbers, a tuple or list, or a Quaternion.",
                 "unreadable",
             )
-        return verdict_of(exercise_id, check(exercise_id, answer))
+        feedback = check_in_time(exercise_id, answer, CHECK_SECONDS)
+        if feedback is None:
+            return Verdict(False, "The checker took too long to read this answer.", "unreadable")
+        return verdict_of(exercise_id, feedback)
     if exercise_id in run.errors:
         error = run.errors[exercise_id]
         if error.startswith("NotImplementedError"):
             return Verdict(False, "Not answered: the cell still raises NotImplementedError.",
                            "not answered")  # fmt: skip
         return Verdict(False, f"The exercise cell raised an error: {error}", "error")
+    if exercise_id in run.not_reached:
+        return Verdict(
+            False,
+            f'The check("{exercise_id}", ...) call of the exercise cell did not run (is it '
+            "inside an if, a loop or a function that did not run it?): no answer was given.",
+            "missing",
+        )
     if run.stopped:
         return Verdict(False, f"Not judged: {run.stopped}.", "not run")
     return Verdict(
@@ -103,11 +128,99 @@ def judge(exercise_id: str, run: Run) -> Verdict:
     )
 
 
+class _TookTooLong(BaseException):
+    """Raised by the alarm inside a ``check`` that ran too long. Not an ``Exception``, so
+    that the checker's own ``except Exception`` does not turn it into a verdict."""
+
+
+def check_in_time(exercise_id: str, answer: object, seconds: float = CHECK_SECONDS):
+    """The course's ``check`` of ``answer``, or ``None`` when it took over ``seconds``.
+
+    The limit is an alarm signal, which only the main thread of a process receives (each
+    grading worker runs its submissions there); in another thread, ``check`` has no limit.
+
+    Examples
+    --------
+    >>> check_in_time("dot-product", 32).correct
+    True
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return check(exercise_id, answer)
+
+    def stop(signal_number, frame):
+        raise _TookTooLong
+
+    previous = signal.signal(signal.SIGALRM, stop)
+    try:
+        try:
+            signal.setitimer(signal.ITIMER_REAL, seconds)
+            return check(exercise_id, answer)
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+    except _TookTooLong:  # also when the alarm rang just as check returned
+        return None
+    finally:
+        signal.signal(signal.SIGALRM, previous)
+
+
+def output_flags(cells: list[str], stored: list[str], ticked: list[bool]) -> list[str]:
+    """A flag for each exercise cell whose stored output (``stored``, the file's own) shows
+    the course's ✓ while its run by the grader (``ticked``) printed none.
+
+    Examples
+    --------
+    >>> output_flags(['check("compose", answer)'], ["✓ Correct. Right."], [False])
+    ['code cell 1: the file shows ✓ Correct. for compose, which its run here did not print']
+    """
+    flags = []
+    for number, (code, output, printed) in enumerate(zip(cells, stored, ticked), start=1):
+        exercise_ids = ", ".join(dict.fromkeys(id for id, _ in exercise_calls(code)))
+        if exercise_ids and CORRECT_MARK in output and not printed:
+            flags.append(
+                f"code cell {number}: the file shows {CORRECT_MARK} for {exercise_ids}, "
+                "which its run here did not print"
+            )
+    return flags
+
+
+def stored_outputs(path: Path) -> list[str]:
+    """The text of each code cell's stored outputs in the notebook at ``path`` (as data,
+    for :func:`output_flags`); an empty list when it cannot be read.
+
+    Examples
+    --------
+    >>> stored_outputs(Path("no-such-notebook.ipynb"))
+    []
+    """
+    try:
+        notebook = json.loads(read_notebook_bytes(path))
+        return [_output_text(cell) for cell in notebook["cells"] if cell["cell_type"] == "code"]
+    except (NotANotebook, ValueError, RecursionError, TypeError, KeyError, AttributeError):
+        return []  # not read as a notebook: read_code_cells says why
+
+
+def _output_text(cell: dict) -> str:
+    """Every text and plain-text value of a cell's stored outputs, as one string."""
+    texts = []
+    for output in cell.get("outputs", []):
+        texts.append(_joined(output.get("text", "")))
+        texts.append(_joined(output.get("data", {}).get("text/plain", "")))
+    return "\n".join(texts)
+
+
+def _joined(text: object) -> str:
+    """Text stored in a notebook, which may be a list of lines."""
+    return "".join(map(str, text)) if isinstance(text, list) else str(text)
+
+
 def grade_submission(
     submission: Submission, teacher: dict[str, list[str]], limits: Limits, spec: Path
 ) -> Graded:
     """Read, run and judge one submitted file. Never raises for a bad submission."""
     graded = Graded(submission.student, submission.path.name)
+    if submission.problem:
+        graded.notes.append(f"{submission.path.name}: {submission.problem}")
+        return graded
     try:
         cells = read_code_cells(submission.path)
     except NotANotebook as problem:
@@ -122,4 +235,5 @@ def grade_submission(
     graded.seconds = run.seconds
     graded.verdicts = {id: judge(id, run) for id in teacher[graded.notebook]}
     graded.notes += [note for note in (run.stopped, *run.notes) if note]
+    graded.flags = run.flags + output_flags(cells, stored_outputs(submission.path), run.ticked)
     return graded

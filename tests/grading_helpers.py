@@ -1,0 +1,53 @@
+"""Building submissions and grading a folder of them with `make grade`: the helpers that
+tests/test_grade.py and tests/test_grade_inputs.py share."""
+
+from __future__ import annotations
+
+import csv
+import json
+import re
+import subprocess
+from pathlib import Path
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+# Short, so an endless loop does not hold the tests up.
+GRADE_ARGS = "--cell-seconds=10 --notebook-seconds=60 --output-mb=5"
+#: A solution of the teacher's edition, between its markers.
+SOLUTION = re.compile(r"### BEGIN SOLUTION\n.*?### END SOLUTION\n", re.DOTALL)
+
+
+def teacher_notebook(name: str) -> dict:
+    return json.loads((REPOSITORY / "notebooks" / name).read_text(encoding="utf-8"))
+
+
+def code_cell(source: str) -> dict:
+    return {"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
+            "source": source}  # fmt: skip
+
+
+def small_notebook(*sources: str) -> dict:
+    return {
+        "cells": [code_cell(source) for source in sources],
+        "metadata": {},
+        "nbformat": 4,
+        "nbformat_minor": 5,
+    }
+
+
+def write(path: Path, notebook: dict) -> None:
+    path.write_text(json.dumps(notebook, indent=1), encoding="utf-8")
+
+
+def grade_with_make(submissions: Path, grades: Path) -> tuple[dict, str, str]:
+    """Grade ``submissions`` into ``grades`` with `make grade`: (the rows of grades.csv by
+    student, report.html, what the command printed)."""
+    done = subprocess.run(
+        ["make", "-C", str(REPOSITORY), "grade", f"SUBMISSIONS={submissions}",
+         f"GRADES={grades}", f"GRADE_ARGS={GRADE_ARGS}", "STAMP="],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-3000:]
+    with (grades / "grades.csv").open(encoding="utf-8") as file:
+        rows = {row["student"]: row for row in csv.DictReader(file)}
+    report = (grades / "report.html").read_text(encoding="utf-8")
+    return rows, report, done.stdout + done.stderr
