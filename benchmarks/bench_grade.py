@@ -5,6 +5,9 @@ seeded: the solution kept, left blank as ``answer = ...``, or a wrong number), g
 them as ``make grade`` does (each in a fresh kernel, ``--jobs`` at a time) and prints the
 wall-clock time, per submission and in all, and the class's average.
 
+Each submission runs in the sandbox, as ``make grade`` runs it (``--unsafe-no-sandbox``:
+without it, to see what the sandbox costs).
+
 Usage: python benchmarks/bench_grade.py [NOTEBOOK] [--students 60] [--jobs 2]
 (NOTEBOOK defaults to notebooks/09_problem_set.ipynb, the homework notebook.)
 """
@@ -50,6 +53,7 @@ def main() -> None:
     )
     parser.add_argument("--students", type=int, default=60)
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--unsafe-no-sandbox", action="store_true")
     options = parser.parse_args()
     teacher = json.loads(Path(options.notebook).read_text(encoding="utf-8"))
     chance = random.Random(2026)
@@ -59,14 +63,18 @@ def main() -> None:
             path.write_text(json.dumps(varied_copy(teacher, chance)), encoding="utf-8")
         expected = expected_exercises(REPOSITORY_NOTEBOOKS)
         started = time.perf_counter()
-        graded = grade_all(find_submissions(Path(folder)), expected, Limits(), options.jobs)
+        sandboxed = not options.unsafe_no_sandbox
+        graded = grade_all(
+            find_submissions(Path(folder)), expected, Limits(), options.jobs, sandboxed=sandboxed
+        )
         seconds = time.perf_counter() - started
     students = by_student(graded, expected)
     average = sum(map(total, students.values())) / len(students)
     problems = sum(bool(student.notes) for student in students.values())
     print(
         f"{Path(options.notebook).name}: {options.students} submissions graded in {seconds:.0f} s "
-        f"with {options.jobs} kernels at a time ({seconds / options.students:.1f} s each); "
+        f"with {options.jobs} kernels at a time ({seconds / options.students:.1f} s each), "
+        f"{'each in the sandbox' if sandboxed else 'WITHOUT the sandbox'}; "
         f"average {average:.1f} exercises right; {problems} with notes"
     )
 
