@@ -94,8 +94,9 @@ handout: student
 	$(BIN)/python tools/make_handout.py student handout $(HANDOUT_CHOICE)
 
 # Grade handed-in notebooks: make grade SUBMISSIONS=folder [GRADES=grades] [GRADE_ARGS=--jobs=2]
+# Each runs in a sandbox (bubblewrap); GRADED/PRACTICE as given to make handout.
 grade: $(STAMP)
-	$(RUN) $(BIN)/python -m quatlesson.course.grade $(SUBMISSIONS) --grades $(or $(GRADES),grades) $(GRADE_ARGS)
+	$(RUN) $(BIN)/python -m quatlesson.course.grade $(SUBMISSIONS) --grades $(or $(GRADES),grades) $(HANDOUT_CHOICE) $(GRADE_ARGS)
 
 clean:
 	rm -rf $(VENV) student slides slides-teacher solutions handout

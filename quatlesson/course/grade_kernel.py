@@ -38,6 +38,7 @@ from quatlesson.course.grade_probe import (
     recording_code,
     tampering_probe_code,
 )
+from quatlesson.course.grade_sandbox import sandbox_command
 from quatlesson.course.grade_submissions import exercise_calls
 from quatlesson.course.limited_kernel import OUTPUT_CUT
 
@@ -105,22 +106,33 @@ class Stopped(Exception):
     """The notebook had to be stopped (time, output, a dead kernel); the message says why."""
 
 
-def write_kernel_spec(folder: Path, limits: Limits) -> Path:
+def write_kernel_spec(
+    folder: Path, limits: Limits, sandbox: Path | None = None, package: Path | None = None
+) -> Path:
     """Write the kernel spec of the limited kernel into ``folder``; return ``folder``.
+
+    With ``sandbox`` (a scratch folder), the kernel runs inside the sandbox
+    (:mod:`quatlesson.course.grade_sandbox`), able to write only there, and sees the
+    course's package as ``package`` (the students' copy), if given.
 
     Examples
     --------
     >>> import tempfile
     >>> with tempfile.TemporaryDirectory() as folder:
-    ...     spec = write_kernel_spec(Path(folder), Limits())
-    ...     "--memory-mb" in (spec / KERNEL_NAME / "kernel.json").read_text()
-    True
+    ...     spec = write_kernel_spec(Path(folder), Limits(), sandbox=Path("/tmp/s"))
+    ...     argv = json.loads((spec / KERNEL_NAME / "kernel.json").read_text())["argv"]
+    >>> argv[0], "--memory-mb" in argv
+    ('bwrap', True)
     """
     argv = [sys.executable, "-m", "quatlesson.course.limited_kernel"]
     argv += ["--memory-mb", str(limits.memory_mb), "--file-mb", str(limits.file_mb)]
     argv += ["--output-mb", str(limits.output_mb)]
     # CPU time as a last resort: the grader stops the notebook at its wall-clock limit.
     argv += ["--cpu-seconds", str(int(limits.notebook_seconds) + 30), "-f", "{connection_file}"]
+    if sandbox is not None:
+        # Inside, the kernel's parent is the sandbox's first process, not the grader:
+        # ipykernel must not take that for its parent's death (the sandbox sees to that).
+        argv = sandbox_command(sandbox, argv, {"JPY_PARENT_PID": "1"}, package)
     spec = {"argv": argv, "display_name": "quatlesson grader", "language": "python"}
     (folder / KERNEL_NAME).mkdir(parents=True, exist_ok=True)
     (folder / KERNEL_NAME / "kernel.json").write_text(json.dumps(spec, indent=1))
@@ -129,27 +141,68 @@ def write_kernel_spec(folder: Path, limits: Limits) -> Path:
 
 def kernel_environment(scratch: Path) -> dict[str, str]:
     """The environment of a grading kernel: a few of the teacher's variables, one thread
-    for numpy (kernels run side by side), a fixed hash seed, temporary files in scratch."""
+    for numpy (kernels run side by side), a fixed hash seed, and the scratch folder as its
+    home, for temporary files and for IPython's and matplotlib's settings.
+
+    Examples
+    --------
+    >>> kernel_environment(Path("/tmp/s"))["HOME"]
+    '/tmp/s'
+    """
     kept = {name: os.environ[name] for name in KEPT_ENVIRONMENT if name in os.environ}
     threads = {name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
-    return kept | threads | {"PYTHONHASHSEED": "0", "TMPDIR": str(scratch)}
+    folders = {"HOME": scratch, "TMPDIR": scratch, "MPLCONFIGDIR": scratch / MATPLOTLIB_FOLDER}
+    folders |= {"IPYTHONDIR": scratch / ".ipython", "JUPYTER_RUNTIME_DIR": scratch}
+    return kept | threads | {"PYTHONHASHSEED": "0"} | {k: str(v) for k, v in folders.items()}
 
 
-def run_notebook(path: Path, cells: list[str], limits: Limits, spec_folder: Path) -> Run:
+#: The kernel's matplotlib folder, inside its scratch folder.
+MATPLOTLIB_FOLDER = ".matplotlib"
+
+
+def prepare_font_cache(folder: Path) -> Path:
+    """Make matplotlib's font list once, in ``folder``, for every kernel to start from (a
+    kernel whose home is a fresh scratch folder would otherwise make it again)."""
+    environment = {"MPLCONFIGDIR": str(folder), "PATH": os.environ.get("PATH", "")}
+    command = [sys.executable, "-c", "import matplotlib.font_manager"]
+    subprocess.run(command, env=environment, capture_output=True, timeout=120, check=False)
+    return folder
+
+
+def run_notebook(
+    path: Path, cells: list[str], limits: Limits, spec_folder: Path, sandboxed: bool = True
+) -> Run:
     """Run ``cells`` (the code cells of the notebook at ``path``) in a fresh limited kernel,
-    in a scratch copy of the notebook, and collect each exercise's answer or error."""
+    in the sandbox unless told otherwise, in a scratch copy of the notebook, and collect
+    each exercise's answer or error.
+
+    ``spec_folder`` is the grader's own temporary folder (never visible to a kernel): each
+    run writes its kernel spec there, and may find there matplotlib's font list, in
+    ``fonts`` (:func:`prepare_font_cache`), and the package as students get it, in
+    ``package`` (:func:`~quatlesson.course.grade_sandbox.write_students_package`).
+    """
     from jupyter_client.kernelspec import KernelSpecManager
     from jupyter_client.manager import KernelManager
 
     run = Run()
     started = time.monotonic()
     scratch = Path(tempfile.mkdtemp(prefix="quatlesson-grade-"))
+    own_spec = write_kernel_spec(
+        Path(tempfile.mkdtemp(prefix="spec-", dir=spec_folder)),
+        limits,
+        sandbox=scratch if sandboxed else None,
+        package=spec_folder / "package" if (spec_folder / "package").is_dir() else None,
+    )
+    # Unix sockets in the scratch folder: the sandbox has no network, not even loopback.
     manager = KernelManager(
         kernel_name=KERNEL_NAME,
-        kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(spec_folder)]),
+        kernel_spec_manager=KernelSpecManager(kernel_dirs=[str(own_spec)]),
+        transport="ipc",
+        ip=str(scratch / "kernel"),
+        connection_file=str(scratch / "connection.json"),
     )
     try:
-        shutil.copyfile(path, scratch / path.name)
+        _fill_scratch(scratch, path, spec_folder / "fonts")
         # What the kernel writes to its own stdout and stderr (not to the notebook) is dropped.
         manager.start_kernel(
             cwd=str(scratch),
@@ -169,10 +222,22 @@ def run_notebook(path: Path, cells: list[str], limits: Limits, spec_folder: Path
     except RuntimeError as error:  # the kernel did not start or died while starting
         run.stopped = f"the kernel did not start ({error})"
     finally:
-        manager.shutdown_kernel(now=True)  # kills its whole process group
+        # Kills its whole process group; in the sandbox, every process it started dies with it.
+        manager.shutdown_kernel(now=True)
+        manager.cleanup_resources()
         shutil.rmtree(scratch, ignore_errors=True)  # the student may have emptied it already
+        shutil.rmtree(own_spec, ignore_errors=True)
     run.seconds = time.monotonic() - started
     return run
+
+
+def _fill_scratch(scratch: Path, notebook: Path, fonts: Path) -> None:
+    """Put in the scratch folder what the kernel may have: the notebook's copy, and a copy
+    of matplotlib's font list when the grader made one."""
+    shutil.copyfile(notebook, scratch / notebook.name, follow_symlinks=False)
+    (scratch / MATPLOTLIB_FOLDER).mkdir()
+    for font_list in fonts.glob("fontlist-*.json") if fonts.is_dir() else []:
+        shutil.copyfile(font_list, scratch / MATPLOTLIB_FOLDER / font_list.name)
 
 
 def _run_cells(client, manager, cells, limits: Limits, run: Run, started: float) -> None:

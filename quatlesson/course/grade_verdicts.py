@@ -214,9 +214,14 @@ def _joined(text: object) -> str:
 
 
 def grade_submission(
-    submission: Submission, teacher: dict[str, list[str]], limits: Limits, spec: Path
+    submission: Submission,
+    teacher: dict[str, list[str]],
+    limits: Limits,
+    spec: Path,
+    sandboxed: bool = True,
 ) -> Graded:
-    """Read, run and judge one submitted file. Never raises for a bad submission."""
+    """Read, run (in the sandbox unless ``sandboxed`` is False) and judge one submitted
+    file. Never raises for a bad submission."""
     graded = Graded(submission.student, submission.path.name)
     if submission.problem:
         graded.notes.append(f"{submission.path.name}: {submission.problem}")
@@ -231,7 +236,7 @@ def grade_submission(
     if not graded.notebook:
         graded.notes.append(f"{submission.path.name}: no exercise of the course's notebooks")
         return graded
-    run = run_notebook(submission.path, cells, limits, spec)
+    run = run_notebook(submission.path, cells, limits, spec, sandboxed)
     graded.seconds = run.seconds
     graded.verdicts = {id: judge(id, run) for id in teacher[graded.notebook]}
     graded.notes += [note for note in (run.stopped, *run.notes) if note]
