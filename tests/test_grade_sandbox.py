@@ -458,3 +458,19 @@ def test_a_journal_line_cut_short_is_graded_again_and_the_rest_kept(tmp_path):
     assert list(journal.earlier) == ["ann"]
     journal.record("cat", Graded("cat", "cat.ipynb"))
     assert list(Journal(path).earlier) == ["ann", "cat"]
+
+
+def test_a_submission_the_grader_fails_on_gets_a_row_and_the_run_goes_on():
+    from concurrent.futures import Future
+
+    from quatlesson.course.grade import _result
+    from quatlesson.course.grade_kernel import _texts
+    from quatlesson.course.grade_submissions import Submission
+
+    failed = Future()
+    failed.set_exception(AttributeError("'list' object has no attribute 'values'"))
+    graded = _result(failed, Submission("ann", Path("ann.ipynb")))
+    assert graded.student == "ann" and "could not grade it (AttributeError" in graded.notes[0]
+    # A hostile kernel's message content of any shape is measured, not a crash.
+    assert _texts({"data": ["x"], "traceback": "y", "text": "z"}) == ["z", "['x']"]
+    assert _texts(["not", "a", "dict"]) == ["['not', 'a', 'dict']"]

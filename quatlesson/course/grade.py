@@ -89,7 +89,7 @@ def grade_all(
             try:
                 for future in as_completed(futures):
                     number = futures[future]
-                    results[number] = future.result()
+                    results[number] = _result(future, submissions[number])
                     if on_result:
                         on_result(number, results[number])
                     if progress:
@@ -100,6 +100,17 @@ def grade_all(
                     worker.terminate()
                 raise
     return [results[number] for number in range(len(submissions))]
+
+
+def _result(future, submission: Submission) -> Graded:
+    """The graded submission, or, should grading it fail (a bug, a kernel sending what no
+    kernel sends), a row saying so: one submission never ends the run."""
+    try:
+        return future.result()
+    except Exception as error:  # noqa: BLE001 (whatever happened, the others are graded)
+        graded = Graded(submission.student, submission.path.name)
+        graded.notes.append(f"the grader could not grade it ({type(error).__name__}: {error})")
+        return graded
 
 
 def end_with_grader() -> None:

@@ -296,9 +296,13 @@ class _OutputBudget:
         raise Stopped(f"it printed more than {self.megabytes:g} MB of output")
 
 
-def _texts(content: dict) -> list[str]:
-    texts = [content.get("text", "")] + list(content.get("traceback", []))
-    texts += [str(value) for value in content.get("data", {}).values()]
+def _texts(content: object) -> list[str]:
+    """The texts of a message's content, whatever shape a hostile kernel gave it."""
+    if not isinstance(content, dict):
+        return [str(content)]
+    traceback, data = content.get("traceback", []), content.get("data", {})
+    texts = [content.get("text", "")] + (traceback if isinstance(traceback, list) else [])
+    texts += [str(value) for value in data.values()] if isinstance(data, dict) else [str(data)]
     return [text for text in texts if isinstance(text, str)]
 
 
