@@ -27,24 +27,127 @@ import numpy as np
 #: refused until you call ``normalized()``, large enough for ordinary float round-off.
 UNIT_TOLERANCE = 1e-6
 
-#: How far ``M.T @ M`` may be from the identity for ``M`` to count as a rotation matrix.
-MATRIX_TOLERANCE = 1e-6
+#: How far ``M.T @ M`` may be from the identity (in its largest entry) for ``M`` to count
+#: as a rotation matrix. Large enough for a rotation matrix printed to 4 decimals, as the
+#: notebooks print them (rounding each entry by up to 5e-5 moves ``M.T @ M`` by up to
+#: 3e-4), small enough to refuse a stretched or sheared matrix. Further off, snap it
+#: first: ``Quaternion.from_matrix(snap_to_rotation(M))`` (``quatlesson.alternatives``).
+MATRIX_TOLERANCE = 1e-3
+
+#: What a parameter ``t`` is, in the messages that refuse a ``t`` such as ``'0.5'``.
+T_WANTED = "a number, usually between 0 and 1"
+
+#: What an angle is, in the messages that refuse an angle such as ``'90'``.
+ANGLE_WANTED = "a real number: the angle in radians (or in degrees with degrees=True)"
+
+
+def _text_error(name: str, text: str, wanted: str) -> TypeError:
+    """The error for a number typed as text, such as ``'0.5'`` instead of ``0.5``."""
+    try:
+        float(text)
+    except ValueError:
+        advice = "give a number, such as 0.5, without quotes"
+    else:
+        advice = f"write {text.strip()} without quotes"
+    return TypeError(f"{name} must be {wanted}, got the text {text!r}: {advice}")
+
+
+def _not_finite_error(name: str, value: object) -> ValueError:
+    """The error for NaN or infinity, which no rotation or turn can be made from."""
+    return ValueError(
+        f"{name} must be a finite number, got {value!r}: NaN and infinity are not numbers "
+        "a quaternion can hold. Look for the step that made it (a division by zero, an "
+        "overflow) and give an ordinary number instead."
+    )
 
 
 def _as_real(value: object, name: str) -> Real:
-    """Return ``value`` as a plain Python real number, or raise a clear TypeError."""
+    """Return ``value`` as a plain Python real number, or raise a clear error.
+
+    Ints and fractions are kept exact; NaN and infinity are refused.
+    """
+    if isinstance(value, str):
+        raise _text_error(name, value, "a real number")
     if isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name} must be a real number, got the boolean {value!r}")
     if isinstance(value, np.integer):
         return int(value)
     if isinstance(value, np.floating):
-        return float(value)
+        value = float(value)
+    if isinstance(value, float) and not math.isfinite(value):
+        raise _not_finite_error(name, value)
     if isinstance(value, Real):
         return value
     raise TypeError(
         f"{name} must be a real number (int, float or Fraction), "
         f"got {value!r} of type {type(value).__name__}"
     )
+
+
+def _number(value: object, name: str, wanted: str = "a number") -> float:
+    """``value`` as a finite float: for a parameter ``t``, an angle, a time step.
+
+    Text (``'0.5'``) is a TypeError and NaN or infinity a ValueError, in every function.
+    ``wanted`` says what the number is, e.g. ``"a number, usually between 0 and 1"``.
+    """
+    if isinstance(value, str):
+        raise _text_error(name, value, wanted)
+    if not _is_real(value):
+        raise TypeError(f"{name} must be {wanted}, got {value!r} of type {type(value).__name__}")
+    try:
+        number = float(value)
+    except OverflowError:
+        raise ValueError(f"{name} = {value} is too large: give {wanted}") from None
+    if not math.isfinite(number):
+        raise _not_finite_error(name, value)
+    return number
+
+
+def _whole_number(value: object, name: str, minimum: int = 0) -> int:
+    """``value`` as an int of at least ``minimum``: for a count of steps, frames, points."""
+    wanted = f"a whole number >= {minimum}"
+    if isinstance(value, str):
+        raise _text_error(name, value, wanted)
+    if not _is_real(value):
+        raise TypeError(f"{name} must be {wanted}, such as 3, got {value!r}")
+    if not isinstance(value, (int, np.integer)) or value < minimum:
+        raise ValueError(f"{name} must be {wanted}, got {value!r}")
+    return int(value)
+
+
+def _contains_text(values: object) -> bool:
+    """True for text, or numbers given with some of them as text, such as ``['1', 2]``.
+
+    numpy would quietly read ``np.asarray(['0.5'], dtype=float)`` as 0.5; the package
+    refuses text everywhere instead, so that every function treats it alike.
+    """
+    if isinstance(values, str):
+        return True
+    try:
+        raw = np.asarray(values)
+    except ValueError:  # rows of different lengths: not text, and refused later
+        return False
+    if raw.dtype.kind in "US":
+        return True
+    return raw.dtype.kind == "O" and any(isinstance(item, str) for item in raw.flat)
+
+
+def _number_array(values: object, name: str, wanted: str = "numbers") -> np.ndarray:
+    """``values`` as a float array of finite numbers, or a clear error naming ``name``."""
+    if _contains_text(values):
+        raise TypeError(
+            f"{name} must be {wanted}, got text: {values!r}. Write the numbers without quotes."
+        )
+    try:
+        array = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be {wanted}, got {values!r}") from None
+    if not np.all(np.isfinite(array)):
+        raise ValueError(
+            f"{name} must be finite {wanted}, got NaN or infinity in {values!r}: "
+            "replace it with an ordinary number"
+        )
+    return array
 
 
 def _divide(value: Real, divisor: Real) -> Real:
@@ -233,7 +336,8 @@ class Quaternion:
                 self.w + other.w, self.x + other.x, self.y + other.y, self.z + other.z
             )
         if _is_real(other):
-            return Quaternion._make(self.w + _as_real(other, "number"), self.x, self.y, self.z)
+            w = self.w + _as_real(other, "the number added to a quaternion")
+            return Quaternion._make(w, self.x, self.y, self.z)
         return NotImplemented
 
     def __radd__(self, other: object) -> Quaternion:
@@ -267,7 +371,7 @@ class Quaternion:
                 a * h + b * g - c * f + d * e,
             )
         if _is_real(other):
-            s = _as_real(other, "number")
+            s = _as_real(other, "the number multiplying a quaternion")
             return Quaternion._make(self.w * s, self.x * s, self.y * s, self.z * s)
         return NotImplemented
 
@@ -285,7 +389,7 @@ class Quaternion:
             )
         if not _is_real(other):
             return NotImplemented
-        s = _as_real(other, "divisor")
+        s = _as_real(other, "the divisor")
         if s == 0:
             raise ZeroDivisionError("cannot divide a quaternion by zero")
         return Quaternion._make(
@@ -296,9 +400,14 @@ class Quaternion:
         """``q ** t``: for a unit quaternion, the same axis and ``t`` times the angle.
 
         An integer ``t`` is the product ``q * q * ... * q`` (of the inverse when
-        ``t < 0``), exact for exact components and defined for any ``q``: ``i ** 2 == -1``.
-        It is computed by repeated squaring (``q¹⁰ = (q⁴ q)²`` and so on), so
-        ``q ** 1_000_000`` takes about 30 products, not a million.
+        ``t < 0``), defined for any ``q``: ``i ** 2 == -1``. For exact components (ints,
+        fractions) and for a ``q`` that is not a unit quaternion it is computed by repeated
+        squaring (``q¹⁰ = (q⁴ q)²`` and so on), exact for exact components, so
+        ``q ** 1_000_000`` takes about 30 products, not a million. For a unit quaternion of
+        floats it is ``cos(t θ/2) + sin(t θ/2) a``, the same turn t times: each float
+        product would add its round-off to ``|q|``, and after 40 squarings (``q ** 2**40``)
+        ``|q|`` would be too far from 1 for ``rotate``; the axis–angle form stays a unit
+        quaternion for every ``t``.
 
         Any other ``t`` needs a unit quaternion ``q = cos(θ/2) + sin(θ/2) a`` with
         ``θ = 2·atan2(|v|, w)`` in [0°, 360°]: then ``q ** t`` turns by ``t θ`` about ``a``.
@@ -313,7 +422,9 @@ class Quaternion:
             For a non-integer ``t`` when ``q`` is not a unit quaternion, and when ``q`` is
             ``-1``: -1 is a full turn (360°) about *every* axis, so a fraction of it has no
             single answer. As an orientation -1 is no turn at all, the same as 1, and
-            ``1 ** t`` is 1.
+            ``1 ** t`` is 1. Also for an infinite or NaN ``t``.
+        TypeError
+            For ``t`` given as text, such as ``q ** '0.5'``.
 
         Examples
         --------
@@ -327,20 +438,41 @@ class Quaternion:
         >>> axis, angle = ((-q) ** 0.5).to_axis_angle(degrees=True)  # half of 270°
         >>> round(angle, 6)
         135.0
+        >>> round((q ** 2**40).norm(), 12)  # still a rotation
+        1.0
         """
+        if isinstance(t, str):
+            raise _text_error("the exponent t of q ** t", t, "a number")
         if not _is_real(t):
             return NotImplemented
         if isinstance(t, (int, np.integer)):
             return self._integer_power(int(t))
+        t = float(t)
+        if not math.isfinite(t):
+            raise ValueError(
+                f"q ** t needs a finite exponent t, got t = {t!r}: q ** t turns t times as "
+                "far as q, and an infinite (or NaN) number of turns ends at no orientation. "
+                "Give an ordinary number, such as 0.5 or 3."
+            )
         self._require_unit("q ** t")
-        return self._power(float(t))
+        return self._power(t)
 
     def _integer_power(self, n: int) -> Quaternion:
-        """``q * q * ... * q`` (n factors) by repeated squaring, exact for exact components.
+        """``q * q * ... * q`` (n factors): through the axis and angle for a unit
+        quaternion of floats, by repeated squaring otherwise (exact for exact components).
 
         Reading n in binary, q^n is the product of the squares q, q², q⁴, q⁸, ... for the
         binary digits that are 1: about 2 log₂(n) products instead of n.
         """
+        exact = all(isinstance(c, Rational) for c in self)
+        if not exact and abs(self.norm() - 1) <= UNIT_TOLERANCE:
+            try:
+                return self._power(n)
+            except OverflowError:  # n beyond the largest float
+                raise ValueError(
+                    f"q ** {n} turns n times as far as q, but n is too large to be a float: "
+                    "give a smaller whole number"
+                ) from None
         if n < 0:
             return self.inverse()._integer_power(-n)
         result = Quaternion._make(1, 0, 0, 0)
@@ -537,9 +669,7 @@ class Quaternion:
         0.707107 + 0.707107k
         """
         a = _unit_axis(axis)
-        theta = _as_real(angle, "angle")
-        if not math.isfinite(theta):
-            raise ValueError(f"the angle must be a finite number, got {theta!r}")
+        theta = _number(angle, "angle", ANGLE_WANTED)
         if degrees:
             theta = math.radians(theta)
         half = theta / 2
@@ -561,6 +691,7 @@ class Quaternion:
         """
         if self.is_zero():
             raise ValueError("the zero quaternion is not a rotation: it has no axis or angle")
+        self._require_finite("to_axis_angle")
         q = -self if self.w < 0 else self
         v = q.vector
         length = math.hypot(*v)  # hypot: no underflow for tiny vector parts
@@ -576,7 +707,16 @@ class Quaternion:
         axis = axis + 0.0  # turn -0.0 into 0.0 so it prints cleanly
         return axis, math.degrees(angle) if degrees else angle
 
+    def _require_finite(self, action: str) -> None:
+        """Refuse a quaternion whose components overflowed to infinity (or became NaN)."""
+        if not all(math.isfinite(c) for c in self if isinstance(c, float)):
+            raise ValueError(
+                f"{action} needs finite components, but q = {self!r}: a product of very "
+                "large numbers overflowed. Normalise the factors before multiplying."
+            )
+
     def _require_unit(self, action: str) -> None:
+        self._require_finite(action)
         n = self.norm()
         if abs(n - 1) > UNIT_TOLERANCE:
             squared = n * n
@@ -616,11 +756,21 @@ class Quaternion:
         Uses Shepperd's method: it divides by the largest of ``|w|, |x|, |y|, |z|``, so it
         stays accurate near 180 degrees, where ``w`` is close to zero.
 
+        A matrix that is a rotation only up to rounding (``M.T @ M`` within
+        ``MATRIX_TOLERANCE`` of ``I``, as for a matrix printed to 4 decimals) is accepted,
+        and the four numbers read off it are divided by their length, so the answer is a
+        unit quaternion, as accurate as the matrix's digits. A matrix further off is
+        refused: snap it to the nearest rotation first with
+        ``quatlesson.alternatives.snap_to_rotation``.
+
         Examples
         --------
         >>> M = [[0, -1, 0], [1, 0, 0], [0, 0, 1]]
         >>> print(Quaternion.from_matrix(M))
         0.707107 + 0.707107k
+        >>> printed = [[0.5, -0.8660, 0], [0.8660, 0.5, 0], [0, 0, 1]]  # 60° about z
+        >>> print(Quaternion.from_matrix(printed))  # cos 30° + sin 30° k, to 4 digits
+        0.866032 + 0.499989k
         """
         M = _rotation_matrix(matrix)
         trace = M[0, 0] + M[1, 1] + M[2, 2]
@@ -641,7 +791,7 @@ class Quaternion:
             q = ((M[0, 2] - M[2, 0]) / s, (M[0, 1] + M[1, 0]) / s, s / 4, (M[1, 2] + M[2, 1]) / s)
         else:
             q = ((M[1, 0] - M[0, 1]) / s, (M[0, 2] + M[2, 0]) / s, (M[1, 2] + M[2, 1]) / s, s / 4)
-        result = cls(*(float(c) for c in q))
+        result = cls(*(float(c) for c in q)).normalized()
         return -result if result.w < 0 else result
 
     def rotate(self, points: object) -> np.ndarray:
@@ -707,6 +857,8 @@ def _finite_numbers(values: object, subject: str, layout: str) -> list[float]:
             if all(math.isfinite(c) for c in numbers):
                 return numbers
     wanted = f"{subject} {count} numbers {layout}"
+    if _contains_text(values):
+        raise TypeError(f"{wanted}, got text: {values!r}. Write the numbers without quotes.")
     try:
         array = np.asarray(values, dtype=float)
     except (TypeError, ValueError):
@@ -714,7 +866,10 @@ def _finite_numbers(values: object, subject: str, layout: str) -> list[float]:
     if array.shape != (count,):
         raise ValueError(f"{wanted}, got an array of shape {array.shape}")
     if not np.all(np.isfinite(array)):
-        raise ValueError(f"{subject} finite numbers, got {values!r}")
+        raise ValueError(
+            f"{subject} finite numbers, got {values!r}: replace the NaN or infinity with "
+            "an ordinary number"
+        )
     return [float(c) for c in array]
 
 
@@ -744,12 +899,7 @@ def _points_array(points: object) -> np.ndarray:
             "rotate takes coordinates, not a Quaternion: pass p.vector, or compute "
             "q * p * q.conjugate() with quaternions"
         )
-    try:
-        p = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(
-            f"points must be numbers: one point (x, y, z) or an (N, 3) array, got {points!r}"
-        ) from None
+    p = _number_array(points, "points", "numbers: one point (x, y, z) or an (N, 3) array")
     if p.ndim == 0 or p.shape[-1] != 3 or p.ndim > 2:
         raise ValueError(
             f"points must have shape (3,) for one point or (N, 3) for N points, got shape {p.shape}"
@@ -765,25 +915,29 @@ def as_matrix3(matrix: object, name: str = "the matrix") -> np.ndarray:
     >>> as_matrix3([[1, 0, 0], [0, 1, 0], [0, 0, 1]]).shape
     (3, 3)
     """
-    try:
-        M = np.array(matrix, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"{name} must be 3x3 numbers, got {matrix!r}") from None
+    M = np.array(_number_array(matrix, name, "3x3 numbers"))  # a copy: callers may change it
     if M.shape != (3, 3):
         raise ValueError(f"{name} must be 3x3, of shape (3, 3), got shape {M.shape}")
-    if not np.all(np.isfinite(M)):
-        raise ValueError(f"{name} must contain finite numbers only")
     return M
 
 
 def _rotation_matrix(matrix: object) -> np.ndarray:
+    """``matrix`` as a float array, if it is a rotation up to ``MATRIX_TOLERANCE``."""
     M = as_matrix3(matrix, "a rotation matrix")
     error = float(np.abs(M.T @ M - np.eye(3)).max())
     determinant = float(np.linalg.det(M))
-    if error > MATRIX_TOLERANCE or determinant < 0:
+    found = (
+        "not a rotation matrix: a rotation has M.T @ M = I and det M = +1, but here "
+        f"M.T @ M differs from I by up to {error:.3g} and det M = {determinant:.6g}"
+    )
+    if determinant <= 0:
+        raise ValueError(f"{found}: a mirror (det M < 0) or a flattening is no rotation")
+    if error > MATRIX_TOLERANCE:
         raise ValueError(
-            "not a rotation matrix: a rotation has M.T @ M = I and det M = +1, but here "
-            f"M.T @ M differs from I by up to {error:.3g} and det M = {determinant:.6g}"
+            f"{found} (the tolerance is {MATRIX_TOLERANCE:g}). If M is a rotation that "
+            "drifted or was rounded, snap it to the nearest rotation first:\n"
+            "    from quatlesson.alternatives import snap_to_rotation\n"
+            "    Quaternion.from_matrix(snap_to_rotation(M))"
         )
     return M
 
@@ -804,6 +958,7 @@ def isclose(p: Quaternion, q: Quaternion, tol: float = 1e-9) -> bool:
         raise TypeError(
             f"isclose compares two Quaternions, got {type(p).__name__} and {type(q).__name__}"
         )
+    tol = _number(tol, "tol", "a number >= 0, the largest difference allowed")
     return all(abs(a - b) <= tol for a, b in zip(p, q))
 
 
@@ -851,7 +1006,7 @@ def slerp(q0: Quaternion, q1: Quaternion, t: Real) -> Quaternion:
         if not isinstance(q, Quaternion):
             raise TypeError(f"slerp needs Quaternions, but {name} is {type(q).__name__}")
         q._require_unit(f"slerp ({name})")
-    t = float(_as_real(t, "t"))
+    t = _number(t, "t", T_WANTED)
     dot = q0.w * q1.w + q0.x * q1.x + q0.y * q1.y + q0.z * q1.z
     if dot < 0:
         q1 = -q1

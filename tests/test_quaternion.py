@@ -200,11 +200,14 @@ def test_arithmetic_with_other_types_is_a_type_error(other):
         lambda: other - q,
         lambda: q * other,
         lambda: q / other,
-        lambda: q**other,
     ):
         # Python writes these messages (the operators return NotImplemented).
         with pytest.raises(TypeError, match="unsupported operand|can only concatenate|can't"):
             operation()
+    # An exponent is a parameter t, and text there is refused as in every function taking t.
+    message = "without quotes" if isinstance(other, str) else "unsupported operand"
+    with pytest.raises(TypeError, match=message):
+        q**other
 
 
 def test_integer_powers_are_exact_repeated_products():
@@ -660,7 +663,7 @@ def test_from_matrix_identity():
         (np.diag([1.0, 1.0, -1.0]), r"not a rotation matrix: .*det M = -1"),
         (np.eye(2), r"shape \(3, 3\), got shape \(2, 2\)"),
         (np.eye(4)[:3], r"shape \(3, 3\), got shape \(3, 4\)"),
-        (np.full((3, 3), np.nan), "finite numbers only"),
+        (np.full((3, 3), np.nan), "finite 3x3 numbers, got NaN"),
         (np.eye(3) + 10 * MATRIX_TOLERANCE, "not a rotation matrix"),
     ],
 )
@@ -676,7 +679,8 @@ def test_from_matrix_refuses_non_numbers():
 
 def test_from_matrix_accepts_round_off_within_the_tolerance():
     M = Z90.to_matrix() + MATRIX_TOLERANCE / 10
-    assert same_rotation(Quaternion.from_matrix(M), Z90, 1e-6)
+    q = Quaternion.from_matrix(M)
+    assert same_rotation(q, Z90, MATRIX_TOLERANCE) and q.norm() == pytest.approx(1, abs=1e-15)
 
 
 # ----- slerp ----------------------------------------------------------------------------------
@@ -729,5 +733,5 @@ def test_slerp_refuses_non_unit_and_non_quaternion_ends():
         slerp(Z90, Quaternion(1, 1, 0, 0), 0.5)
     with pytest.raises(TypeError, match="slerp needs Quaternions, but q0 is tuple"):
         slerp((1, 0, 0, 0), Z90, 0.5)
-    with pytest.raises(TypeError, match="t must be a real number"):
+    with pytest.raises(TypeError, match="t must be a number"):
         slerp(Z90, Z90, "half")
