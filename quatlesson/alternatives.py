@@ -35,7 +35,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from quatlesson.quaternion import Quaternion, as_matrix3
+from quatlesson.quaternion import (
+    ANGLE_WANTED,
+    Quaternion,
+    _number,
+    _number_array,
+    _whole_number,
+    as_matrix3,
+)
 
 X_AXIS = (1.0, 0.0, 0.0)
 Y_AXIS = (0.0, 1.0, 0.0)
@@ -70,6 +77,11 @@ def from_euler(yaw: float, pitch: float, roll: float, degrees: bool = False) -> 
     >>> axis, round(angle, 6)
     (array([0., 1., 0.]), 90.0)
     """
+    # Checked here, so that a message names the angle (yaw, pitch or roll) that was wrong.
+    yaw, pitch, roll = (
+        _number(value, name, ANGLE_WANTED)
+        for name, value in (("yaw", yaw), ("pitch", pitch), ("roll", roll))
+    )
     q_yaw = Quaternion.from_axis_angle(Z_AXIS, yaw, degrees=degrees)
     q_pitch = Quaternion.from_axis_angle(Y_AXIS, pitch, degrees=degrees)
     q_roll = Quaternion.from_axis_angle(X_AXIS, roll, degrees=degrees)
@@ -168,14 +180,14 @@ def euler_path(
     a = _three_angles(start, "start")
     b = _three_angles(end, "end")
     frames = []
-    for t in np.asarray(ts, dtype=float):
+    for t in _number_array(ts, "ts", "numbers (one a frame)"):
         yaw, pitch, roll = a + t * (b - a)
         frames.append(from_euler(yaw, pitch, roll, degrees=degrees))
     return frames
 
 
 def _three_angles(values: object, name: str) -> np.ndarray:
-    angles = np.asarray(values, dtype=float)
+    angles = _number_array(values, name, "three angles (yaw, pitch, roll)")
     if angles.shape != (3,):
         raise ValueError(
             f"{name} must be three angles (yaw, pitch, roll), got shape {angles.shape}"
@@ -273,7 +285,8 @@ def matrix_power(M: object, t: float) -> np.ndarray:
             "M turns by 180 degrees (it has the eigenvalue -1): M**t is not unique, "
             "since the turn can go either way round the axis"
         )
-    powered = V @ np.diag(eigenvalues ** float(t)) @ np.linalg.inv(V)
+    t = _number(t, "t", "a number, such as 0.5 for half the turn")
+    powered = V @ np.diag(eigenvalues**t) @ np.linalg.inv(V)
     return powered.real
 
 
@@ -347,9 +360,8 @@ def repeat_rotation(step: Quaternion, n_steps: int, record_every: int | None = N
     """
     if not isinstance(step, Quaternion):
         raise TypeError(f"step must be a Quaternion, got {type(step).__name__}")
-    if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
-        raise ValueError(f"n_steps must be a positive whole number, got {n_steps!r}")
-    every = n_steps if record_every is None else int(record_every)
+    n_steps = _whole_number(n_steps, "n_steps", minimum=1)
+    every = n_steps if record_every is None else _whole_number(record_every, "record_every", 1)
     S = to_float32(step.to_matrix())
     s = Quaternion(*to_float32(step.to_array()))
     M = np.eye(3)

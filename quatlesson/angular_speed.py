@@ -23,7 +23,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from quatlesson.animation import successive_angles
-from quatlesson.quaternion import Quaternion
+from quatlesson.quaternion import Quaternion, _vector3
 
 #: Line colours and styles for the paths of one figure, in order (not the x, y, z colours).
 PATH_STYLES = (("#9467bd", "-"), ("#333333", "--"), ("#8c564b", ":"))
@@ -68,8 +68,8 @@ def axis_swing(frames: Sequence[Quaternion], axis: Sequence[float]) -> np.ndarra
     >>> axis_swing(angle_frames((0, 0, 1), [0, 10, 20], degrees=True), (1, 0, 0)).round(6)
     array([90., 90.])
     """
-    direction = np.asarray(axis, dtype=float)
-    if direction.shape != (3,) or not np.linalg.norm(direction) > 0:
+    direction = np.array(_vector3(axis, "axis"))
+    if not np.linalg.norm(direction) > 0:
         raise ValueError(f"axis must be 3 numbers, not all zero, got {axis!r}")
     direction = direction / np.linalg.norm(direction)
     cosines = np.clip(step_axes(frames) @ direction, -1.0, 1.0)

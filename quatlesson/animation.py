@@ -28,13 +28,13 @@ from collections.abc import Sequence
 import numpy as np
 
 from quatlesson.alternatives import euler_path, from_euler, to_float32
-from quatlesson.quaternion import Quaternion, slerp
+from quatlesson.quaternion import Quaternion, _number_array, _whole_number, slerp
 
 
-def _times(ts: object) -> np.ndarray:
-    values = np.asarray(ts, dtype=float)
+def _times(ts: object, name: str = "ts") -> np.ndarray:
+    values = _number_array(ts, name, "numbers (one a frame)")
     if values.ndim != 1:
-        raise ValueError(f"ts must be a 1D list of times, got shape {values.shape}")
+        raise ValueError(f"{name} must be a 1D list of times, got shape {values.shape}")
     return values
 
 
@@ -56,7 +56,8 @@ def angle_frames(
     >>> print(frames[2])
     0.707107 + 0.707107k
     """
-    return [Quaternion.from_axis_angle(axis, angle, degrees=degrees) for angle in _times(angles)]
+    times = _times(angles, "angles")
+    return [Quaternion.from_axis_angle(axis, angle, degrees=degrees) for angle in times]
 
 
 def power_frames(q: Quaternion, ts: Sequence[float]) -> list[Quaternion]:
@@ -208,8 +209,7 @@ def keyframe_frames(keys: Sequence[Quaternion], steps: int) -> list[Quaternion]:
     >>> len(frames), round(total_angle(frames, degrees=True), 6)
     (9, 240.0)
     """
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
-        raise ValueError(f"steps must be a whole number >= 1, got {steps!r}")
+    steps = _whole_number(steps, "steps", minimum=1)
     aligned = align_signs(keys)
     if not aligned:
         raise ValueError("keyframe_frames needs at least one key")
@@ -261,8 +261,7 @@ def repeat_step(
     """
     _require_quaternion(step, "step")
     step._require_unit("repeat_step")
-    if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 0:
-        raise ValueError(f"n_steps must be a whole number >= 0, got {n_steps!r}")
+    n_steps = _whole_number(n_steps, "n_steps", minimum=0)
     keep = _float32 if float32 else _same
     step = keep(step)
     q = Quaternion(1.0, 0.0, 0.0, 0.0)

@@ -21,7 +21,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from quatlesson.quaternion import Quaternion, _points_array, _rotation_matrix
+from quatlesson.quaternion import (
+    Quaternion,
+    _number_array,
+    _points_array,
+    _rotation_matrix,
+    _vector3,
+    _whole_number,
+)
 
 #: Multiplications of two numbers in one Hamilton product: 4 components times 4.
 PRODUCT_MULTIPLICATIONS = 16
@@ -47,6 +54,8 @@ def hamilton_products(left: np.ndarray, right: np.ndarray) -> np.ndarray:
     >>> hamilton_products(i, j)  # i j = k
     array([0, 0, 0, 1])
     """
+    _number_array(left, "left", "quaternions [w, x, y, z]")  # refuses text, NaN, infinity
+    _number_array(right, "right", "quaternions [w, x, y, z]")
     a, b, c, d = np.moveaxis(np.asarray(left), -1, 0)
     e, f, g, h = np.moveaxis(np.asarray(right), -1, 0)
     return np.stack(
@@ -133,9 +142,8 @@ def multiplication_count(
     >>> multiplication_count(10, 2, method="fast"), multiplication_count(10, 2, method="matrix")
     (360, 198)
     """
-    for name, value in (("n_points", n_points), ("n_rotations", n_rotations)):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
-            raise ValueError(f"{name} must be a whole number >= 0, got {value!r}")
+    _whole_number(n_points, "n_points")
+    _whole_number(n_rotations, "n_rotations")
     if method not in POINT_MULTIPLICATIONS:
         known = ", ".join(repr(name) for name in POINT_MULTIPLICATIONS)
         raise ValueError(f"method must be one of {known}, got {method!r}")
@@ -162,6 +170,9 @@ def rotate_fast(q: Quaternion, point: Sequence[float]) -> tuple:
     >>> [round(c, 6) + 0.0 for c in rotate_fast(q, (1, 0, 2))]
     [2.0, 0.0, -1.0]
     """
+    if not isinstance(q, Quaternion):
+        raise TypeError(f"q must be a Quaternion, got {type(q).__name__}")
+    _vector3(point, "point")  # only checks: the arithmetic below keeps the numbers given
     w, u = q.w, (q.x, q.y, q.z)
     t = tuple(2 * c for c in _cross(u, point))
     u_cross_t = _cross(u, t)

@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from quatlesson.quaternion import Quaternion
+from quatlesson.quaternion import Quaternion, _number
 
 #: matplotlib's default 3D view, in degrees, which every figure of the course uses.
 DEFAULT_ELEVATION = 30.0
@@ -41,7 +41,8 @@ def line_of_sight(
     >>> line_of_sight(90, 0).round(6) + 0.0
     array([0., 0., 1.])
     """
-    elevation, azimuth = math.radians(elevation), math.radians(azimuth)
+    elevation = math.radians(_number(elevation, "elevation", "an angle in degrees"))
+    azimuth = math.radians(_number(azimuth, "azimuth", "an angle in degrees"))
     return np.array(
         [
             math.cos(elevation) * math.cos(azimuth),

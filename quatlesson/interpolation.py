@@ -38,7 +38,7 @@ import numpy as np
 
 from quatlesson.animation import align_signs
 from quatlesson.practice import exp, log
-from quatlesson.quaternion import Quaternion
+from quatlesson.quaternion import T_WANTED, Quaternion, _number, _number_array, _whole_number
 
 #: Above this dot product (Ω below about 1.8°) the closed form divides by a tiny sin Ω;
 #: :func:`slerp_closed_form` uses nlerp there, which differs from slerp by under 1e-7.
@@ -73,7 +73,7 @@ def nlerp(q0: Quaternion, q1: Quaternion, t: float) -> Quaternion:
     27.8
     """
     q0, q1, _ = _unit_pair(q0, q1, "nlerp")
-    t = float(t)
+    t = _number(t, "t", T_WANTED)
     mixed = (1.0 - t) * q0.to_array() + t * q1.to_array()
     return Quaternion(*(mixed / np.linalg.norm(mixed)))
 
@@ -94,9 +94,9 @@ def slerp_closed_form(q0: Quaternion, q1: Quaternion, t: float) -> Quaternion:
     True
     """
     q0, q1, dot = _unit_pair(q0, q1, "slerp_closed_form")
+    t = _number(t, "t", T_WANTED)
     if dot > NEARLY_PARALLEL:
         return nlerp(q0, q1, t)
-    t = float(t)
     omega = math.acos(dot)
     weights = math.sin((1.0 - t) * omega), math.sin(t * omega)
     mixed = (weights[0] * q0.to_array() + weights[1] * q1.to_array()) / math.sin(omega)
@@ -115,7 +115,7 @@ def interpolation_frames(method: str, q0: Quaternion, q1: Quaternion, ts: object
     methods = {"slerp": slerp_closed_form, "nlerp": nlerp}
     if method not in methods:
         raise ValueError(f"method must be one of {sorted(methods)}, got {method!r}")
-    return [methods[method](q0, q1, t) for t in np.asarray(ts, dtype=float)]
+    return [methods[method](q0, q1, t) for t in _number_array(ts, "ts", "numbers (times)")]
 
 
 def squad_controls(keys: Sequence[Quaternion]) -> list[Quaternion]:
@@ -159,8 +159,7 @@ def squad_frames(keys: Sequence[Quaternion], steps: int) -> list[Quaternion]:
     >>> len(frames), round(frames[4].to_axis_angle(degrees=True)[1], 6)
     (9, 60.0)
     """
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
-        raise ValueError(f"steps must be a whole number >= 1, got {steps!r}")
+    steps = _whole_number(steps, "steps", minimum=1)
     if len(keys) < 2:
         raise ValueError("squad_frames needs at least two keys")
     keys = align_signs(keys)

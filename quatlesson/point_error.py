@@ -21,7 +21,7 @@ import numpy as np
 
 from quatlesson.alternatives import gram_schmidt, repeat_rotation, snap_to_rotation
 from quatlesson.composition import rotate_with_products
-from quatlesson.quaternion import Quaternion
+from quatlesson.quaternion import Quaternion, _number_array, _points_array
 
 #: The points measured by default: the ends of the x, y and z axes.
 AXIS_POINTS = np.eye(3)
@@ -35,8 +35,13 @@ def largest_distance(points: object, targets: object) -> float:
     >>> largest_distance([[0, 0, 0], [1, 1, 1]], [[0, 0, 1], [1, 1, 1]])
     1.0
     """
-    difference = np.asarray(points, dtype=float) - np.asarray(targets, dtype=float)
-    return float(np.linalg.norm(difference, axis=-1).max())
+    moved = _number_array(points, "points", "numbers, one row (x, y, z) a point")
+    wanted = _number_array(targets, "targets", "numbers, one row (x, y, z) a point")
+    if moved.shape != wanted.shape:
+        raise ValueError(
+            f"points and targets must have the same shape, got {moved.shape} and {wanted.shape}"
+        )
+    return float(np.linalg.norm(moved - wanted, axis=-1).max())
 
 
 def point_errors(step: Quaternion, n_steps: int, points: object = AXIS_POINTS) -> dict[str, float]:
@@ -68,10 +73,10 @@ def point_errors(step: Quaternion, n_steps: int, points: object = AXIS_POINTS) -
     >>> all(error < 1e-4 for error in errors.values())
     True
     """
+    rows = np.atleast_2d(_points_array(points))
     drift = repeat_rotation(step, n_steps)
     axis, angle = step.to_axis_angle()
     exact = Quaternion.from_axis_angle(axis, n_steps * angle)
-    rows = np.atleast_2d(np.asarray(points, dtype=float))
     targets = exact.rotate(rows)
     rotated = {
         "matrix": rows @ drift.matrix.T,

@@ -30,7 +30,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from quatlesson.quaternion import Quaternion, _unit_vector, _vector3, as_matrix3
+from quatlesson.quaternion import (
+    Quaternion,
+    _number,
+    _number_array,
+    _unit_vector,
+    _vector3,
+    as_matrix3,
+)
 
 #: Where each library stores the four numbers of ``w + xi + yj + zk``.
 STORAGE_ORDERS = {
@@ -48,6 +55,9 @@ PARALLEL_TOLERANCE = 1e-9
 
 #: The frames an angular velocity can be given in.
 AXES = ("body", "world")
+
+#: What a time step is, in the messages that refuse a ``dt`` such as ``'0.01'``.
+DT_WANTED = "a number: the time step in seconds"
 
 
 def _unit_direction(vector: Sequence[float], name: str) -> np.ndarray:
@@ -131,7 +141,13 @@ def exp(q: Quaternion) -> Quaternion:
     if not isinstance(q, Quaternion):
         raise TypeError(f"exp takes a Quaternion, got {type(q).__name__}")
     length = math.hypot(q.x, q.y, q.z)
-    scale = math.exp(q.w)
+    try:
+        scale = math.exp(q.w)
+    except OverflowError:
+        raise ValueError(
+            f"exp(q) overflows: e^w is beyond the largest float for w = {q.w:g}. "
+            "A rotation needs only a pure q (w = 0): exp(θ/2 a) is the turn by θ about a."
+        ) from None
     if length == 0:
         return Quaternion(scale, 0.0, 0.0, 0.0)
     factor = scale * math.sin(length) / length
@@ -197,6 +213,8 @@ def derivative(q: Quaternion, omega: Sequence[float], axes: str = "body") -> Qua
     k
     """
     _check_axes(axes)
+    if not isinstance(q, Quaternion):
+        raise TypeError(f"q must be a Quaternion (the orientation), got {type(q).__name__}")
     w = Quaternion.from_point(omega)
     return 0.5 * (q * w if axes == "body" else w * q)
 
@@ -213,7 +231,7 @@ def euler_step(q: Quaternion, omega: Sequence[float], dt: float, axes: str = "bo
     >>> print(q, round(q.norm(), 6))
     1 + 0.1k 1.004988
     """
-    return q + dt * derivative(q, omega, axes)
+    return q + _number(dt, "dt", DT_WANTED) * derivative(q, omega, axes)
 
 
 def exact_step(q: Quaternion, omega: Sequence[float], dt: float, axes: str = "body") -> Quaternion:
@@ -227,7 +245,9 @@ def exact_step(q: Quaternion, omega: Sequence[float], dt: float, axes: str = "bo
     0.707107 + 0.707107k
     """
     _check_axes(axes)
-    turn = exp(0.5 * dt * Quaternion.from_point(omega))
+    if not isinstance(q, Quaternion):
+        raise TypeError(f"q must be a Quaternion (the orientation), got {type(q).__name__}")
+    turn = exp(0.5 * _number(dt, "dt", DT_WANTED) * Quaternion.from_point(omega))
     return q * turn if axes == "body" else turn * q
 
 
@@ -273,7 +293,8 @@ def simulate_gyroscope(
     """
     if method not in ("euler", "exact"):
         raise ValueError(f"method must be 'euler' or 'exact', got {method!r}")
-    readings = np.asarray(rates, dtype=float)
+    readings = _number_array(rates, "rates", "numbers, one (ω_x, ω_y, ω_z) a step")
+    dt = _number(dt, "dt", DT_WANTED)
     if readings.ndim != 2 or readings.shape[1] != 3:
         raise ValueError(
             f"rates must have shape (N, 3): one (ω_x, ω_y, ω_z) per step, got {readings.shape}"

@@ -32,7 +32,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from quatlesson.quaternion import Quaternion
+from quatlesson.quaternion import Quaternion, _number, _vector3
 
 #: Below this ``1 + w`` the point is too near ``−1``: its projection is out of any picture.
 NEAR_MINUS_ONE = 1e-9
@@ -77,6 +77,8 @@ def stereographic_path(frames: Sequence[Quaternion], limit: float = 50.0) -> np.
     >>> bool(np.isnan(path[2]).all())
     True
     """
+    if limit != np.inf:  # no limit at all is allowed
+        limit = _number(limit, "limit", "a distance > 0 (or numpy.inf for no limit)")
     points = []
     for q in frames:
         try:
@@ -97,8 +99,6 @@ def from_stereographic(point: Sequence[float]) -> Quaternion:
     >>> print(from_stereographic((0, 1, 0)))
     j
     """
-    p = np.asarray(point, dtype=float)
-    if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise ValueError(f"a point is 3 finite numbers, got {point!r}")
+    p = np.array(_vector3(point, "point"))
     squared = float(p @ p)
     return Quaternion((1.0 - squared) / (1.0 + squared), *(2.0 * p / (1.0 + squared)))

@@ -241,10 +241,12 @@ def test_repeat_rotation_the_same_as_float64_without_rounding_for_exact_steps():
     assert np.allclose(drift.matrix, np.eye(3), atol=1e-6)
 
 
-@pytest.mark.parametrize("bad", [0, -3, 2.5, True])
+@pytest.mark.parametrize("bad", [0, -3, 2.5])
 def test_repeat_rotation_bad_step_count(bad):
-    with pytest.raises(ValueError, match="positive whole number"):
+    with pytest.raises(ValueError, match=r"whole number >= 1"):
         repeat_rotation(IDENTITY, bad)
+    with pytest.raises(TypeError, match=r"whole number >= 1"):
+        repeat_rotation(IDENTITY, True)
 
 
 def test_axes_angle_degrees():

@@ -122,12 +122,16 @@ def test_multiplication_count_formulas():
     assert multiplication_count(5, 0, compose_first=True) == 0
 
 
-@pytest.mark.parametrize("bad", [-1, 1.5, "3", None, True])
-def test_multiplication_count_refuses_non_counts(bad):
-    with pytest.raises(ValueError, match="whole number"):
+@pytest.mark.parametrize(
+    "bad, error", [(-1, ValueError), (1.5, ValueError), ("3", TypeError), (None, TypeError)]
+)
+def test_multiplication_count_refuses_non_counts(bad, error):
+    with pytest.raises(error, match="whole number"):
         multiplication_count(bad)
-    with pytest.raises(ValueError, match="whole number"):
+    with pytest.raises(error, match="whole number"):
         multiplication_count(3, bad)
+    with pytest.raises(TypeError, match="whole number"):
+        multiplication_count(True)
 
 
 @pytest.mark.parametrize("n_rotations", [1, 2, 3])
