@@ -400,14 +400,11 @@ class Quaternion:
         """``q ** t``: for a unit quaternion, the same axis and ``t`` times the angle.
 
         An integer ``t`` is the product ``q * q * ... * q`` (of the inverse when
-        ``t < 0``), defined for any ``q``: ``i ** 2 == -1``. For exact components (ints,
-        fractions) and for a ``q`` that is not a unit quaternion it is computed by repeated
-        squaring (``q¹⁰ = (q⁴ q)²`` and so on), exact for exact components, so
+        ``t < 0``), exact for exact components and defined for any ``q``: ``i ** 2 == -1``.
+        It is computed by repeated squaring (``q¹⁰ = (q⁴ q)²`` and so on), so
         ``q ** 1_000_000`` takes about 30 products, not a million. For a unit quaternion of
-        floats it is ``cos(t θ/2) + sin(t θ/2) a``, the same turn t times: each float
-        product would add its round-off to ``|q|``, and after 40 squarings (``q ** 2**40``)
-        ``|q|`` would be too far from 1 for ``rotate``; the axis–angle form stays a unit
-        quaternion for every ``t``.
+        floats each square is renormalised, so that ``q ** 2**40`` is still a unit
+        quaternion, a rotation.
 
         Any other ``t`` needs a unit quaternion ``q = cos(θ/2) + sin(θ/2) a`` with
         ``θ = 2·atan2(|v|, w)`` in [0°, 360°]: then ``q ** t`` turns by ``t θ`` about ``a``.
@@ -458,23 +455,18 @@ class Quaternion:
         return self._power(t)
 
     def _integer_power(self, n: int) -> Quaternion:
-        """``q * q * ... * q`` (n factors): through the axis and angle for a unit
-        quaternion of floats, by repeated squaring otherwise (exact for exact components).
+        """``q * q * ... * q`` (n factors) by repeated squaring, exact for exact components.
 
         Reading n in binary, q^n is the product of the squares q, q², q⁴, q⁸, ... for the
-        binary digits that are 1: about 2 log₂(n) products instead of n.
+        binary digits that are 1: about 2 log₂(n) products instead of n. For a unit
+        quaternion of floats each square is divided by its norm: squaring doubles the
+        round-off in ``|q|``, so 40 squarings (``q ** 2**40``) would move ``|q|`` about
+        1e-4 away from 1, too far for ``rotate``.
         """
-        exact = all(isinstance(c, Rational) for c in self)
-        if not exact and abs(self.norm() - 1) <= UNIT_TOLERANCE:
-            try:
-                return self._power(n)
-            except OverflowError:  # n beyond the largest float
-                raise ValueError(
-                    f"q ** {n} turns n times as far as q, but n is too large to be a float: "
-                    "give a smaller whole number"
-                ) from None
         if n < 0:
             return self.inverse()._integer_power(-n)
+        exact = all(isinstance(c, Rational) for c in self)
+        keep_unit = not exact and abs(self.norm() - 1) <= UNIT_TOLERANCE
         result = Quaternion._make(1, 0, 0, 0)
         square = self  # q to the power 2^k, for the binary digit k being read
         while n > 0:
@@ -483,6 +475,8 @@ class Quaternion:
             n //= 2
             if n > 0:
                 square = square * square
+                if keep_unit:
+                    square = square.normalized()
         return result
 
     def _power(self, t: float) -> Quaternion:
