@@ -73,7 +73,9 @@ WRONG = {
     ],
 }
 
-STRANGE = [None, "", "abc", math.nan, [1, 2], {"a": 1}, Quaternion(math.inf, 0, 0, 0), 1e300]
+# The core refuses Quaternion(inf, 0, 0, 0); a product that overflows still makes one.
+OVERFLOWED = Quaternion(1e200, 0, 0, 0) * Quaternion(1e200, 0, 0, 0)
+STRANGE = [None, "", "abc", math.nan, [1, 2], {"a": 1}, OVERFLOWED, 1e300]
 
 
 @pytest.mark.parametrize("exercise_id", IDS)
