@@ -179,14 +179,14 @@ def test_without_a_record_of_the_last_build_every_notebook_there_counts_as_the_l
     assert "01_sample.course-update.ipynb" in lines[0]
 
 
-def test_a_broken_learners_notebook_is_never_overwritten(course, tmp_path):
+def test_a_broken_learners_notebook_is_kept_aside_never_overwritten(course, tmp_path):
     learn = tmp_path / "learn"
     build_learner_edition(course, learn)
     (learn / "01_sample.ipynb").write_text("{half a notebook", encoding="utf-8")
     edit_a_cell(course / "01_sample.ipynb", "A new introduction.")
     build_learner_edition(course, learn)
-    assert (learn / "01_sample.ipynb").read_text(encoding="utf-8") == "{half a notebook"
-    assert (learn / "01_sample.course-update.ipynb").exists()
+    assert (learn / "01_sample.unreadable.ipynb").read_text(encoding="utf-8") == "{half a notebook"
+    assert "A new introduction." in (learn / "01_sample.ipynb").read_text(encoding="utf-8")
 
 
 def test_the_learners_edition_goes_to_a_folder_of_its_own(course):

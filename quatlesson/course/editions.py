@@ -41,7 +41,17 @@ the exercises done; a build never touches it.
   too, the new one is written beside it, as ``NAME.course-update.ipynb``, and one line says so;
 - a notebook new in the course is added, and one the learner deleted is restored;
 - only the cells count (their kind and text): running a notebook without editing it
-  leaves it "unchanged", since its outputs come back by running it again.
+  leaves it "unchanged", since its outputs come back by running it again;
+- while a Jupyter server serves the folder (JupyterLab left open, perhaps with unsaved
+  edits: :func:`jupyter_servers_on`), no notebook is refreshed under it: the course's
+  new version goes beside it too, and the next build with JupyterLab closed refreshes it;
+- a notebook that cannot be read (empty, half written) is kept aside, as
+  ``NAME.unreadable.ipynb``, and the course's version written in its place.
+
+Every file is written whole or not at all, and the build record after each notebook, so a
+build stopped half-way loses nothing and marks nothing as changed; two builds at once take
+turns (:mod:`quatlesson.course.safe_writing`). A folder that cannot be written gets a
+one-line message, not a traceback.
 
 Usage::
 
@@ -56,10 +66,19 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+
+from quatlesson.course.safe_writing import (
+    free_name,
+    keep_aside,
+    locked,
+    write_atomically,
+    write_if_changed,
+)
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
@@ -70,7 +89,11 @@ EDITION_FILE = "edition.json"
 SOLUTIONS_FILE = "solutions.json"
 BUILT_FILE = "built.json"
 PROGRESS_FILE = "progress.json"
+BUILD_LOCK = "build.lock"  # in STATE_FOLDER: one build of a folder at a time
+PROGRESS_LOCK = "progress.lock"  # in STATE_FOLDER: one kernel recording progress at a time
 UPDATE_MARK = ".course-update"
+UNREADABLE_MARK = ".unreadable"  # a file that could not be read, kept aside
+SERVER_FILES = ("jpserver-*.json", "nbserver-*.json")  # Jupyter Server's, classic Notebook's
 EDITIONS = ("learner", "student", "teacher")
 
 _BEGIN_LINE = re.compile(r"^(?P<indent>\s*)#+\s*BEGIN SOLUTION\s*$")
@@ -475,11 +498,8 @@ def _exercise_map(course: dict[str, EditionNotebook]) -> dict[str, list[str]]:
 
 
 def _write_json(path: Path, data: object) -> None:
-    """Write JSON through a temporary file, so a reader never sees half a file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text(json.dumps(data, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
-    partial.replace(path)
+    """Write JSON whole or not at all, and only when it changed."""
+    write_if_changed(path, json.dumps(data, indent=1, ensure_ascii=False) + "\n")
 
 
 def _check_target(source_dir: Path, target_dir: Path) -> None:
@@ -525,8 +545,7 @@ def write_student_edition(source_dir: Path | str, target_dir: Path | str) -> lis
     written = []
     for name, notebook in course.items():
         target = target_dir / name
-        target.parent.mkdir(parents=True, exist_ok=True)
-        target.write_text(notebook.text, encoding="utf-8")
+        write_atomically(target, notebook.text)
         written.append(target)
     _write_marker(target_dir, "student", course)
     return written
@@ -539,14 +558,15 @@ def build_learner_edition(source_dir: Path | str, target_dir: Path | str) -> lis
     """Build or update the learner's edition in ``target_dir``, never losing their work.
 
     See the module's docstring for what happens to each notebook. The worked solutions go
-    to ``target_dir/.quatlesson/solutions.json``; ``progress.json`` is not touched.
+    to ``target_dir/.quatlesson/solutions.json``; ``progress.json`` is not touched. A second
+    build of the same folder started meanwhile waits for this one to finish.
 
     Returns
     -------
     list of str
         One line for each notebook that needs the learner's attention (a course update
-        written beside their own), a warning for each cell that says what is meant for
-        another edition (:func:`foreign_wording`), then a one-line summary.
+        written beside their own, a notebook kept aside), a warning for each cell that says
+        what is meant for another edition (:func:`foreign_wording`), then a one-line summary.
 
     Examples
     --------
@@ -559,11 +579,21 @@ def build_learner_edition(source_dir: Path | str, target_dir: Path | str) -> lis
     source_dir, target_dir = Path(source_dir), Path(target_dir)
     course = read_course(source_dir, "learner")
     _check_target(source_dir, target_dir)
+    waiting = f"Another build of {target_dir} is running: waiting for it to finish."
+    with locked(target_dir / STATE_FOLDER / BUILD_LOCK, waiting):
+        return _build_learner_edition(course, target_dir)
+
+
+def _build_learner_edition(course: dict[str, EditionNotebook], target_dir: Path) -> list[str]:
+    """The build itself, holding the folder's build lock."""
     built = _read_built(target_dir)
+    servers = jupyter_servers_on(target_dir)
     lines, counts = _warnings(course), {}
     for name, notebook in course.items():
-        what, record, line = _update_one(target_dir, name, notebook.text, built.get(name))
-        built[name] = record
+        what, record, line = _update_one(target_dir, name, notebook.text, built.get(name), servers)
+        if built.get(name) != record:
+            built[name] = record
+            _write_json(target_dir / STATE_FOLDER / BUILT_FILE, built)  # one notebook at a time
         counts[what] = counts.get(what, 0) + 1
         if line:
             lines.append(line)
@@ -594,44 +624,131 @@ def _read_built(target_dir: Path) -> dict[str, dict]:
     return built if isinstance(built, dict) else {}
 
 
-def _update_one(target_dir: Path, name: str, text: str, record: object) -> tuple[str, dict, str]:
+def _update_one(
+    target_dir: Path, name: str, text: str, record: object, servers: list[dict]
+) -> tuple[str, dict, str]:
     """Bring one notebook of the learner's edition up to date.
 
-    Returns what happened ("added", "restored", "refreshed", "kept", "updated beside"), the
-    new record for built.json, and a line for the learner when they must know.
+    Returns what happened ("added", "restored", "rebuilt", "refreshed", "kept", "updated
+    beside"), the new record for built.json, and a line for the learner when they must know.
+    ``servers`` are the Jupyter servers serving ``target_dir``: with one, nothing is
+    refreshed in place.
     """
     record = record if isinstance(record, dict) else {}
     path = target_dir / name
     new = cells_digest(text)
     if not path.exists():
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text, encoding="utf-8")
+        write_atomically(path, text)
         return ("restored" if record else "added"), {"written": new, "course": new}, ""
-    current = cells_digest(path.read_text(encoding="utf-8", errors="replace"))
-    changed_by_learner = current is None or current != record.get("written")
-    changed_by_course = new != record.get("course")
-    if not changed_by_learner:
-        if changed_by_course:
-            path.write_text(text, encoding="utf-8")
-            return "refreshed", {"written": new, "course": new}, ""
+    current = _cells_on_disk(path)
+    if current is None:
+        aside = keep_aside(path, UNREADABLE_MARK)
+        write_atomically(path, text)
+        line = (
+            f"{path} could not be read as a notebook: it is kept as {aside.name}, "
+            "and the course's version is back in its place"
+        )
+        return "rebuilt", {"written": new, "course": new}, line
+    if current == new:  # the course's version: also after a build stopped half-way
+        return "kept", {"written": new, "course": new}, ""
+    changed_by_learner = current != record.get("written")
+    if new == record.get("course"):
         return "kept", record, ""
-    if not changed_by_course or current == new:
-        return "kept", {"written": record.get("written", current), "course": new}, ""
-    beside = _free_name(path)
-    beside.write_text(text, encoding="utf-8")
-    line = f"{path} has your changes, so the course's new version of it is beside it: {beside.name}"
-    return "updated beside", {"written": record.get("written"), "course": new}, line
+    if not changed_by_learner and not servers:
+        write_atomically(path, text)
+        return "refreshed", {"written": new, "course": new}, ""
+    beside = _write_beside(path, text)
+    if changed_by_learner:
+        line = f"{path} has your changes, so the course's new version of it is beside it: {beside}"
+        return "updated beside", {"written": record.get("written"), "course": new}, line
+    # Not recorded as done: the next build with JupyterLab closed refreshes it in place.
+    line = (
+        f"{path} may be open in the JupyterLab serving {target_dir} (process "
+        f"{servers[0]['pid']}), so the course's new version of it is beside it: {beside}; "
+        "run make lab again once that JupyterLab is stopped to have it in place"
+    )
+    return "updated beside", record, line
 
 
-def _free_name(path: Path) -> Path:
-    """``NAME.course-update.ipynb``, or ``NAME.course-update-2.ipynb`` if that is taken..."""
-    number = 1
-    while True:
-        mark = UPDATE_MARK if number == 1 else f"{UPDATE_MARK}-{number}"
-        candidate = path.with_name(f"{path.stem}{mark}{path.suffix}")
-        if not candidate.exists():
-            return candidate
-        number += 1
+def _cells_on_disk(path: Path) -> str | None:
+    """The :func:`cells_digest` of the notebook at ``path``; None if it cannot be read."""
+    try:
+        return cells_digest(path.read_text(encoding="utf-8", errors="replace"))
+    except OSError:
+        return None
+
+
+def _write_beside(path: Path, text: str) -> str:
+    """Write the course's ``text`` beside ``path``, unless a copy beside has its cells
+    already; return that copy's file name."""
+    wanted = cells_digest(text)
+    for update in sorted(path.parent.glob(f"{path.stem}{UPDATE_MARK}*{path.suffix}")):
+        if _cells_on_disk(update) == wanted:
+            return update.name
+    beside = free_name(path, UPDATE_MARK)
+    write_atomically(beside, text)
+    return beside.name
+
+
+# ----- Jupyter servers serving a folder ----------------------------------------------------
+
+
+def jupyter_servers_on(folder: Path | str) -> list[dict]:
+    """The running Jupyter servers whose root folder is ``folder`` or a folder holding it.
+
+    Each Jupyter server writes ``jpserver-<pid>.json`` (``nbserver-`` for the classic
+    Notebook) in Jupyter's runtime folder (``jupyter --runtime-dir``), saying its
+    ``root_dir`` and its ``pid``, and removes it when it stops. A file whose process is
+    gone was left by a server that was killed: it does not count.
+
+    Returns
+    -------
+    list of dict
+        Each server's file, as read (``url``, ``root_dir``, ``pid``, ...).
+
+    Examples
+    --------
+    >>> jupyter_servers_on("/no/such/folder/learn")
+    []
+    """
+    runtime = _runtime_folder()
+    folder = Path(folder).resolve()
+    servers = []
+    for pattern in SERVER_FILES if runtime else ():
+        for info_file in sorted(runtime.glob(pattern)):
+            try:
+                info = json.loads(info_file.read_text(encoding="utf-8"))
+                root = Path(info.get("root_dir") or info["notebook_dir"]).resolve()
+                pid = int(info["pid"])
+            except (OSError, ValueError, KeyError, TypeError, AttributeError):
+                continue  # being written, or not a server's file
+            if (root == folder or root in folder.parents) and _running(pid):
+                servers.append(info)
+    return servers
+
+
+def _runtime_folder() -> Path | None:
+    """Jupyter's runtime folder (``$JUPYTER_RUNTIME_DIR`` if set), None without Jupyter."""
+    try:
+        from jupyter_core.paths import jupyter_runtime_dir
+    except ImportError:
+        return None
+    return Path(jupyter_runtime_dir())
+
+
+def _running(pid: int) -> bool:
+    """True while process ``pid`` runs (or may run: on Windows it is not asked)."""
+    if pid <= 0:
+        return False
+    if sys.platform == "win32":
+        return True  # os.kill would stop it there; counting it as running is the safe side
+    try:
+        os.kill(pid, 0)  # signal 0: only asks whether it exists
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True  # another user's process
+    return True
 
 
 # ----- which edition a folder holds (used by hint, solution, progress) ---------------------
@@ -668,7 +785,7 @@ def read_edition(folder: Path | str) -> Edition:
         pass
     exercises, solutions = {}, False
     for path in sorted(folder.glob("*.ipynb")):
-        if UPDATE_MARK in path.name:
+        if UPDATE_MARK in path.name or UNREADABLE_MARK in path.name:
             continue
         try:
             notebook = json.loads(path.read_text(encoding="utf-8"))
@@ -699,6 +816,11 @@ def main(arguments: list[str] | None = None) -> int:
             lines = [f"{target}: the student's edition, {len(written)} notebooks"]
     except (ValueError, FileNotFoundError) as error:
         print(f"editions: {error}", file=sys.stderr)
+        return 1
+    except OSError as error:  # a folder that cannot be written: say so in one line
+        print(
+            f"editions: cannot write the {edition}'s edition in {target}: {error}", file=sys.stderr
+        )
         return 1
     print("\n".join(lines))
     return 0

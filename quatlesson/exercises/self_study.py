@@ -30,11 +30,14 @@ from pathlib import Path
 
 from quatlesson.course.editions import (
     PROGRESS_FILE,
+    PROGRESS_LOCK,
     SOLUTIONS_FILE,
     STATE_FOLDER,
+    UNREADABLE_MARK,
     Edition,
     read_edition,
 )
+from quatlesson.course.safe_writing import keep_aside, locked, write_atomically
 from quatlesson.exercises import registry
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.hints import HINTS
@@ -112,17 +115,35 @@ def check(exercise_id: str, answer: object) -> Feedback:
     return feedback
 
 
-def _say_once(text: str) -> None:
-    if text not in _said:
-        _said.add(text)
+def _say_once(text: str, about: str = "") -> None:
+    """Print ``text`` unless it, or a note ``about`` the same thing, was said already."""
+    key = about or text
+    if key not in _said:
+        _said.add(key)
         print(text)
 
 
-def _read_progress(path: Path) -> list[str]:
-    """The exercises recorded as done in ``path``; a missing or broken file gives [].
+def _progress_lock(path: Path) -> Path:
+    return path.parent / STATE_FOLDER / PROGRESS_LOCK
 
-    A file that cannot be read as ``{"done": [ids...]}`` is kept aside (renamed to
-    ``progress.unreadable.json``, so nothing is lost) and a note says so, once.
+
+def _recorded(path: Path) -> list[str]:
+    """The exercises recorded as done in ``path``, read holding the progress lock."""
+    try:
+        with locked(_progress_lock(path)):
+            return _read_progress(path)
+    except OSError as error:
+        _say_once(f"(Your progress in {path} could not be read: {error}.)")
+        return []
+
+
+def _read_progress(path: Path) -> list[str]:
+    """The exercises recorded as done in ``path``; a missing file gives [].
+
+    Call it holding the progress lock. A file that is not ``{"done": [ids...]}`` is kept
+    aside, as ``progress.unreadable.json`` (then ``progress.unreadable-2.json``, and so
+    on: every such copy is kept), the ids that can be read from it are kept, and a note
+    says so, once.
     """
     if not path.exists():
         return []
@@ -132,30 +153,30 @@ def _read_progress(path: Path) -> list[str]:
             return done
         problem = "its list of exercises done is not a list of exercise ids"
     except (OSError, ValueError, KeyError, TypeError) as error:
-        problem = f"{type(error).__name__}: {error}"
-    aside = path.with_name("progress.unreadable.json")
+        done, problem = [], f"{type(error).__name__}: {error}"
+    valid = [item for item in done if isinstance(item, str)] if isinstance(done, list) else []
     try:
-        path.replace(aside)
-        kept = f" It is kept as {aside.name}."
+        kept = f" It is kept as {keep_aside(path, UNREADABLE_MARK).name}."
     except OSError:
         kept = ""
+    readable = f" The {len(valid)} exercises done it names are kept." if valid else ""
     _say_once(
-        f"(Your progress file {path.name} could not be read ({problem}).{kept} "
-        "Starting a new record of your progress.)"
+        f"(Your progress file {path.name} could not be read ({problem}).{kept}{readable} "
+        "Starting a new record of your progress.)",
+        about="unreadable progress",
     )
-    return []
+    return valid
 
 
 def _record(path: Path, exercise_id: str) -> None:
-    """Add ``exercise_id`` to the progress file; a file that cannot be written only says so."""
-    done = _read_progress(path)
-    if exercise_id in done:
-        return
+    """Add ``exercise_id`` to the progress file, holding the progress lock, so that two
+    kernels recording at once both keep theirs; a file that cannot be written only says so."""
     try:
-        partial = path.with_name(path.name + ".partial")
-        text = json.dumps({"done": [*done, exercise_id]}, indent=1)
-        partial.write_text(text + "\n", encoding="utf-8")
-        partial.replace(path)
+        with locked(_progress_lock(path)):
+            done = _read_progress(path)
+            if exercise_id not in done:
+                text = json.dumps({"done": [*done, exercise_id]}, indent=1)
+                write_atomically(path, text + "\n")
     except OSError as error:
         _say_once(f"(Your progress could not be saved in {path}: {error}.)")
 
@@ -250,7 +271,7 @@ def progress(notebook: str | None = None) -> Note:
     edition = _edition()
     done = set(_done_this_session)
     if edition.kind == "learner":
-        done |= set(_read_progress(edition.folder / PROGRESS_FILE))
+        done |= set(_recorded(edition.folder / PROGRESS_FILE))
     if notebook is None:
         names = list(edition.exercises)
     elif isinstance(notebook, str) and notebook.removesuffix(".ipynb") in edition.exercises:
