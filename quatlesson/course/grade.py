@@ -6,9 +6,11 @@ after each exercise cell the answer's value is sent to the grader as JSON, and t
 own ``check`` judges it here, in the grader's process. So a student who redefines
 ``check``, changes ``quatlesson`` in their kernel or pastes the teacher's ✓ outputs gains
 nothing, and a notebook that loops, floods, crashes or is no notebook at all gets a row that
-says so. The results go to ``grades/`` (:mod:`quatlesson.course.grade_report`):
-``grades.csv`` (1 or 0 per exercise, the total) and ``report.html`` (the class's mistakes,
-named, and each student's feedback); existing files there are never overwritten.
+says so. The results go to ``grades/`` (:mod:`quatlesson.course.grade_folder`):
+``grades.csv`` (the points of each exercise, the total), ``report.html`` (the class's
+scores and mistakes, named), a feedback page per student and the marks for Canvas and
+Moodle; a second run updates them in place, keeping the previous sheet beside them. The
+points and the deadline come from ``grading.toml`` (:mod:`quatlesson.course.grade_points`).
 
 Examples
 --------
@@ -26,19 +28,24 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from multiprocessing import active_children, get_context
 from pathlib import Path
 
-from quatlesson.course import grade_report
+from quatlesson.course import grade_folder, grade_text
 from quatlesson.course.grade_journal import JOURNAL_NAME, Journal, submission_key
 from quatlesson.course.grade_kernel import Limits, prepare_font_cache
+from quatlesson.course.grade_points import GradingFileError, grading_for
+from quatlesson.course.grade_report import class_sheet, summary
 from quatlesson.course.grade_sandbox import sandbox_problem, write_students_package
 from quatlesson.course.grade_submissions import (
     REPOSITORY_NOTEBOOKS,
     NotANotebook,
     Submission,
+    exercise_names,
+    expected_errors,
     find_submissions,
+    hand_in_times,
     read_notebook_bytes,
     teacher_exercises,
 )
-from quatlesson.course.grade_verdicts import Graded, grade_submission
+from quatlesson.course.grade_verdicts import Graded, expected_errors_dropped, grade_submission
 from quatlesson.course.handing_out import (
     GRADED_BY_DEFAULT,
     add_choice_options,
@@ -168,7 +175,7 @@ def copy_submissions(submissions: list[Submission], folder: Path) -> list[tuple[
 
 def progress_bar(done: int, total: int, graded: Graded, stream=sys.stderr) -> None:
     r"""Print a one-line progress bar (redrawn in place in a terminal), the student's name
-    shown as :func:`~quatlesson.course.grade_report.plain_text`.
+    shown as :func:`~quatlesson.course.grade_text.plain_text`.
 
     Examples
     --------
@@ -189,7 +196,7 @@ def progress_bar(done: int, total: int, graded: Graded, stream=sys.stderr) -> No
 def _bar(done: int, total: int, label: str, width: int = 30) -> str:
     # The label is a student's name, their choice: no escape sequence reaches the terminal.
     filled = width * done // max(total, 1)
-    name = grade_report.plain_text(label, limit=60)
+    name = grade_text.plain_text(label, limit=60)
     return f"[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {name}"
 
 
@@ -204,16 +211,19 @@ def main(arguments: list[str] | None = None) -> int:
     )
     try:
         teacher = teacher_exercises(Path(options.notebooks))
+        names = exercise_names(Path(options.notebooks))
+        expected = expected_errors(Path(options.notebooks))
         submissions = find_submissions(Path(options.submissions))
-    except (FileNotFoundError, NotANotebook) as error:
+        grading = grading_for(Path(options.submissions), options.grading)
+    except (FileNotFoundError, NotANotebook, GradingFileError) as error:
         print(f"grade: {error}", file=sys.stderr)
         return 1
     if not submissions:
         print(f"grade: no submissions in {options.submissions}", file=sys.stderr)
         return 1
     try:
-        names = [path.stem for path in sorted(Path(options.notebooks).glob("*.ipynb"))]
-        graded_ones = graded_notebooks(names, options.graded, options.practice)
+        stems = [path.stem for path in sorted(Path(options.notebooks).glob("*.ipynb"))]
+        graded_ones = graded_notebooks(stems, options.graded, options.practice)
     except ValueError as error:
         print(f"grade: {error}", file=sys.stderr)
         return 1
@@ -252,10 +262,12 @@ def main(arguments: list[str] | None = None) -> int:
             print(f"\ngrade: interrupted. The results so far are kept in {journal.path}: run "
                   "the same command again to go on from there.", file=sys.stderr)  # fmt: skip
             return 130
-    results = kept | dict(zip(to_grade, graded))
-    everyone = [results[number] for number in range(len(copied))]
-    written = grade_report.write_reports(everyone, teacher, grades)
-    print(grade_report.summary(everyone, teacher, time.monotonic() - started, written))
+        results = kept | dict(zip(to_grade, graded))
+        everyone = [expected_errors_dropped(results[n], copied[n][0], expected)
+                    for n in range(len(copied))]  # fmt: skip
+    sheet = class_sheet(everyone, teacher, names, grading, hand_in_times(submissions))
+    written = grade_folder.write_reports(grades, sheet)
+    print(summary(sheet, everyone, time.monotonic() - started, written))
     if kept:
         print(f"{len(kept)} of them were results of an earlier run, kept in {journal.path}; "
               "delete that file to grade every submission again.")  # fmt: skip
@@ -289,6 +301,11 @@ def _parser() -> argparse.ArgumentParser:
         "--notebooks",
         default=str(REPOSITORY_NOTEBOOKS),
         help="the teacher's notebooks, which say what exercises to expect",
+    )
+    parser.add_argument(
+        "--grading",
+        help="the grading file: points, partial credit, deadline (default: grading.toml in "
+        "the folder of submissions, if there is one)",
     )
     parser.add_argument("--jobs", type=int, default=2, help="kernels at a time (default 2)")
     parser.add_argument("--cell-seconds", type=float, default=60, help="per cell (default 60)")

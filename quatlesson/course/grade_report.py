@@ -1,111 +1,181 @@
-r"""What ``make grade`` writes: ``grades.csv``, ``report.html`` and the terminal's summary.
+"""The class sheet and the class's page: ``grades.csv``, ``report.html`` and the summary.
 
-* ``grades.csv``: one row per student: ``student``, one column per exercise (1 or 0),
-  ``total``, ``notes`` (what went wrong with a submission, if anything) and ``flags``
-  (signs of tampering the grader saw);
-* ``report.html``: the submissions flagged for the teacher, if any; per exercise, the share
-  of the class that got it right, with a bar chart (inline SVG, so it opens offline), and
-  the named mistakes counted ("18 of 60: the order reversed"); per student, each verdict
-  with the checker's message, which is the feedback to send them.
+* the class sheet (:class:`ClassSheet`): one row per student, the exercises of the assigned
+  notebooks as columns, named and ordered as the notebooks number them, each worth the
+  points the teacher set (:mod:`quatlesson.course.grade_points`);
+* ``grades.csv``: ``student``, the points of each exercise (its column named
+  ``Problem 4 · Two turns, in order [ps-composition-order]``), ``total``, ``out of``,
+  ``late``, ``notes`` (what went wrong with a submission) and ``flags`` (signs of
+  tampering the grader saw);
+* ``report.html``, for the teacher, one page: the flagged submissions, the scores of the
+  class in one table (each name links to the student's own feedback page,
+  :mod:`quatlesson.course.grade_feedback`), and per exercise the share of the class right,
+  with a bar chart (inline SVG, so it opens offline), and the named mistakes counted
+  ("18 of 60: the order reversed").
 
-Nothing from a submission reaches the teacher raw: names, notes and messages lose their
-control characters and are cut to a bounded length (:func:`plain_text`), a CSV cell a
-spreadsheet would run as a formula starts with ``'`` (:func:`spreadsheet_safe`), and the
-report escapes everything (:func:`html_text`).
+A notebook counts as assigned when the grading file lists it, or else when most of the
+class handed it in: one student handing in another notebook as well gives no one else a
+"no submission" note, and their extra notebook is not counted.
 
-A file already there is never overwritten: the new ones then go into a folder named after
-the time, inside the grades folder, and the summary says where.
+Nothing from a submission reaches the teacher raw (:mod:`quatlesson.course.grade_text`).
 
 Examples
 --------
->>> print(spreadsheet_safe("=HYPERLINK()"))
-'=HYPERLINK()
->>> print(plain_text("Zo\x1b[31më"))
-Zoë
+>>> sheet = class_sheet([Graded("ann", "a.ipynb", "09.ipynb", {"x": Verdict(True, "Yes.")})],
+...                     {"09.ipynb": ["x"]}, {"x": "Problem 1 · A turn"})
+>>> sheet.label("x"), sheet.total("ann"), sheet.out_of()
+('Problem 1 · A turn [x]', 1.0, 1.0)
 """
 
 from __future__ import annotations
 
 import csv
 import html
-import re
-import unicodedata
+import io
 from collections import Counter
+from dataclasses import dataclass, field
 from datetime import datetime
 from pathlib import Path
 
+from quatlesson.course.grade_points import Grading
+from quatlesson.course.grade_text import (
+    NAME_LIMIT,
+    html_text,
+    plain_text,
+    spreadsheet_safe,
+)
 from quatlesson.course.grade_verdicts import Graded, Verdict
 
 NOT_SUBMITTED = Verdict(False, "Not submitted.", "missing")
-NAME_LIMIT, MESSAGE_LIMIT = 100, 2000  # characters shown of a name, of a message
+
+#: Why a folder of files says nothing of when each was handed in.
+UNKNOWN_TIMES = (
+    "Late submissions cannot be flagged: a folder of files does not say when each was "
+    "handed in (a file's modification time is not to be trusted: a download, a copy or an "
+    "unzip sets it, and a student can set it). Give each student's time in grading.toml's "
+    "[handed_in], or collect with nbgrader, whose timestamp.txt is read."
+)
 
 
-# ----- text from a submission, made safe to show -----------------------------------------
-
-# A terminal's escape sequences: ESC [ ... (colours, cursor moves), ESC ] ... BEL or ESC \
-# (a window title, a link), and ESC followed by one character.
-ESCAPE_SEQUENCE = re.compile(r"\x1b\[[0-?]*[ -/]*[@-~]|\x1b\][^\x07\x1b]*(\x07|\x1b\\)?|\x1b.?")
-LINE_BREAKS = "\t\n\r\v\f\x1c\x1d\x1e\x1f\x85\u2028\u2029"
-# Control characters, format characters (bidi overrides, zero-width ones) and lone
-# surrogates (left by a file name that is not UTF-8, which no terminal can print).
-HIDDEN = ("Cc", "Cf", "Cs")
+# ----- the class sheet ---------------------------------------------------------------------
 
 
-def plain_text(text: str, limit: int = NAME_LIMIT) -> str:
-    r"""``text`` from a submission as it may be shown: escape sequences and control and
-    format characters removed (line breaks and tabs become spaces), at most ``limit``
-    characters (a longer one is cut, ending in "…"). Letters of any language are kept.
+@dataclass
+class ClassSheet:
+    """The class, graded: each student's merged submissions, the exercise columns in the
+    notebooks' order, their names, the teacher's points and deadline, and when each student
+    handed in (where that is known)."""
+
+    students: dict[str, Graded]
+    columns: list[str]
+    names: dict[str, str] = field(default_factory=dict)
+    grading: Grading = field(default_factory=Grading)
+    times: dict[str, datetime] = field(default_factory=dict)
+    #: The notebooks assigned, whose exercises are the columns.
+    notebooks: list[str] = field(default_factory=list)
+
+    def label(self, exercise_id: str) -> str:
+        """The exercise as the notebook names it, its id beside."""
+        name = self.names.get(exercise_id, "")
+        return f"{name} [{exercise_id}]" if name else exercise_id
+
+    def short_label(self, exercise_id: str) -> str:
+        """The start of its name, "Problem 4", for a table's heading; its id when its name
+        has no such start."""
+        name = self.names.get(exercise_id, "")
+        start = name.split(" · ")[0].split(":")[0]
+        return start if start != name and len(start) <= 24 else exercise_id
+
+    def verdict(self, student: str, exercise_id: str) -> Verdict:
+        return self.students[student].verdicts.get(exercise_id, NOT_SUBMITTED)
+
+    def points(self, student: str, exercise_id: str) -> float:
+        return self.grading.points(exercise_id, self.verdict(student, exercise_id))
+
+    def total(self, student: str) -> float:
+        return sum(self.points(student, id) for id in self.columns)
+
+    def out_of(self, exercise_id: str | None = None) -> float:
+        """One exercise's points, or (with none given) those of all of them."""
+        if exercise_id is not None:
+            return self.grading.out_of(exercise_id)
+        return sum(self.grading.out_of(id) for id in self.columns)
+
+    def late(self, student: str) -> bool:
+        return self.grading.is_late(self.times.get(student))
+
+    def times_unknown(self) -> bool:
+        """A deadline is set, and some student's time of handing in is not known."""
+        return bool(self.grading.deadline) and any(s not in self.times for s in self.students)
+
+
+def class_sheet(
+    graded: list[Graded],
+    teacher: dict[str, list[str]],
+    names: dict[str, str] | None = None,
+    grading: Grading | None = None,
+    times: dict[str, datetime] | None = None,
+) -> ClassSheet:
+    """The class sheet of the graded submissions (see :class:`ClassSheet`); ``times`` are
+    the hand-in times nbgrader gave, to which the grading file's ``[handed_in]`` adds."""
+    grading = grading or Grading()
+    assigned = assigned_notebooks(graded, teacher, grading)
+    columns = [id for notebook in assigned for id in teacher[notebook]]
+    students = by_student(graded, teacher, assigned)
+    known = {**(times or {}), **grading.handed_in}
+    return ClassSheet(students, columns, names or {}, grading, known, assigned)
+
+
+def assigned_notebooks(graded: list[Graded], teacher: dict[str, list[str]],
+                       grading: Grading | None = None) -> list[str]:  # fmt: skip
+    """The teacher's notebooks that were assigned, in order: those the grading file
+    lists, or else those most of the class handed in (if none did, the ones handed in
+    most).
 
     Examples
     --------
-    >>> plain_text("ann\rben\x1b]0;a title\x07 \u202eZoë 李")
-    'ann ben Zoë 李'
-    >>> plain_text("x" * 10_000_000, limit=5)
-    'xxxx…'
+    >>> graded = [Graded("ann", "a.ipynb", "04.ipynb"), Graded("ann", "b.ipynb", "03.ipynb"),
+    ...           Graded("ben", "b.ipynb", "04.ipynb")]
+    >>> assigned_notebooks(graded, {"03.ipynb": ["x"], "04.ipynb": ["y"]})
+    ['04.ipynb']
     """
-    start = text[: limit * 10]  # only the start can be shown: a 10 MB name is not read whole
-    shown = "".join(_plain_character(character) for character in ESCAPE_SEQUENCE.sub("", start))
-    if len(shown) > limit or len(start) < len(text):
-        return shown[: limit - 1] + "…"
-    return shown
+    if grading and grading.assigned:
+        return [notebook for notebook in teacher if notebook in grading.assigned]
+    students = {one.student for one in graded}
+    handed_in = Counter(notebook for notebook, _ in {(g.notebook, g.student) for g in graded})
+    most = [n for n in teacher if 2 * handed_in[n] > len(students)]
+    top = max(handed_in.values(), default=0)
+    return most or [n for n in teacher if top and handed_in[n] == top]
 
 
-def _plain_character(character: str) -> str:
-    if character in LINE_BREAKS:
-        return " "
-    return "" if unicodedata.category(character) in HIDDEN else character
+def by_student(graded: list[Graded], teacher: dict[str, list[str]],
+               assigned: list[str] | None = None) -> dict[str, Graded]:  # fmt: skip
+    """The submissions of each student merged into one: their verdicts on the
+    ``assigned`` notebooks (by default :func:`assigned_notebooks`) and all their notes.
 
-
-def html_text(text: str, limit: int = MESSAGE_LIMIT) -> str:
-    """``text`` from a submission for the report: plain (:func:`plain_text`), then escaped,
-    quotes too, so that it is safe inside an element and inside an attribute.
-
-    Examples
-    --------
-    >>> html_text('"><script>')
-    '&quot;&gt;&lt;script&gt;'
+    An assigned notebook a student did not hand in gets a note and 0s; a notebook handed
+    in that was not assigned gets a note and is not counted.
     """
-    return html.escape(plain_text(text, limit), quote=True)
-
-
-FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
-
-
-def spreadsheet_safe(text: str, limit: int = MESSAGE_LIMIT) -> str:
-    r"""Text for a CSV cell: plain (:func:`plain_text`), and with a leading ``'`` when a
-    spreadsheet would run it as a formula, that is when it starts with ``=``, ``+``, ``-``,
-    ``@``, a tab or a carriage return (OWASP's advice on CSV injection). A file name such
-    as ``=cmd.ipynb`` is the student's choice.
-
-    Examples
-    --------
-    >>> print(spreadsheet_safe("@SUM(1)"), spreadsheet_safe("\tx"), spreadsheet_safe("Zoë"))
-    '@SUM(1) ' x Zoë
-    """
-    cell = plain_text(text, limit)
-    if text.startswith(FORMULA_STARTS) or cell.lstrip().startswith(FORMULA_STARTS):
-        return "'" + cell
-    return cell
+    if assigned is None:
+        assigned = assigned_notebooks(graded, teacher)
+    students: dict[str, Graded] = {}
+    for one in graded:
+        merged = students.setdefault(one.student, Graded(one.student, ""))
+        if one.notebook and one.notebook not in assigned:
+            merged.notes.append(f"{one.file} is a copy of {one.notebook}, which was not "
+                                "assigned: not counted")  # fmt: skip
+        else:
+            merged.verdicts.update(one.verdicts)
+        merged.notes += one.notes
+        merged.seconds += one.seconds
+        merged.flags = flags_of(merged) + flags_of(one)
+    for student, merged in students.items():
+        theirs = {one.notebook for one in graded if one.student == student}
+        for notebook in assigned:
+            if notebook not in theirs:
+                merged.notes.append(f"no submission of {notebook}")
+                merged.verdicts |= {id: NOT_SUBMITTED for id in teacher[notebook]}
+    return students
 
 
 def flags_of(graded: Graded) -> list[str]:
@@ -120,11 +190,24 @@ def flags_of(graded: Graded) -> list[str]:
     return list(getattr(graded, "flags", []))
 
 
-# ----- one row per student ---------------------------------------------------------------
+def total(student: Graded) -> int:
+    """The number of exercises right."""
+    return sum(verdict.correct for verdict in student.verdicts.values())
+
+
+def points_text(points: float) -> str:
+    """Points as a teacher writes them: ``2``, ``0.5``.
+
+    Examples
+    --------
+    >>> points_text(2.0), points_text(0.5), points_text(1 / 3)
+    ('2', '0.5', '0.33')
+    """
+    return f"{points:.2f}".rstrip("0").rstrip(".")
 
 
 def exercise_columns(graded: list[Graded], teacher: dict[str, list[str]]) -> list[str]:
-    """The exercise ids of every teacher's notebook some submission is a copy of, in order.
+    """The exercise ids of the assigned notebooks, in order.
 
     Examples
     --------
@@ -132,52 +215,132 @@ def exercise_columns(graded: list[Graded], teacher: dict[str, list[str]]) -> lis
     ...                  "b.ipynb": ["y", "z"]})
     ['y', 'z']
     """
-    used = {one.notebook for one in graded}
-    return [id for notebook, ids in teacher.items() if notebook in used for id in ids]
+    return class_sheet(graded, teacher).columns
 
 
-def by_student(graded: list[Graded], teacher: dict[str, list[str]]) -> dict[str, Graded]:
-    """The submissions of each student merged into one: all their verdicts and notes.
-
-    A notebook that others handed in and this student did not gets a note and 0s.
-    """
-    students: dict[str, Graded] = {}
-    for one in graded:
-        merged = students.setdefault(one.student, Graded(one.student, ""))
-        merged.verdicts.update(one.verdicts)
-        merged.notes += one.notes
-        merged.seconds += one.seconds
-        merged.flags = flags_of(merged) + flags_of(one)
-    handed_in = [notebook for notebook in teacher if notebook in {g.notebook for g in graded}]
-    for student, merged in students.items():
-        theirs = {one.notebook for one in graded if one.student == student}
-        for notebook in handed_in:
-            if notebook not in theirs:
-                merged.notes.append(f"no submission of {notebook}")
-                merged.verdicts |= {id: NOT_SUBMITTED for id in teacher[notebook]}
-    return students
+# ----- grades.csv ----------------------------------------------------------------------------
 
 
-def total(student: Graded) -> int:
-    """The number of exercises right."""
-    return sum(verdict.correct for verdict in student.verdicts.values())
+def csv_text(sheet: ClassSheet) -> str:
+    """``grades.csv``: student, the points of each exercise, total, out of, late, notes,
+    flags. Points are numbers; every text cell is :func:`spreadsheet_safe`."""
+    file = io.StringIO()
+    writer = csv.writer(file, lineterminator="\n")
+    labels = [spreadsheet_safe(sheet.label(id)) for id in sheet.columns]
+    writer.writerow(["student", *labels, "total", "out of", "late", "notes", "flags"])
+    for name, student in sheet.students.items():
+        points = [points_text(sheet.points(name, id)) for id in sheet.columns]
+        writer.writerow([
+            spreadsheet_safe(name, NAME_LIMIT), *points, points_text(sheet.total(name)),
+            points_text(sheet.out_of()), _late_cell(sheet, name),
+            spreadsheet_safe("; ".join(student.notes)),
+            spreadsheet_safe("; ".join(flags_of(student))),
+        ])  # fmt: skip
+    return file.getvalue()
 
 
-def write_csv(path: Path, students: dict[str, Graded], columns: list[str]) -> None:
-    """Write ``grades.csv``: student, 1 or 0 per exercise, total, notes, flags. The marks
-    and the total are numbers; every text cell is :func:`spreadsheet_safe`."""
-    with path.open("w", newline="", encoding="utf-8") as file:
-        writer = csv.writer(file)
-        writer.writerow(["student", *columns, "total", "notes", "flags"])
-        for name, student in students.items():
-            marks = [int(student.verdicts.get(id, NOT_SUBMITTED).correct) for id in columns]
-            notes = spreadsheet_safe("; ".join(student.notes))
-            flags = spreadsheet_safe("; ".join(flags_of(student)))
-            writer.writerow([spreadsheet_safe(name, NAME_LIMIT), *marks, total(student),
-                             notes, flags])  # fmt: skip
+def _late_cell(sheet: ClassSheet, student: str) -> str:
+    if not sheet.grading.deadline:
+        return ""
+    if student not in sheet.times:
+        return "unknown"
+    return "late" if sheet.late(student) else ""
 
 
-# ----- the report ------------------------------------------------------------------------
+def write_csv(path: Path, sheet: ClassSheet) -> None:
+    """Write :func:`csv_text` to ``path``."""
+    path.write_text(csv_text(sheet), encoding="utf-8", newline="")
+
+
+# ----- report.html, the class's page ---------------------------------------------------------
+
+
+STYLE = (
+    "<style>body{font-family:sans-serif;max-width:72em;margin:auto;padding:0 1em}"
+    "td,th{padding:2px 8px;text-align:left;vertical-align:top}"
+    "table.scores td.points,table.scores th.points{text-align:right}"
+    "table.scores tr:nth-child(even){background:#f6f8fa}"
+    ".right{color:#1a7f37}.wrong{color:#cf222e}.late{color:#9a6700;font-weight:bold}</style>"
+)
+
+
+def report_html(sheet: ClassSheet, tasks: dict[str, str], pages: dict[str, str]) -> str:
+    """The class's page (everything from a submission is :func:`html_text`: escaped,
+    without control characters); ``pages`` gives each student's feedback page, relative
+    to it."""
+    count = len(sheet.students)
+    average = sum(map(sheet.total, sheet.students)) / max(count, 1)
+    page = [
+        "<!DOCTYPE html>",
+        '<html lang="en"><head><meta charset="utf-8"><title>Grades</title>',
+        STYLE + "</head><body>",
+        f"<h1>Grades of {count} students</h1>",
+        f"<p>Written {datetime.now():%Y-%m-%d %H:%M}. Average "
+        f"{points_text(average)} of {points_text(sheet.out_of())} points.{_deadline(sheet)}</p>",
+        f"<p>{html.escape(UNKNOWN_TIMES)}</p>" if sheet.times_unknown() else "",
+        *_flagged_section(sheet.students),
+        "<h2>Scores</h2>",
+        *_scores_table(sheet, pages),
+        "<h2>The class, exercise by exercise</h2>",
+        bar_chart([(sheet.short_label(id), _share_right(sheet, id)) for id in sheet.columns]),
+    ]
+    for id in sheet.columns:
+        right = sum(sheet.verdict(name, id).correct for name in sheet.students)
+        page += [
+            f"<h3>{html.escape(sheet.names.get(id, id))} <code>{html.escape(id)}</code>: "
+            f"{right} of {count} right</h3>",
+            f"<p>{html.escape(tasks.get(id, ''))}</p><ul>",
+            *(
+                f"<li>{number} of {count}: {html_text(kind)}</li>"
+                for kind, number in mistake_counts(sheet.students, id)
+            ),
+            "</ul>",
+        ]
+    return "\n".join(page + ["</body></html>"]) + "\n"
+
+
+def _deadline(sheet: ClassSheet) -> str:
+    deadline = sheet.grading.deadline
+    return f" Deadline {deadline:%Y-%m-%d %H:%M %Z}." if deadline else ""
+
+
+def _share_right(sheet: ClassSheet, exercise_id: str) -> float:
+    right = sum(sheet.verdict(name, exercise_id).correct for name in sheet.students)
+    return right / max(len(sheet.students), 1)
+
+
+def _scores_table(sheet: ClassSheet, pages: dict[str, str]) -> list[str]:
+    """One row per student: their name (a link to their page), points per exercise,
+    total, late, what the grader flagged and the notes. Ids are row numbers, so nothing a
+    student wrote is in an attribute but the page's file name, which is made safe."""
+    headings = "".join(
+        f'<th class="points">{html.escape(sheet.short_label(id))}<br>'
+        f"<code>{html.escape(id)}</code> ({points_text(sheet.out_of(id))})</th>"
+        for id in sheet.columns
+    )
+    rows = [
+        '<table class="scores"><tr><th>student</th>' + headings
+        + f'<th class="points">total ({points_text(sheet.out_of())})</th>'
+        "<th>late</th><th>flags</th><th>notes</th></tr>"
+    ]  # fmt: skip
+    for number, (name, student) in enumerate(sheet.students.items(), start=1):
+        cells = "".join(f'<td class="points">{_mark(sheet, name, id)}</td>' for id in sheet.columns)
+        link = f'<a href="{html.escape(pages[name], quote=True)}">' if name in pages else "<a>"
+        flagged = len(flags_of(student))
+        flags = f'<a href="#flagged">{flagged}</a>' if flagged else ""
+        rows.append(
+            f'<tr id="student-{number}"><td>{link}{html_text(name, NAME_LIMIT)}</a></td>{cells}'
+            f'<td class="points">{points_text(sheet.total(name))}</td>'
+            f'<td class="late">{html.escape(_late_cell(sheet, name))}</td><td>{flags}</td>'
+            f"<td>{'; '.join(html_text(note) for note in student.notes)}</td></tr>"
+        )
+    return rows + ["</table>"]
+
+
+def _mark(sheet: ClassSheet, student: str, exercise_id: str) -> str:
+    points = sheet.points(student, exercise_id)
+    kind = "right" if sheet.verdict(student, exercise_id).correct else "wrong"
+    return f'<span class="{kind}">{points_text(points)}</span>'
 
 
 def mistake_counts(students: dict[str, Graded], exercise_id: str) -> list[tuple[str, int]]:
@@ -242,42 +405,6 @@ def bar_chart(shares: list[tuple[str, float]]) -> str:
     return "\n".join(parts + ["</svg>"])
 
 
-def report_html(students: dict[str, Graded], columns: list[str], tasks: dict[str, str]) -> str:
-    """The whole report, as one HTML page (everything from a submission is
-    :func:`html_text`: escaped, without control characters)."""
-    count = len(students)
-    right = {id: sum(s.verdicts.get(id, NOT_SUBMITTED).correct for s in students.values())
-             for id in columns}  # fmt: skip
-    page = [
-        "<!DOCTYPE html>",
-        '<html lang="en"><head><meta charset="utf-8"><title>Grades</title>',
-        "<style>body{font-family:sans-serif;max-width:60em;margin:auto}"
-        "td,th{padding:2px 8px;text-align:left;vertical-align:top}"
-        ".right{color:#1a7f37}.wrong{color:#cf222e}</style></head><body>",
-        f"<h1>Grades of {count} students</h1>",
-        f"<p>Written {datetime.now():%Y-%m-%d %H:%M}. "
-        f"Average {sum(map(total, students.values())) / max(count, 1):.1f} of {len(columns)} "
-        "exercises right.</p>",
-        *_flagged_section(students),
-        "<h2>The class, exercise by exercise</h2>",
-        bar_chart([(id, right[id] / max(count, 1)) for id in columns]),
-    ]
-    for id in columns:
-        page += [
-            f"<h3><code>{html.escape(id)}</code>: {right[id]} of {count} right</h3>",
-            f"<p>{html.escape(tasks.get(id, ''))}</p><ul>",
-            *(
-                f"<li>{number} of {count}: {html_text(kind)}</li>"
-                for kind, number in mistake_counts(students, id)
-            ),
-            "</ul>",
-        ]
-    page.append("<h2>Each student: the feedback to send</h2>")
-    for number, (name, student) in enumerate(students.items(), start=1):
-        page += _student_section(number, name, student, columns)
-    return "\n".join(page + ["</body></html>"]) + "\n"
-
-
 def _flagged_section(students: dict[str, Graded]) -> list[str]:
     """The students whose submissions were flagged, each with what the grader saw, linked
     to their section (its id is their number, so nothing a student wrote is in an id)."""
@@ -297,80 +424,29 @@ def _flagged_section(students: dict[str, Graded]) -> list[str]:
     ]
 
 
-def _student_section(number: int, name: str, student: Graded, columns: list[str]) -> list[str]:
-    rows = []
-    for id in columns:
-        verdict = student.verdicts.get(id, NOT_SUBMITTED)
-        mark = '<td class="right">✓</td>' if verdict.correct else '<td class="wrong">✗</td>'
-        rows.append(f"<tr><td><code>{html.escape(id)}</code></td>{mark}"
-                    f"<td>{html_text(verdict.message)}</td></tr>")  # fmt: skip
-    notes = "".join(f"<li>{html_text(note)}</li>" for note in student.notes)
-    return [
-        f'<section id="student-{number}">',
-        f"<h3>{html_text(name, NAME_LIMIT)}: {total(student)} of {len(columns)}</h3>",
-        f"<ul>{notes}</ul>" if notes else "",
-        "<table>",
-        *rows,
-        "</table>",
-        "</section>",
-    ]
+# ----- the terminal's summary ----------------------------------------------------------------
 
 
-# ----- writing, never over a teacher's files ---------------------------------------------
-
-
-def output_folder(grades: Path, now: datetime | None = None) -> Path:
-    """``grades`` itself, or a new folder in it named after the time when ``grades.csv`` or
-    ``report.html`` is there already (so no earlier grading is lost).
-
-    Examples
-    --------
-    >>> import tempfile
-    >>> with tempfile.TemporaryDirectory() as folder:
-    ...     _ = (Path(folder) / "grades.csv").write_text("kept")
-    ...     output_folder(Path(folder), datetime(2026, 12, 16, 14, 5)).name
-    '2026-12-16T14-05-00'
-    """
-    if not any((grades / name).exists() for name in ("grades.csv", "report.html")):
-        return grades
-    stamp = f"{now or datetime.now():%Y-%m-%dT%H-%M-%S}"
-    folder, number = grades / stamp, 2
-    while folder.exists():
-        folder, number = grades / f"{stamp}-{number}", number + 1
-    return folder
-
-
-def write_reports(graded: list[Graded], teacher: dict[str, list[str]], grades: Path) -> Path:
-    """Write ``grades.csv`` and ``report.html``; return the folder they are in."""
-    from quatlesson.exercises import all_exercises
-
-    folder = output_folder(grades)
-    folder.mkdir(parents=True, exist_ok=True)
-    students = by_student(graded, teacher)
-    columns = exercise_columns(graded, teacher)
-    tasks = {found.id: found.task for found in all_exercises()}
-    write_csv(folder / "grades.csv", students, columns)
-    (folder / "report.html").write_text(report_html(students, columns, tasks), encoding="utf-8")
-    return folder
-
-
-def summary(graded: list[Graded], teacher: dict[str, list[str]], seconds: float,
-            folder: Path) -> str:  # fmt: skip
+def summary(sheet: ClassSheet, graded: list[Graded], seconds: float, written: list[str]) -> str:
     """The few lines printed at the end: who, how well, what went wrong, what was flagged,
-    where it is. Students' names are :func:`plain_text`."""
-    students = by_student(graded, teacher)
-    columns = exercise_columns(graded, teacher)
-    totals = [total(student) for student in students.values()]
-    troubled = [plain_text(name) for name, student in students.items() if student.notes]
+    what was written where (``written``, one line each). Names are :func:`plain_text`."""
+    count = len(sheet.students)
+    average = sum(map(sheet.total, sheet.students)) / max(count, 1)
+    troubled = [plain_text(name) for name, student in sheet.students.items() if student.notes]
+    late = [plain_text(name) for name in sheet.students if sheet.late(name)]
     flagged = sum(bool(flags_of(one)) for one in graded)
     lines = [
-        f"Graded {len(graded)} submissions of {len(students)} students in {seconds:.0f} s: "
-        f"average {sum(totals) / max(len(totals), 1):.1f} of {len(columns)} exercises right.",
+        f"Graded {len(graded)} submissions of {count} students in {seconds:.0f} s: "
+        f"average {points_text(average)} of {points_text(sheet.out_of())} points.",
     ]
     if troubled:
         lines.append(f"With notes (see grades.csv): {', '.join(troubled)}.")
+    if late:
+        lines.append(f"Late: {', '.join(late)}.")
+    if sheet.times_unknown():
+        lines.append("Late submissions not flagged: the hand-in times are not known "
+                     "(see report.html).")  # fmt: skip
     if flagged:
         submissions = "submission" if flagged == 1 else "submissions"
         lines.append(f"{flagged} {submissions} flagged for the teacher: see report.html.")
-    lines.append(f"Wrote {folder / 'grades.csv'} and {folder / 'report.html'}.")
-    return "\n".join(lines)
+    return "\n".join(lines + written)

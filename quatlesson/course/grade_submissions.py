@@ -25,13 +25,17 @@ import os
 import re
 import stat
 from dataclasses import dataclass
+from datetime import UTC, datetime
 from pathlib import Path
 
 #: A submission larger than this is not read (no notebook of the course comes close).
 MAX_NOTEBOOK_BYTES = 50 * 1024 * 1024
 
 #: Files that nbgrader and Jupyter put beside submissions, which are not submissions.
-NOT_SUBMISSIONS = {"timestamp.txt", ".ipynb_checkpoints", ".DS_Store"}
+NOT_SUBMISSIONS = {"timestamp.txt", ".ipynb_checkpoints", ".DS_Store", "grading.toml"}
+
+#: The file nbgrader writes beside each collected assignment: when it was handed in.
+TIMESTAMP_FILE = "timestamp.txt"
 
 #: What a submission that is a link gets, instead of being read.
 A_LINK = "a link, not a notebook: hand in the notebook itself"
@@ -43,11 +47,13 @@ class NotANotebook(ValueError):
 
 @dataclass(frozen=True)
 class Submission:
-    """One submitted file: whose it is, where, and why it could not be found, if so."""
+    """One submitted file: whose it is, where, why it could not be found (if so), and
+    when it was handed in, when nbgrader's ``timestamp.txt`` says so."""
 
     student: str
     path: Path
     problem: str = ""
+    handed_in: datetime | None = None
 
 
 # ----- finding them ------------------------------------------------------------------------
@@ -115,8 +121,63 @@ def _student_folder(folder: Path) -> list[Submission]:
     except OSError as error:
         problem = f"this folder could not be read ({_reason(error)})"
         return [Submission(folder.name, folder, problem)]
-    found = [Submission(folder.name, path) for path in notebooks]
+    found = [Submission(folder.name, path, "", read_timestamp(path.parent)) for path in notebooks]
     return found or [Submission(folder.name, folder)]  # its row says it has no notebook
+
+
+def hand_in_times(submissions: list[Submission]) -> dict[str, datetime]:
+    """When each student handed in, where nbgrader's ``timestamp.txt`` says (their latest).
+
+    Examples
+    --------
+    >>> hand_in_times([Submission("ann", Path("a.ipynb"), "", datetime(2026, 12, 20))])
+    {'ann': datetime.datetime(2026, 12, 20, 0, 0)}
+    """
+    times: dict[str, datetime] = {}
+    for submission in submissions:
+        if submission.handed_in:
+            earlier = times.get(submission.student, submission.handed_in)
+            times[submission.student] = max(earlier, submission.handed_in)
+    return times
+
+
+def read_timestamp(folder: Path) -> datetime | None:
+    """When nbgrader says the assignment in ``folder`` was handed in: its ``timestamp.txt``
+    (``2026-12-20 22:15:03.123456 UTC``; a time without a zone is UTC, as in nbgrader), or
+    ``None`` when there is none or it cannot be read.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     _ = (Path(folder) / "timestamp.txt").write_text("2026-12-20 22:15:03.5 UTC")
+    ...     print(read_timestamp(Path(folder)))
+    2026-12-20 22:15:03.500000+00:00
+    """
+    try:
+        text = _read_regular_file(folder / TIMESTAMP_FILE, suffix=".txt")[:100].decode()
+    except (OSError, NotANotebook, UnicodeDecodeError):
+        return None
+    return parse_time(text)
+
+
+def parse_time(text: str) -> datetime | None:
+    """A time as nbgrader or a teacher writes it, with its zone (UTC when none is given);
+    ``None`` when it is not one.
+
+    Examples
+    --------
+    >>> print(parse_time("2026-12-20T23:59:00+01:00"), parse_time("2026-12-20 22:00 UTC"))
+    2026-12-20 23:59:00+01:00 2026-12-20 22:00:00+00:00
+    >>> parse_time("last Tuesday") is None
+    True
+    """
+    text = text.strip().removesuffix("UTC").removesuffix("GMT").strip()
+    try:
+        time = datetime.fromisoformat(text)
+    except ValueError:
+        return None
+    return time if time.tzinfo else time.replace(tzinfo=UTC)
 
 
 def _reason(error: OSError) -> str:
@@ -125,6 +186,35 @@ def _reason(error: OSError) -> str:
 
 
 # ----- reading one -------------------------------------------------------------------------
+
+
+def read_cells(path: Path) -> list[dict]:
+    """Every cell of the notebook at ``path`` (each a dict, as stored), in order.
+
+    Raises :class:`NotANotebook`, saying what is wrong.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     _ = (Path(folder) / "x.ipynb").write_text('{"cells": [{"cell_type": "code"}]}')
+    ...     read_cells(Path(folder) / "x.ipynb")
+    [{'cell_type': 'code'}]
+    """
+    try:
+        notebook = json.loads(read_notebook_bytes(path).decode("utf-8"))
+    except UnicodeDecodeError:
+        raise NotANotebook("not a notebook: not text (UTF-8)") from None
+    except json.JSONDecodeError as error:
+        raise NotANotebook(f"not a notebook: not valid JSON (line {error.lineno})") from None
+    except RecursionError:
+        raise NotANotebook("not a notebook: JSON nested too deep") from None
+    cells = notebook.get("cells") if isinstance(notebook, dict) else None
+    if not isinstance(cells, list):
+        raise NotANotebook("not a notebook: the JSON has no list of cells")
+    if not cells:
+        raise NotANotebook("an empty notebook: it has no cells")
+    return [cell for cell in cells if isinstance(cell, dict)]
 
 
 def read_code_cells(path: Path) -> list[str]:
@@ -143,20 +233,7 @@ def read_code_cells(path: Path) -> list[str]:
     ...
     quatlesson.course.grade_submissions.NotANotebook: not a notebook: not valid JSON (line 1)
     """
-    try:
-        notebook = json.loads(read_notebook_bytes(path).decode("utf-8"))
-    except UnicodeDecodeError:
-        raise NotANotebook("not a notebook: not text (UTF-8)") from None
-    except json.JSONDecodeError as error:
-        raise NotANotebook(f"not a notebook: not valid JSON (line {error.lineno})") from None
-    except RecursionError:
-        raise NotANotebook("not a notebook: JSON nested too deep") from None
-    cells = notebook.get("cells") if isinstance(notebook, dict) else None
-    if not isinstance(cells, list):
-        raise NotANotebook("not a notebook: the JSON has no list of cells")
-    if not cells:
-        raise NotANotebook("an empty notebook: it has no cells")
-    return [_source(cell) for cell in cells if isinstance(cell, dict) and _is_code(cell)]
+    return [_source(cell) for cell in read_cells(path) if _is_code(cell)]
 
 
 def read_notebook_bytes(path: Path) -> bytes:
@@ -184,13 +261,13 @@ def read_notebook_bytes(path: Path) -> bytes:
         raise NotANotebook(f"not read: {_reason(error)}") from None
 
 
-def _read_regular_file(path: Path) -> bytes:
-    _refuse_unless_regular(path, os.lstat(path).st_mode)  # what it is, before opening it
+def _read_regular_file(path: Path, suffix: str = ".ipynb") -> bytes:
+    _refuse_unless_regular(path, os.lstat(path).st_mode, suffix)  # what it is, before opening
     # Not following a link, and not waiting for a writer if it became a pipe meanwhile.
     flags = os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC
     descriptor = os.open(path, flags)
     try:
-        _refuse_unless_regular(path, os.fstat(descriptor).st_mode)  # what was opened
+        _refuse_unless_regular(path, os.fstat(descriptor).st_mode, suffix)  # what was opened
         content = _read_at_most(descriptor, MAX_NOTEBOOK_BYTES + 1)
     finally:
         os.close(descriptor)
@@ -199,12 +276,12 @@ def _read_regular_file(path: Path) -> bytes:
     return content
 
 
-def _refuse_unless_regular(path: Path, mode: int) -> None:
+def _refuse_unless_regular(path: Path, mode: int, suffix: str = ".ipynb") -> None:
     if stat.S_ISLNK(mode):
         raise NotANotebook(A_LINK)
     if stat.S_ISDIR(mode):
         raise NotANotebook("no notebook (.ipynb) in this folder")
-    if path.suffix != ".ipynb":
+    if path.suffix != suffix:
         raise NotANotebook(f"not a notebook: a {path.suffix or 'plain'} file, not .ipynb")
     if not stat.S_ISREG(mode):
         kind = "a named pipe" if stat.S_ISFIFO(mode) else "a device or socket"
@@ -324,7 +401,8 @@ def _line_starts(source: bytes) -> list[int]:
 
 
 def teacher_exercises(folder: Path) -> dict[str, list[str]]:
-    """For each teacher's notebook in ``folder``, by file name, its exercise ids in order.
+    """For each teacher's notebook in ``folder``, by file name, its exercise ids in the
+    order of their exercise cells (as the notebook numbers its problems).
 
     Examples
     --------
@@ -332,17 +410,101 @@ def teacher_exercises(folder: Path) -> dict[str, list[str]]:
     >>> teacher_exercises(REPOSITORY_NOTEBOOKS)["00_start_here.ipynb"][:2]
     ['dot-product', 'cross-product']
     """
+    exercises = {}
+    for path in _teacher_notebooks(folder):
+        named = exercise_headings(read_cells(path))
+        if named:
+            exercises[path.name] = list(named)
+    return exercises
+
+
+def exercise_names(folder: Path) -> dict[str, str]:
+    """Each exercise id of the teacher's notebooks in ``folder``, with its name as the
+    notebook gives it: the heading nearest above its exercise cell ("Problem 4 · Two
+    turns, in order").
+
+    Examples
+    --------
+    >>> from quatlesson.course.grade_submissions import REPOSITORY_NOTEBOOKS
+    >>> exercise_names(REPOSITORY_NOTEBOOKS)["ps-composition-order"]
+    'Problem 4 · Two turns, in order'
+    """
+    names = {}
+    for path in _teacher_notebooks(folder):
+        names |= exercise_headings(read_cells(path))
+    return names
+
+
+def expected_errors(folder: Path) -> dict[str, set[str]]:
+    """For each teacher's notebook in ``folder``, the code of its cells tagged
+    ``raises-exception``: cells that show an error on purpose, so that the same error in
+    a student's copy of the cell is not theirs.
+
+    Examples
+    --------
+    >>> from quatlesson.course.grade_submissions import REPOSITORY_NOTEBOOKS
+    >>> expected_errors(REPOSITORY_NOTEBOOKS)["05_sample_question.ipynb"]
+    {'q.rotate((1, 0, 0))'}
+    """
+    expected = {}
+    for path in _teacher_notebooks(folder):
+        tagged = {_source(cell).strip() for cell in read_cells(path) if _raises_on_purpose(cell)}
+        if tagged:
+            expected[path.name] = tagged
+    return expected
+
+
+def _teacher_notebooks(folder: Path) -> list[Path]:
     if not folder.is_dir():
         raise FileNotFoundError(
             f"no teacher's notebooks at {folder}: give the folder of the course's notebooks "
             "with --notebooks"
         )
-    exercises = {}
-    for path in sorted(folder.glob("*.ipynb")):
-        ids = [id for code in read_code_cells(path) for id, _ in exercise_calls(code)]
-        if ids:
-            exercises[path.name] = list(dict.fromkeys(ids))
-    return exercises
+    return sorted(folder.glob("*.ipynb"))
+
+
+def _raises_on_purpose(cell: dict) -> bool:
+    tags = cell.get("metadata", {}).get("tags", [])
+    return _is_code(cell) and isinstance(tags, list) and "raises-exception" in tags
+
+
+#: A line of markdown that is a heading: ``## Problem 4 · Two turns, in order``.
+HEADING = re.compile(r"^#{1,6}\s+(.+?)\s*#*\s*$", re.MULTILINE)
+
+
+def exercise_headings(cells: list[dict]) -> dict[str, str]:
+    """The exercise ids of a notebook's ``cells``, in the order of their exercise cells,
+    each with the heading nearest above that cell (its math's ``$`` signs dropped).
+
+    An exercise's cell is the one holding its solution (``### BEGIN SOLUTION``, or the
+    student's ``answer = ...``); a cell that only shows how ``check`` works does not count.
+
+    Examples
+    --------
+    >>> cells = [{"cell_type": "markdown", "source": "## Problem 1 · $q$ and $-q$"},
+    ...          {"cell_type": "code", "source": 'check("other", 1)'},
+    ...          {"cell_type": "markdown", "source": "## Problem 2 · Order"},
+    ...          {"cell_type": "code", "source": 'answer = 2\\ncheck("other", answer)'}]
+    >>> exercise_headings(cells)
+    {'other': 'Problem 2 · Order'}
+    """
+    heading, first, solved = "", {}, {}
+    for cell in cells:
+        source = _source(cell)
+        if cell.get("cell_type") == "markdown":
+            found = HEADING.findall(source)
+            heading = found[-1].replace("$", "") if found else heading
+        elif _is_code(cell):
+            for id, _ in exercise_calls(source):
+                first.setdefault(id, heading)
+                if "### BEGIN SOLUTION" in source or ANSWER_LINE.search(source):
+                    solved.setdefault(id, heading)
+    ordered = list(solved) + [id for id in first if id not in solved]
+    return {id: solved.get(id, first[id]) for id in ordered}
+
+
+#: The student's edition's exercise cell: ``answer = ...``.
+ANSWER_LINE = re.compile(r"^answer\s*=", re.MULTILINE)
 
 
 def matching_notebook(name: str, found_ids: list[str], teacher: dict[str, list[str]]) -> str:

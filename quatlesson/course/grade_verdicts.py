@@ -16,6 +16,7 @@ Examples
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import signal
 import threading
@@ -242,3 +243,34 @@ def grade_submission(
     graded.notes += [note for note in (run.stopped, *run.notes) if note]
     graded.flags = run.flags + output_flags(cells, stored_outputs(submission.path), run.ticked)
     return graded
+
+
+def without_expected_errors(graded: Graded, cells: list[str], expected: set[str]) -> Graded:
+    """``graded`` without the notes of errors the teacher's notebook shows on purpose: an
+    error in a code cell whose code is that of a cell tagged ``raises-exception`` in the
+    teacher's notebook (``expected``, as :func:`~quatlesson.course.grade_submissions.
+    expected_errors` gives them) is the lesson's, not the student's.
+
+    ``cells`` is the code of each code cell of the submission, in order.
+
+    Examples
+    --------
+    >>> graded = Graded("ann", "a.ipynb", notes=["code cell 2: ValueError: no axis"])
+    >>> without_expected_errors(graded, ["x = 1", "q.rotate(p)"], {"q.rotate(p)"}).notes
+    []
+    """
+    expected_numbers = {n for n, code in enumerate(cells, start=1) if code.strip() in expected}
+    prefixes = tuple(f"code cell {number}: " for number in expected_numbers)
+    kept = [note for note in graded.notes if not (prefixes and note.startswith(prefixes))]
+    return dataclasses.replace(graded, notes=kept)
+
+
+def expected_errors_dropped(graded: Graded, copy: Submission,
+                            expected: dict[str, set[str]]) -> Graded:  # fmt: skip
+    """``graded`` without the notes of the errors its teacher's notebook shows on purpose
+    (cells tagged ``raises-exception``), read from the submission's ``copy``."""
+    try:
+        cells = read_code_cells(copy.path)
+    except NotANotebook:
+        return graded
+    return without_expected_errors(graded, cells, expected.get(graded.notebook, set()))
