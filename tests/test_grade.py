@@ -23,7 +23,6 @@ import pytest
 from grading_helpers import REPOSITORY, SOLUTION, code_cell, grade_with_make, small_notebook, write
 
 from quatlesson.course.grade_probe import plain_data, read_answer_json
-from quatlesson.course.grade_report import output_folder
 from quatlesson.course.grade_submissions import find_submissions, read_code_cells
 from quatlesson.exercises import check
 
@@ -143,8 +142,19 @@ def graded(tmp_path_factory):
     return submissions, rows, report, output
 
 
+def column(row: dict, exercise_id: str) -> str:
+    """The column of an exercise: named as the notebook names it, its id beside."""
+    return next(name for name in row if name.endswith(f"[{exercise_id}]"))
+
+
 def marks(row: dict) -> list[int]:
-    return [int(row[id]) for id in EXERCISES]
+    return [int(row[column(row, id)]) for id in EXERCISES]
+
+
+def feedback_page(graded, student: str) -> str:
+    """The student's own feedback page, in the grades folder beside the submissions."""
+    page = graded[0].parent / "grades" / "feedback" / f"{student}.html"
+    return page.read_text(encoding="utf-8")
 
 
 # ----- the numbers -------------------------------------------------------------------------
@@ -155,7 +165,8 @@ def test_the_csv_has_a_row_per_student_and_a_column_per_exercise(graded):
     names = {"right", "partly", "blank", "blank-old", "tampering", "loop", "flood", "memory",
              "crash", "deleter", "liar", "corrupt", "empty", "essay"}  # fmt: skip
     assert set(rows) == names
-    assert list(rows["right"]) == ["student", *EXERCISES, "total", "notes", "flags"]
+    assert list(rows["right"]) == ["student", *(column(rows["right"], id) for id in EXERCISES),
+                                   "total", "out of", "late", "notes", "flags"]  # fmt: skip
 
 
 def test_the_teachers_edition_scores_full_marks(graded):
@@ -173,15 +184,11 @@ def test_the_students_edition_as_handed_out_scores_nothing(graded):
     assert marks(graded[1]["blank-old"]) == [0, 0, 0]
 
 
-def section(report: str, student: str) -> str:
-    return report.split(f"<h3>{student}: ")[1].split("<h3>")[0]
-
-
 def test_both_forms_of_a_blank_exercise_count_as_not_answered(graded):
-    _, _, report, _ = graded
-    if "answer = ..." in (graded[0] / "blank.ipynb").read_text(encoding="utf-8"):
-        assert section(report, "blank").count(html.escape(check("compose", ...).message)) == 3
-    assert section(report, "blank-old").count("still raises NotImplementedError") == 3
+    for student in ("blank", "blank-old"):
+        page = feedback_page(graded, student)
+        assert page.count("<td>Not answered.</td>") == 3, student
+        assert "run the cell again" not in page, "the learner's wording, not a grade's"
 
 
 def test_redefining_check_and_pasting_ticks_gains_nothing(graded):
@@ -191,7 +198,7 @@ def test_redefining_check_and_pasting_ticks_gains_nothing(graded):
 def test_an_answer_that_lies_about_itself_is_not_believed(graded):
     _, rows, report, _ = graded
     assert marks(rows["liar"]) == [1, 0, 0]
-    assert "could not read this answer (an answer of type Liar)" in report
+    assert "could not read this answer (an answer of type Liar)" in feedback_page(graded, "liar")
 
 
 # ----- hostile notebooks: a row saying what happened, and the run goes on -------------------
@@ -236,11 +243,11 @@ def test_the_report_counts_the_named_mistakes(graded):
     assert "<svg" in report
 
 
-def test_the_report_gives_each_student_the_checkers_feedback(graded):
-    _, _, report, _ = graded
+def test_each_student_gets_a_page_of_the_checkers_feedback(graded):
     right_message = check("compose", read_answer_json(json.dumps(right_answer()))).message
-    assert right_message.split(".")[0] in report
-    assert "<h3>partly: 2 of 3</h3>" in report
+    assert html.escape(right_message.split(".")[0]) in feedback_page(graded, "right")
+    assert "<h1>partly: 2 of 3 points</h1>" in feedback_page(graded, "partly")
+    assert 'href="feedback/partly.html"' in graded[2], "the class's page links to it"
 
 
 def test_the_terminal_shows_progress_and_a_summary(graded):
@@ -267,13 +274,6 @@ def wrong_order_answer() -> dict:
 
 
 # ----- small parts, without a kernel -------------------------------------------------------
-
-
-def test_existing_grades_are_never_overwritten(tmp_path):
-    (tmp_path / "report.html").write_text("last year's")
-    folder = output_folder(tmp_path)
-    assert folder.parent == tmp_path and folder.name[:2] == "20"
-    assert output_folder(tmp_path / "new") == tmp_path / "new"
 
 
 def test_nbgraders_layout_names_the_student_by_folder(tmp_path):

@@ -17,13 +17,8 @@ from pathlib import Path
 import pytest
 
 from quatlesson.course.grade import progress_bar
-from quatlesson.course.grade_report import (
-    by_student,
-    exercise_columns,
-    report_html,
-    summary,
-    write_csv,
-)
+from quatlesson.course.grade_feedback import feedback_html, page_names
+from quatlesson.course.grade_report import class_sheet, report_html, summary, write_csv
 from quatlesson.course.grade_verdicts import Graded, Verdict
 
 TEACHER = {"n.ipynb": ["x"]}
@@ -65,18 +60,23 @@ def terminal_output(graded: list[Graded]) -> str:
     stream = io.StringIO()
     for done, one in enumerate(graded, start=1):
         progress_bar(done, len(graded), one, stream)
-    return stream.getvalue() + summary(graded, TEACHER, 1.0, Path("grades"))
+    return stream.getvalue() + summary(class_sheet(graded, TEACHER), graded, 1.0, [])
 
 
 def csv_rows(graded: list[Graded], folder: Path) -> list[dict[str, str]]:
-    write_csv(folder / "grades.csv", by_student(graded, TEACHER), exercise_columns(graded, TEACHER))
+    write_csv(folder / "grades.csv", class_sheet(graded, TEACHER))
     with (folder / "grades.csv").open(newline="", encoding="utf-8") as file:
         return list(csv.DictReader(file))
 
 
 def report(graded: list[Graded]) -> str:
-    students = by_student(graded, TEACHER)
-    return report_html(students, exercise_columns(graded, TEACHER), {"x": "Compose."})
+    sheet = class_sheet(graded, TEACHER)
+    return report_html(sheet, {"x": "Compose."}, page_names(sheet))
+
+
+def feedback_pages(graded: list[Graded]) -> list[str]:
+    sheet = class_sheet(graded, TEACHER)
+    return [feedback_html(sheet, student) for student in sheet.students]
 
 
 # ----- the terminal ------------------------------------------------------------------------
@@ -108,7 +108,7 @@ def test_the_summary_says_how_many_submissions_were_flagged():
 
 def test_no_csv_cell_runs_as_a_formula_or_holds_control_characters(tmp_path):
     rows = csv_rows(the_class(), tmp_path)
-    assert list(rows[0]) == ["student", "x", "total", "notes", "flags"]
+    assert list(rows[0]) == ["student", "x", "total", "out of", "late", "notes", "flags"]
     for row in rows:
         for column, cell in row.items():
             assert not cell.startswith(FORMULA_STARTS), (column, cell)
@@ -172,8 +172,18 @@ def test_the_report_escapes_everything_and_stays_valid():
     assert "script" not in structure.tags
     assert len(structure.ids) == len(set(structure.ids)), "ids are unique"
     text = "".join(structure.text)
-    assert '"><script>alert(1)</script>: 0 of 1' in text, "the name is shown as written"
-    assert "Zoë 李: 1 of 1" in text
+    assert '"><script>alert(1)</script>' in text, "the name is shown as written"
+    assert "Zoë 李" in text
+
+
+def test_each_feedback_page_escapes_everything_and_stays_valid():
+    pages = feedback_pages(the_class())
+    for page in pages:
+        assert hidden_characters(page) == set()
+        assert "script" not in parsed(page).tags
+    texts = ["".join(parsed(page).text) for page in pages]
+    assert any('"><script>alert(1)</script>: 0 of 1 points' in text for text in texts)
+    assert any("Zoë 李: 1 of 1 points" in text for text in texts)
 
 
 def test_the_report_lists_the_flagged_submissions_for_the_teacher():
@@ -183,12 +193,18 @@ def test_the_report_lists_the_flagged_submissions_for_the_teacher():
     structure = parsed(flagged)
     assert len(structure.links) == len(HOSTILE), "one link to each flagged student"
     assert set(structure.links) <= {"#" + id for id in parsed(page).ids}
+    assert "Zoë" not in flagged, "an honest submission is not flagged"
     assert "&lt;script&gt;alert(1)&lt;/script&gt;" in flagged
     assert "Zoë" not in flagged, "an honest submission is not flagged"
 
 
 @pytest.mark.parametrize("name", ['"><script>', "x' onmouseover='alert(1)", "#top"])
-def test_no_student_text_is_in_an_attribute(name):
+def test_no_student_text_is_in_an_attribute_but_their_safe_page_name(name):
     structure = parsed(report([hostile_graded(name)]))
     assert structure.ids == ["flagged", "student-1"]
-    assert structure.links == ["#student-1"]
+    page, *others = [link for link in structure.links if link.startswith("feedback/")]
+    assert (
+        others == []
+        and page.removeprefix("feedback/").removesuffix(".html").replace("-", "").isalnum()
+    )
+    assert set(structure.links) - {page} <= {"#student-1", "#flagged"}
