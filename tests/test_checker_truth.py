@@ -326,7 +326,7 @@ WRONG_ANSWERS = {
         (((0, -1, 0), 90), "the other way"),
         (((1, 0, 0), 90), "another axis"),
         ((0.707, 0, 0.707, 0), "quaternion"),
-        (((0, 0, 0.707, 0), 90), "4 numbers"),
+        (((0.707, 0, 0.707, 0), 90), "4 numbers"),
     ],
     "turn-by-45": [
         (1 + 1j, "length is √2"),

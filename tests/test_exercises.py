@@ -225,7 +225,7 @@ MISTAKES = [
     ("sample-question", ((0, 0.707, 0), 90), "not normalised"),
     ("sample-question", ((0, 0.707, 0), 2 * math.acos(0.707)), "not normalised"),
     ("sample-question", ((0.707, 0, 0.707, 0), 90), "4 numbers"),
-    ("sample-question", ((0, 0, 1, 0), 90), "4 numbers"),
+    ("sample-question", ((1, 0, 1, 0), 90), "4 numbers"),
 ]
 
 
@@ -281,6 +281,14 @@ class Unreadable:
         return "<an object>"
 
 
+def _nan_quaternions() -> list:
+    """A quaternion holding NaN, where the core still lets one be made (it may refuse)."""
+    try:
+        return [Quaternion(float("nan"), 0, 0, 0)]
+    except ValueError:
+        return []
+
+
 ODD_ANSWERS = [
     None,
     "",
@@ -296,7 +304,7 @@ ODD_ANSWERS = [
     np.zeros((3, 3)),
     1 + 2j,
     Quaternion(1, 2, 3, 4),
-    Quaternion(float("nan"), 0, 0, 0),
+    *_nan_quaternions(),
     {},
     object(),
     Unreadable(),
@@ -444,7 +452,7 @@ def test_read_axis_angle_forms_and_refusals():
     axis, angle = read_axis_angle({"axis": (0, 0, 1), "angle": "30°"})
     assert close(axis, (0, 0, 1)) and angle == Angle(30.0, "degrees")
     assert "other order" in read_axis_angle((90, (0, 1, 0))).message
-    assert "4 numbers" in read_axis_angle(((0, 0, 1, 0), 90)).message
+    assert "4 numbers" in read_axis_angle(((1, 0, 1, 0), 90)).message
     assert "no direction" in read_axis_angle(((0, 0, 0), 90)).message
 
 

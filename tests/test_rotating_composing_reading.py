@@ -321,7 +321,7 @@ def test_composed_axis_angle_agrees_with_the_quaternion():
         (((S, S, S), 120), "order reversed"),
         (((S, -S, S), 60), "factor 2 forgotten"),
         (((1, -1, 1), 120), "not normalised"),
-        (((0, 0, 0, 1), 120), "4 numbers"),
+        (((1, 0, 0, 1), 120), "4 numbers"),
     ],
 )
 def test_composed_axis_angle_names_the_mistakes(answer, named):

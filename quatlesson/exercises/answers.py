@@ -57,6 +57,7 @@ from numbers import Real
 import numpy as np
 
 from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.typed_text import read_number_and_pi, read_number_text, read_terms
 from quatlesson.quaternion import Quaternion
 
 #: Largest difference between two numbers that still counts as equal in a checker.
@@ -128,6 +129,62 @@ def _is_real(value: object) -> bool:
     return isinstance(value, (Real, np.integer, np.floating)) and not isinstance(
         value, (bool, np.bool_)
     )
+
+
+def _plain(value: object) -> object:
+    """What numpy gives for one value, as Python's own: a numpy scalar such as
+    ``np.float64(2.0)``, or a 0-d array such as ``np.array(2.0)``, becomes ``2.0``.
+
+    Examples
+    --------
+    >>> _plain(np.array(32)), _plain(np.float64(0.5)), _plain([1, 2])
+    (32, 0.5, [1, 2])
+    """
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def _plain_number(value: object) -> object:
+    """:func:`_plain`, and an array holding one value (shape (1,), (1, 1)...) as that value:
+    what ``u[None] @ v[:, None]`` or ``sum(keepdims=True)`` give for a number."""
+    if isinstance(value, np.ndarray) and value.size == 1:
+        return _plain(value.reshape(-1)[0])
+    return _plain(value)
+
+
+def _flat(answer: object) -> object:
+    """A sequence as the list of its items, each :func:`_plain_number`: a numpy array with
+    at most one side longer than 1 (shape (3,), (1, 3), (3, 1)), a list of lists of that
+    shape (``[[1, 2, 3]]``), or a tuple or list. Anything else is returned unchanged (a
+    numpy array of a wrong shape, such as (2, 3), stays an array).
+
+    Examples
+    --------
+    >>> _flat(np.array([[1.0, 2.0, 3.0]]))
+    [1.0, 2.0, 3.0]
+    >>> _flat((np.array(1), np.float64(2), 3))
+    [1, 2.0, 3]
+    >>> _flat(np.zeros((2, 3))).shape
+    (2, 3)
+    """
+    if isinstance(answer, (list, tuple)) and _all_sequences(answer):
+        try:
+            as_array = np.array(answer, dtype=object)
+        except (ValueError, TypeError):  # ragged, such as ((1, 2), (3, 4, 5))
+            return list(answer)
+        answer = as_array if as_array.ndim > 1 else answer
+    if isinstance(answer, np.ndarray) and answer.ndim > 0:
+        if sum(side > 1 for side in answer.shape) > 1:
+            return answer
+        answer = answer.reshape(-1)
+    if isinstance(answer, (list, tuple, np.ndarray)):
+        return [_plain_number(item) for item in answer]
+    return answer
+
+
+def _all_sequences(items: list | tuple) -> bool:
+    return bool(items) and all(isinstance(item, (list, tuple, np.ndarray)) for item in items)
 
 
 #: The longest text read as an answer. No number, quaternion or angle of the course is
@@ -257,15 +314,85 @@ def verdict(
     return find_mistake(value, known_mistakes, same, otherwise=Feedback(False, hint))
 
 
-def not_of_norm_one(q: Quaternion) -> Feedback:
+#: How far each part of a rounded answer may be from the exact one: half of 0.01, what
+#: rounding to 2 decimals leaves. Within ``TOLERANCE`` (3 decimals or more) it is accepted.
+ROUNDING = 0.005
+
+
+def rounded_too_far(value: object, right: object, either_sign: bool = False) -> Feedback | None:
+    """The verdict on the right answer rounded to 2 decimals (every part within
+    ``ROUNDING`` of ``right``, or of ``-right`` if ``either_sign``), or ``None``.
+
+    Such an answer's norm is off from 1 only because of the rounding: the message says so,
+    rather than advising to divide by the norm, and says what precision is accepted.
+
+    Examples
+    --------
+    >>> quarter_z = Quaternion(math.sqrt(0.5), 0, 0, math.sqrt(0.5))
+    >>> print(rounded_too_far(Quaternion(0.71, 0, 0, 0.71), quarter_z))  # doctest: +ELLIPSIS
+    ✗ Not yet. This looks like the right answer, rounded too far. Each part is within 0.005 ...
+    >>> rounded_too_far(Quaternion(0.7, 0, 0, 0.7), quarter_z) is None
+    True
+    """
+    if not (close(value, right, ROUNDING) or (either_sign and close(value, -right, ROUNDING))):
+        return None
+    return mistake(
+        "the right answer, rounded too far",
+        f"Each part is within {ROUNDING} of the exact value: it is right, but rounded"
+        f"{_norm_from_rounding(value)}. Parts within {TOLERANCE} are accepted: keep 3 "
+        "decimals or more, or compute it exactly (math.sqrt(2) / 2, math.cos(...)).",
+    )
+
+
+def rounded_note(value: object) -> str:
+    """A note for a right answer of norm 1 given rounded (its norm a little off 1), to
+    append to the praise; ``""`` for an answer not rounded.
+
+    Examples
+    --------
+    >>> print(rounded_note(Quaternion(0.707, 0, 0, 0.707)))  # doctest: +NORMALIZE_WHITESPACE
+    (Rounded, so |q| = 0.9998, not 1: within 0.001 a part, accepted. Normalise a rounded q
+    before turning points with it.)
+    >>> rounded_note(Quaternion(0, 1, 0, 0))
+    ''
+    """
+    symbol = "|q|" if isinstance(value, Quaternion) else "|z|"
+    norm = float(np.linalg.norm(_components(value)))
+    if f"{norm:.4f}" == "1.0000":  # exact, or so nearly that the note would say |q| = 1
+        return ""
+    return (
+        f" (Rounded, so {symbol} = {norm:.4f}, not 1: within {TOLERANCE} a part, accepted. "
+        f"Normalise a rounded {symbol[1]} before turning points with it.)"
+    )
+
+
+def _norm_from_rounding(value: object) -> str:
+    if not isinstance(value, (Quaternion, complex)):
+        return ""
+    symbol = "|q|" if isinstance(value, Quaternion) else "|z|"
+    norm = float(np.linalg.norm(_components(value)))
+    if abs(norm - 1) <= 1e-6:
+        return ""
+    return f", and that alone makes {symbol} = {norm:.4f}, not 1 (nothing to divide away)"
+
+
+def not_of_norm_one(q: Quaternion, right: Quaternion | None = None) -> Feedback:
     """The verdict, the same in every rotation checker, on the right rotation given by a
     quaternion whose norm is not 1 (such as ``2 q``, or ``1 + k`` for 90° about z).
+
+    When ``right`` (the exact answer) is given and ``q`` is it rounded to 2 decimals, the
+    verdict is :func:`rounded_too_far`'s instead: there is no norm to divide away.
 
     Examples
     --------
     >>> print(not_of_norm_one(Quaternion(1, 0, 0, 1)))  # doctest: +ELLIPSIS
     ✗ Not yet. This looks like the right rotation, but not of norm 1. |q| = 1.414: a ...
+    >>> not_of_norm_one(Quaternion(0, 0.71, 0.71, 0), Quaternion(0, 0.6, 0.8, 0)).mistake
+    'the right rotation, but not of norm 1'
     """
+    rounded = None if right is None else rounded_too_far(q, right, either_sign=True)
+    if rounded is not None:
+        return rounded
     return mistake("the right rotation, but not of norm 1", _norm_one_advice(q))
 
 
@@ -286,9 +413,11 @@ def rotation_verdict(
     """:func:`verdict` for an answer that is a rotation: ``right`` or ``-right`` is correct,
     and a quaternion not of norm 1 is judged by its direction ``q / |q|`` too.
 
-    The order: correct (``-q`` counts); a named mistake; the right rotation but not of
-    norm 1 (:func:`not_of_norm_one`); a named mistake not of norm 1 (its message then also
-    says to normalise); the identity, which turns nothing; else the hint.
+    The order: correct (``-q`` counts; a rounded answer's praise says it was rounded);
+    a named mistake; the right answer rounded to 2 decimals (:func:`rounded_too_far`);
+    the right rotation but not of norm 1 (:func:`not_of_norm_one`); a named mistake not
+    of norm 1 (its message then also says to normalise); the identity, which turns
+    nothing; else the hint.
 
     Examples
     --------
@@ -301,15 +430,18 @@ def rotation_verdict(
     ✗ Not yet. This looks like the identity (no turn at all). ...
     """
     if same_up_to_sign(q, right):
-        return Feedback(True, praise)
+        return Feedback(True, praise + rounded_note(q))
     known = find_mistake(q, known_mistakes, same_up_to_sign)
     if known is not None:  # a Feedback of a mistake is falsy: compare with None
         return known
+    rounded = rounded_too_far(q, right, either_sign=True)
+    if rounded is not None:  # right to 2 decimals, its norm off 1 only by the rounding
+        return rounded
     norm = q.norm()
     unit = q / norm if norm > 0 else q
     if abs(norm - 1) > TOLERANCE and norm > 0:
         if same_up_to_sign(unit, right):
-            return not_of_norm_one(q)
+            return not_of_norm_one(q, right)
         known = find_mistake(unit, known_mistakes, same_up_to_sign)
         if known is not None:
             return Feedback(False, f"{known.message} Also, {_norm_one_advice(q)}", known.mistake)
@@ -354,23 +486,32 @@ def read_numbers(answer: object, count: int, what: str, example: str) -> np.ndar
     """
     if _too_long(answer):
         return too_long(answer, what, example)
-    if isinstance(answer, np.ndarray) and answer.dtype.kind in "iuf" and answer.ndim == 1:
-        values = [float(v) for v in answer]
-    elif isinstance(answer, str) and _numbers_from_text(answer) is not None:
+    if isinstance(answer, str):
         values = _numbers_from_text(answer)
-    elif _is_sequence(answer):
+        if values is None:
+            return expected(what, example, answer)
+    else:
+        items = _flat(_plain(answer))
+        if isinstance(items, np.ndarray):
+            return expected(what, example, answer, f"not of shape ({count},): give {count} numbers")
+        if not isinstance(items, list):
+            return expected(what, example, answer)
         # Text items such as '−0.5' are numbers too (copied from the notebook's prose).
-        values = [_number_or_item(item) for item in answer]
+        values = [_number_or_item(item) for item in items]
         if not all(_is_real(item) for item in values):
             return expected(what, example, answer, _why_not_numbers(values))
         values = [float(v) for v in values]
-    else:
-        return expected(what, example, answer)
     if len(values) != count:
-        return expected(what, example, answer, f"not {count} numbers")
+        return expected(what, example, answer, _not_count(answer, count))
     if not all(math.isfinite(v) for v in values):
         return expected(what, example, answer, "which contains NaN or infinity")
     return np.array(values, dtype=float)
+
+
+def _not_count(answer: object, count: int) -> str:
+    if isinstance(answer, np.ndarray):
+        return f"not of shape ({count},): give {count} numbers"
+    return f"not {count} numbers"
 
 
 def _number_or_item(item: object) -> object:
@@ -407,32 +548,50 @@ def read_number(answer: object, what: str = "a number", example: str = "1.5") ->
     """
     if _too_long(answer):
         return too_long(answer, what, example)
-    number = parse_number(answer) if isinstance(answer, str) else answer
+    number = parse_number(answer) if isinstance(answer, str) else _plain_number(answer)
     if _is_real(number) and math.isfinite(number):
         return float(number)
+    if isinstance(answer, np.ndarray):
+        return expected(what, example, answer, "not one number (shape (), (1,) or (1, 1))")
     return expected(what, example, answer)
 
 
-_NUMBER_TEXT = re.compile(r"^\s*([+-]?[\d.]+(?:[eE][+-]?\d+)?)\s*(?:/\s*([\d.]+)\s*)?$")
+def read_whole_number(
+    answer: object, what: str = "a whole number", example: str = "1234"
+) -> float | Feedback:
+    """Read a whole number, as :func:`read_number` reads a number: ``9009``, ``9009.0``,
+    ``np.int64(9009)`` or ``'9009'``; ``9009.4`` is refused, saying it is not whole.
+
+    Examples
+    --------
+    >>> read_whole_number(9009.0)
+    9009.0
+    >>> print(read_whole_number(9009.4, "a count", "12"))
+    ✗ Not yet. Expected a count, e.g. 12; got the number 9009.4, which is not a whole number.
+    """
+    number = read_number(answer, what, example)
+    if isinstance(number, Feedback) or abs(number - round(number)) <= WHOLE_NUMBER_SLACK:
+        return number
+    return expected(what, example, number, "which is not a whole number")
+
+
+#: How far from a whole number a float may be and still be read as it (round-off only).
+WHOLE_NUMBER_SLACK = 1e-9
 
 
 def parse_number(text: str) -> float | None:
-    """Read text such as ``'32'``, ``' -0.707 '``, ``'−2'`` or ``'1/5'``; ``None`` if it is
-    not one number.
+    """Read text such as ``'32'``, ``' -0.707 '``, ``'−2'``, ``'1/5'``, ``'√2/2'``,
+    ``'1/√2'``, ``'sqrt(3)/2'``, ``'½'``, ``'π/6'`` or ``'cos(30°)'``; ``None`` if it is not
+    one number (see :mod:`quatlesson.exercises.typed_text`).
 
     Examples
     --------
     >>> parse_number("−0.5"), parse_number("1/4"), parse_number("two")
     (-0.5, 0.25, None)
+    >>> parse_number("√2/2") == math.sqrt(2) / 2, parse_number("½")
+    (True, 0.5)
     """
-    match = _NUMBER_TEXT.match(text.replace("−", "-"))
-    if not match:
-        return None
-    try:
-        value = float(match[1]) / float(match[2] or 1)
-    except (ValueError, ZeroDivisionError):
-        return None
-    return value if math.isfinite(value) else None
+    return read_number_text(text)
 
 
 def _numbers_from_text(text: str) -> list[float] | None:
@@ -445,17 +604,13 @@ def _numbers_from_text(text: str) -> list[float] | None:
 
 # ----- quaternions -------------------------------------------------------------------------
 
-_NUMBER = r"(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?"
-_TERM = re.compile(
-    rf"\s*(?P<sign>[+-]?)\s*(?P<number>\(\s*{_NUMBER}\s*(?:/\s*{_NUMBER}\s*)?\)|"
-    rf"{_NUMBER}(?:\s*/\s*{_NUMBER})?)?\s*\*?\s*(?P<unit>[ijk]?)\s*"
-)
-
 
 def parse_quaternion(text: str) -> Quaternion | None:
-    """Read text such as ``'1 + 2i - 3j + 4k'``, ``'-k'`` or ``'0.707 + 0.707*j'``.
+    """Read text such as ``'1 + 2i - 3j + 4k'``, ``'-k'``, ``'0.707 + 0.707*j'``,
+    ``'√2/2 + √2/2 k'`` or ``'π/6 j'``.
 
-    Terms may repeat (``'2i + 3i'`` is ``5i``), numbers may be fractions (``'(1/2)i'``),
+    Terms may repeat (``'2i + 3i'`` is ``5i``), numbers may be written as the student types
+    them (``'(1/2)i'``, ``'½i'``, ``'1/√2 k'``: see :mod:`quatlesson.exercises.typed_text`),
     and ``*`` between a number and its unit is optional. Returns ``None`` if the text does
     not read as a quaternion.
 
@@ -465,29 +620,18 @@ def parse_quaternion(text: str) -> Quaternion | None:
     -k
     >>> print(parse_quaternion("2i + 3i"))
     5i
+    >>> print(parse_quaternion("½ + ½i + ½j - ½k"))
+    0.5 + 0.5i + 0.5j - 0.5k
     >>> parse_quaternion("i j") is None
     True
     """
-    text = text.replace("−", "-").strip()
-    parts = {"": 0.0, "i": 0.0, "j": 0.0, "k": 0.0}
-    position, first = 0, True
-    while position < len(text):
-        match = _TERM.match(text, position)
-        if not match or match.end() == position or not (match["number"] or match["unit"]):
-            return None
-        if not first and not match["sign"]:
-            return None
-        number = _read_fraction(match["number"]) if match["number"] else 1.0
-        parts[match["unit"]] += -number if match["sign"] == "-" else number
-        position, first = match.end(), False
-    if first:
+    terms = read_terms(text, "ijk")
+    if terms is None:
         return None
+    parts = {"": 0.0, "i": 0.0, "j": 0.0, "k": 0.0}
+    for number, unit in terms:
+        parts[unit] += number
     return Quaternion(parts[""], parts["i"], parts["j"], parts["k"])
-
-
-def _read_fraction(text: str) -> float:
-    numerator, _, denominator = text.strip("() ").partition("/")
-    return float(numerator) / float(denominator) if denominator else float(numerator)
 
 
 def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | Feedback:
@@ -528,6 +672,9 @@ def read_quaternion(answer: object, what: str = "a quaternion") -> Quaternion | 
                 what, _EXAMPLE_QUATERNION, answer, "which does not read as a quaternion"
             )
         return parsed
+    answer = _plain_number(answer)  # np.array(-1), np.float64(2): numbers
+    if isinstance(answer, Quaternion):  # a 0-d array holding a Quaternion
+        return read_quaternion(answer, what)
     if isinstance(answer, (complex, np.complexfloating)):
         return expected(
             what,
@@ -554,11 +701,10 @@ def looks_like_quaternion(answer: object) -> bool:
     >>> looks_like_quaternion((0, 0, 1, 2)), looks_like_quaternion(((0, 1, 0), 90))
     (True, False)
     """
-    if isinstance(answer, Quaternion):
+    if isinstance(_plain(answer), Quaternion):
         return True
-    if _is_sequence(answer):
-        return len(answer) == 4 and all(_is_real(item) for item in answer)
-    return False
+    items = _flat(answer) if _is_sequence(answer) else None
+    return isinstance(items, list) and len(items) == 4 and all(map(_is_real, items))
 
 
 def same_up_to_sign(p: Quaternion, q: Quaternion, tol: float = TOLERANCE) -> bool:
@@ -645,6 +791,7 @@ def read_vector3(
     >>> print(read_vector3(Quaternion(1, 1, 0, 2)))  # doctest: +ELLIPSIS
     ✗ Not yet. Expected a point (x, y, z), ... its scalar part is 1, not 0: ...
     """
+    answer = _plain(answer)
     if isinstance(answer, Quaternion):
         if answer.w != 0 and not (_is_real(answer.w) and abs(answer.w) <= TOLERANCE):
             return expected(
@@ -725,6 +872,7 @@ def read_point2d(answer: object) -> complex | Feedback:
     what, example = "a point of the plane", "(-1, 3) or the complex number -1 + 3j"
     if _too_long(answer):
         return too_long(answer, what, example)
+    answer = _plain_number(answer)  # np.array(-2 + 1j), np.complex128(...): numbers
     if isinstance(answer, (complex, np.complexfloating)):
         z = complex(answer)
         if math.isfinite(z.real) and math.isfinite(z.imag):
@@ -745,12 +893,18 @@ def read_point2d(answer: object) -> complex | Feedback:
 
 
 def _parse_complex(text: str, what: str, example: str) -> complex | Feedback:
+    terms = read_terms(text, "ij")  # 'i' or Python's 'j': the same imaginary unit here
+    if terms is not None:
+        return complex(sum(n for n, unit in terms if not unit), sum(n for n, unit in terms if unit))
     cleaned = text.replace(" ", "").replace("−", "-").replace("*", "").replace("i", "j")
     cleaned = re.sub(r"(^|[+-])j", r"\g<1>1j", cleaned)
     try:
-        return complex(cleaned)
+        z = complex(cleaned)  # Python's own forms, such as '(1+2j)'
     except ValueError:
         return expected(what, example, text, "which does not read as a complex number")
+    if math.isfinite(z.real) and math.isfinite(z.imag):
+        return z
+    return expected(what, example, text, "which contains NaN or infinity")
 
 
 # ----- angles and axis-angle pairs ---------------------------------------------------------
@@ -882,27 +1036,16 @@ def matching_note(rotations: list[tuple[Quaternion, str]], q: Quaternion) -> str
     return None
 
 
-# Matched against the text with its spaces collapsed (see _single_spaced), so each gap is at
-# most one space, " ?": six optional gaps of any length in a row would make the match try
-# every way of sharing out a run of spaces among them, in time growing as the run's length
-# to the fifth power.
-_ANGLE_TEXT = re.compile(
-    r"(?P<sign>[+-]?) ?(?P<number>(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)? ?\*? ?"
-    r"(?P<pi>pi|π)? ?(?:/ ?(?P<divisor>\d+(?:\.\d*)?))? ?"
-    r"(?P<unit>°|deg|degrees?|rad|radians?)?",
-    re.IGNORECASE,
+#: The words that may end an angle's text, and the unit each says.
+_ANGLE_UNITS = (
+    ("°", "degrees"),
+    ("degrees", "degrees"),
+    ("degree", "degrees"),
+    ("deg", "degrees"),
+    ("radians", "radians"),
+    ("radian", "radians"),
+    ("rad", "radians"),
 )
-
-
-def _single_spaced(text: str) -> str:
-    """``text`` with no space at either end and each run of spaces (tabs, newlines) one space.
-
-    Examples
-    --------
-    >>> _single_spaced("  pi \t / 2 ")
-    'pi / 2'
-    """
-    return " ".join(text.split())
 
 
 def read_angle(answer: object) -> Angle | Feedback:
@@ -926,55 +1069,86 @@ def read_angle(answer: object) -> Angle | Feedback:
 
 
 def _parse_angle(text: str, what: str, example: str) -> Angle | Feedback:
-    # The typographic minus, as the notebooks print it, is a minus.
-    match = _ANGLE_TEXT.fullmatch(_single_spaced(text.replace("−", "-")))
-    if not match or not (match["number"] or match["pi"]):
+    number_text, unit = text.strip(), None
+    for word, unit_named in _ANGLE_UNITS:
+        if number_text.lower().endswith(word):
+            number_text, unit = number_text[: -len(word)], unit_named
+            break
+    reading = read_number_and_pi(number_text)
+    if reading is None:
         return expected(what, example, text, "which does not read as an angle")
-    number = float(match["number"]) if match["number"] else 1.0
-    number = -number if match["sign"] == "-" else number
-    value = number * (math.pi if match["pi"] else 1.0) / float(match["divisor"] or 1)
-    unit_text = (match["unit"] or "").lower()
-    if match["pi"] or unit_text.startswith("rad"):
-        return Angle(value, "radians")
-    return Angle(value, "degrees" if unit_text else None)
+    value, used_pi = reading
+    return Angle(value, "radians" if used_pi else unit)
 
 
 def read_axis_angle(answer: object) -> tuple[np.ndarray, Angle] | Feedback:
     """Read a rotation given as ``(axis, angle)``: 3 numbers, then an angle.
 
-    A dict ``{"axis": ..., "angle": ...}`` works too. The axis is *not* normalised here:
-    whether it must be is the judge's business (see :func:`is_unit`). An axis of 4 numbers
-    is refused with a message: that is a quaternion's ``(w, x, y, z)``, not a direction.
+    A dict ``{"axis": ..., "angle": ...}`` works too. The axis is read by
+    :func:`read_axis` (a pure quaternion stands for its vector part) and is *not*
+    normalised here: whether it must be is the judge's business (see :func:`is_unit`).
 
     Examples
     --------
     >>> axis, angle = read_axis_angle(((0, 0, 1), 45))
     >>> axis, angle
     (array([0., 0., 1.]), Angle(value=45.0, unit=None))
-    >>> print(read_axis_angle(((0, 0, 0, 1), 45)))  # doctest: +ELLIPSIS
+    >>> read_axis_angle(((0, 0, 0, 1), 45))[0]  # the pure quaternion k: the axis z
+    array([0., 0., 1.])
+    >>> print(read_axis_angle(((0.7, 0, 0, 0.7), 45)))  # doctest: +ELLIPSIS
     ✗ Not yet. This looks like an axis given as 4 numbers. ...
     """
     what, example = "a rotation as (axis, angle)", "((1, 0, 0), 30)"
     if isinstance(answer, dict) and set(answer) == {"axis", "angle"}:
         answer = (answer["axis"], answer["angle"])
+    if isinstance(answer, np.ndarray) and answer.shape == (2,):
+        answer = tuple(answer)  # np.array([axis, angle], dtype=object)
     if not isinstance(answer, (list, tuple)) or len(answer) != 2:
         return expected(what, example, answer)
     axis_answer, angle_answer = answer
     if _is_real(axis_answer) and _is_sequence(angle_answer):
         return expected(what, example, answer, "in the other order: the axis comes first")
-    if _is_sequence(axis_answer) and len(axis_answer) == 4:
-        return mistake(
-            "an axis given as 4 numbers",
-            "An axis is a direction in 3D: 3 numbers (x, y, z). Four numbers (w, x, y, z) "
-            "are a quaternion; the axis is the direction of its vector part.",
-        )
-    axis = read_numbers(axis_answer, 3, "an axis (x, y, z) first", example)
+    axis = read_axis(axis_answer, "an axis (x, y, z) first", example)
     if isinstance(axis, Feedback):
         return axis
     if not np.any(axis):
         return expected(what, example, answer, "but the axis (0, 0, 0) has no direction")
     angle = read_angle(angle_answer)
     return angle if isinstance(angle, Feedback) else (axis, angle)
+
+
+def read_axis(answer: object, what: str = "an axis (x, y, z)", example: str = "(0, 0, 1)"):
+    """Read an axis: 3 numbers, or a pure quaternion, which stands for its vector part:
+    ``Quaternion(0, x, y, z)``, ``(0, x, y, z)`` or text such as ``'k'``.
+
+    Four numbers whose first is not 0 are refused with a message: that is a quaternion's
+    ``(w, x, y, z)``, not a direction.
+
+    Examples
+    --------
+    >>> from quatlesson import k
+    >>> read_axis(k), read_axis((0, 0, 1, 0))
+    (array([0., 0., 1.]), array([0., 1., 0.]))
+    >>> print(read_axis((0.7, 0, 0, 0.7)))  # doctest: +ELLIPSIS
+    ✗ Not yet. This looks like an axis given as 4 numbers. ...
+    """
+    answer = _plain(answer)
+    items = _flat(answer) if _is_sequence(answer) else None
+    if isinstance(items, list) and len(items) == 4 and all(map(_is_real, items)):
+        if abs(items[0]) > TOLERANCE:
+            return _axis_of_four_numbers()
+        answer = Quaternion(0, *items[1:])  # a pure quaternion (0, x, y, z)
+    if isinstance(answer, Quaternion) and abs(answer.w) > TOLERANCE:
+        return _axis_of_four_numbers()
+    return read_vector3(answer, what, example)
+
+
+def _axis_of_four_numbers() -> Feedback:
+    return mistake(
+        "an axis given as 4 numbers",
+        "An axis is a direction in 3D: 3 numbers (x, y, z). Four numbers (w, x, y, z) "
+        "are a quaternion; the axis is the direction of its vector part.",
+    )
 
 
 @functools.lru_cache(maxsize=128)  # the same few right rotations, answer after answer

@@ -210,6 +210,14 @@ def judge_ij_products(answer: object) -> Feedback:
     )
 
 
+def _six_items(answer: object) -> bool:
+    """A list or tuple of six, or a numpy array of six rows (one quaternion a row)."""
+    rows = isinstance(answer, (list, tuple)) or (
+        isinstance(answer, np.ndarray) and answer.ndim == 2
+    )
+    return rows and len(answer) == len(UNIT_PRODUCTS)
+
+
 def _read_products(answer: object) -> dict[str, Quaternion] | Feedback:
     """The six products as a dict {name: Quaternion}, from a dict or a list of six."""
     what = "the six products ij, ji, jk, kj, ki, ik"
@@ -219,7 +227,7 @@ def _read_products(answer: object) -> dict[str, Quaternion] | Feedback:
         missing = [name for name in UNIT_PRODUCTS if name not in given]
         if missing:
             return expected(what, example, answer, f"missing {', '.join(missing)}")
-    elif isinstance(answer, (list, tuple)) and len(answer) == len(UNIT_PRODUCTS):
+    elif _six_items(answer):
         given = dict(zip(UNIT_PRODUCTS, answer))
     else:
         return expected(what, example, answer)

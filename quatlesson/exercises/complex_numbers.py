@@ -15,7 +15,15 @@ from __future__ import annotations
 import cmath
 import math
 
-from quatlesson.exercises.answers import close, expected, find_mistake, mistake, read_point2d
+from quatlesson.exercises.answers import (
+    close,
+    expected,
+    find_mistake,
+    mistake,
+    read_point2d,
+    rounded_note,
+    rounded_too_far,
+)
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import exercise
 
@@ -84,8 +92,11 @@ def judge_turn_by_45(answer: object) -> Feedback:
         return Feedback(
             True,
             "e^(iπ/4) = cos 45° + i sin 45° ≈ 0.7071 + 0.7071i: length 1, angle 45°. "
-            "Multiplying by it twice gives e^(iπ/2) = i, a quarter turn.",
+            "Multiplying by it twice gives e^(iπ/2) = i, a quarter turn." + rounded_note(z),
         )
+    rounded = rounded_too_far(z, EIGHTH_TURN)
+    if rounded is not None:
+        return rounded
     return find_mistake(
         z,
         MISTAKES_45,

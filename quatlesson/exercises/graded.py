@@ -36,6 +36,7 @@ from quatlesson.exercises.answers import (
     read_point2d,
     read_quaternion,
     read_vector3,
+    read_whole_number,
 )
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import Judge, exercise
@@ -95,8 +96,9 @@ def _unit_quaternion(answer: object) -> Feedback:
         return q
     if not is_unit(q.to_array()):
         return not_well_formed(
-            f"a unit quaternion has norm 1, this one has norm {q.norm():.4g}. The numbers of "
-            "the exercise may be rounded: normalise (q.normalized())."
+            f"a unit quaternion has norm 1, this one has norm {q.norm():.4g}. If that comes "
+            "from rounding (to 2 decimals, say), keep 3 decimals or more; otherwise normalise "
+            "(q.normalized())."
         )
     return received("a unit quaternion")
 
@@ -125,6 +127,7 @@ def _read_then_receive(reader: Callable[[object], object], form: str) -> Judge:
 #: What each form of answer accepts, as the exercise table says it (no example answer).
 FORMS: dict[str, tuple[Judge, str]] = {
     "number": (_read_then_receive(read_number, "a number"), "a number"),
+    "whole number": (_read_then_receive(read_whole_number, "a whole number"), "a whole number"),
     "angle": (
         _read_then_receive(read_angle, "an angle"),
         f"an angle: a number of degrees, or text such as '30°' or 'pi/6'; {ANGLE_RULE}",
@@ -168,7 +171,7 @@ ANSWER_FORMS: dict[str, str] = {
     "ps-sphere-opposite": "point",
     "ps-keyframe-sign": "unit quaternion",
     "ps-gimbal-axes-angle": "angle",
-    "dot-product": "number",
+    "dot-product": "whole number",
     "cross-product": "point",
     "anim-sphere-point": "point",
     "anim-nlerp-angle": "angle",
@@ -180,7 +183,7 @@ ANSWER_FORMS: dict[str, str] = {
     "practice-antiparallel": "unit quaternion",
     "practice-body-rate": "unit quaternion",
     "practice-log": "quaternion",
-    "practice-vertex-cost": "number",
+    "practice-vertex-cost": "whole number",
 }
 
 

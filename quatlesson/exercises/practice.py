@@ -27,9 +27,9 @@ from quatlesson.exercises.answers import (
     close,
     mistake,
     not_of_norm_one,
-    read_number,
     read_numbers,
     read_quaternion,
+    read_whole_number,
     same_up_to_sign,
     verdict,
 )
@@ -189,7 +189,7 @@ def judge_antiparallel(answer: object) -> Feedback:
     unit = q.normalized()
     if _is_half_turn_across(unit):
         if abs(q.norm() - 1) > TOLERANCE:
-            return not_of_norm_one(q)
+            return not_of_norm_one(q, right=unit)
         axis = "(" + ", ".join(f"{c + 0.0:.3f}" for c in unit.vector) + ")"
         return Feedback(
             True, f"180° about {axis}, perpendicular to u: any such axis is a smallest turn."
@@ -367,7 +367,7 @@ def judge_vertex_cost(answer: object) -> Feedback:
     >>> judge_vertex_cost(9000).mistake
     'the vertices without making the matrix'
     """
-    number = read_number(answer, "a whole number", "1234")
+    number = read_whole_number(answer, "a whole number", "1234")
     if isinstance(number, Feedback):
         return number
     return verdict(
@@ -377,5 +377,4 @@ def judge_vertex_cost(answer: object) -> Feedback:
         f"products a vertex would cost {VERTICES * POINT_MULTIPLICATIONS['products']}.",
         VERTEX_MISTAKES,
         "A 3×3 matrix times a point takes 3 × 3 multiplications; add the conversion once.",
-        lambda a, b: abs(a - b) < 0.5,
     )

@@ -46,6 +46,8 @@ from quatlesson.exercises.answers import (
     read_angle,
     read_point2d,
     read_quaternion,
+    rounded_note,
+    rounded_too_far,
     same_up_to_sign,
 )
 from quatlesson.exercises.feedback import Feedback
@@ -748,8 +750,11 @@ def judge_keyframe_sign(answer: object) -> Feedback:
             True,
             "k1 · k2 = 0.25 − 0.75 = −0.5 < 0, so the animation uses −k2 = −0.5 + 0.866k: "
             "each key against the previous key. Against k0 (dot 0.5) it would stay, and the "
-            "step from k1 would go the long way, 240° instead of 120°.",
+            "step from k1 would go the long way, 240° instead of 120°." + rounded_note(q),
         )
+    rounded = rounded_too_far(q, KEY_ANSWER)
+    if rounded is not None:
+        return rounded
     if close(q.to_array(), KEY_STORED.to_array()):
         return mistake(
             "k2 as stored, or chosen against the first key",

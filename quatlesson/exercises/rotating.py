@@ -201,7 +201,7 @@ def judge_other_quaternion(answer: object) -> Feedback:
     if same_up_to_sign(q, CYCLIC.conjugate()):
         return mistake("q* (the conjugate)", "q* turns the other way: it undoes q.")
     if q.norm() > 0 and close(q / q.norm(), -CYCLIC):
-        return not_of_norm_one(q)
+        return not_of_norm_one(q, right=-CYCLIC)
     if abs(q.norm() - 1) > 1e-3 and same_up_to_sign(q.normalized(), CYCLIC):
         return mistake(
             "a multiple of q",

@@ -19,6 +19,7 @@ from quatlesson.exercises.answers import (
     mistake,
     read_number,
     read_vector3,
+    read_whole_number,
     verdict,
 )
 from quatlesson.exercises.feedback import Feedback
@@ -72,8 +73,8 @@ def judge_dot_product(answer: object) -> Feedback:
         known = find_mistake(vector, MISTAKES_DOT)
         if known is not None:
             return known
-        return expected("a number", "32.5", answer, "a vector: the dot product is one number")
-    value = read_number(answer, "a number", "32.5")
+        return expected("a number", "12", answer, "a vector: the dot product is one number")
+    value = read_whole_number(answer, "a whole number (u and v have whole parts)", "12")
     if isinstance(value, Feedback):
         return value
     return verdict(
