@@ -5,7 +5,8 @@ server) in a fresh copy of the repository, reads the address with its token from
 server's log as a user would, asks the server for notebook 00, and stops it.
 `make lab` opens the learner's edition (learn/, built on the first run), its address
 being notebook 00's own page (not the Launcher); a second `make lab` keeps what the learner
-changed. `make teach` opens notebooks/.
+changed, and one started while the first is still open writes the course's updates beside
+the notebooks that JupyterLab serves, never under them. `make teach` opens notebooks/.
 
 Written for a busy machine, with other tests running at once (make test runs two pytest
 workers, and the browser tests start servers and kernels of their own): each test works in
@@ -197,26 +198,62 @@ def test_make_lab_serves_the_learners_edition_on_localhost_with_a_token(tmp_path
         stop(server)
 
 
-def test_a_second_make_lab_keeps_the_learners_edit_and_puts_the_course_update_beside(
-    tmp_path,
-):
+def edit_first_cell(path: Path, text: str) -> dict:
+    """Give the notebook at ``path`` a new first cell (the learner, or a `git pull`)."""
+    notebook = json.loads(path.read_text(encoding="utf-8"))
+    notebook["cells"].insert(0, {"cell_type": "markdown", "metadata": {}, "source": text})
+    path.write_text(json.dumps(notebook), encoding="utf-8")
+    return notebook
+
+
+def wait_for_server_file(runtime: Path) -> None:
+    """Jupyter writes its jpserver-<pid>.json just after printing its address."""
+    deadline = time.monotonic() + START_SECONDS
+    while not list(runtime.glob("jpserver-*.json")):
+        assert time.monotonic() < deadline, f"no server file in {runtime}"
+        time.sleep(0.2)
+
+
+def test_a_second_make_lab_with_the_first_still_open_writes_every_update_beside(tmp_path):
+    """The learner's edit is kept, and so is a notebook left untouched on disk: the first
+    JupyterLab may hold unsaved edits of it. Once that JupyterLab is stopped, the build
+    refreshes the untouched one in place."""
     clone = fresh_copy(tmp_path / "clone")
-    server, *_ = start("lab", clone, tmp_path / "first.log")
-    stop(server)
-    mine = clone / "learn" / "00_start_here.ipynb"
-    notebook = json.loads(mine.read_text(encoding="utf-8"))
-    notebook["cells"][0]["source"] = "My own notes, not to be lost."
-    mine.write_text(json.dumps(notebook), encoding="utf-8")
-    course = clone / "notebooks" / "00_start_here.ipynb"
-    changed = json.loads(course.read_text(encoding="utf-8"))  # a `git pull` changes it too
-    changed["cells"].append({"cell_type": "markdown", "metadata": {}, "source": "New."})
-    course.write_text(json.dumps(changed), encoding="utf-8")
-    log = tmp_path / "second.log"
-    server, *_ = start("lab", clone, log)
-    stop(server)
-    assert json.loads(mine.read_text(encoding="utf-8")) == notebook
-    assert "beside it: 00_start_here.course-update.ipynb" in log.read_text()
-    assert (clone / "learn" / "00_start_here.course-update.ipynb").exists()
+    first, *_ = start("lab", clone, tmp_path / "first.log")
+    try:
+        wait_for_server_file(tmp_path / "runtime")
+        learn = clone / "learn"
+        mine = edit_first_cell(learn / "00_start_here.ipynb", "My own notes, not to be lost.")
+        untouched = (learn / "01_complex_numbers.ipynb").read_bytes()
+        for name in ("00_start_here.ipynb", "01_complex_numbers.ipynb"):  # a `git pull`
+            edit_first_cell(clone / "notebooks" / name, "New in the course.")
+        log = tmp_path / "second.log"
+        second, *_ = start("lab", clone, log)
+        stop(second)
+    finally:
+        stop(first)
+    said = log.read_text()
+    assert json.loads((learn / "00_start_here.ipynb").read_text(encoding="utf-8")) == mine
+    assert "has your changes, so the course's new version of it is beside it: " in said
+    assert "00_start_here.course-update.ipynb" in said
+    assert (learn / "01_complex_numbers.ipynb").read_bytes() == untouched
+    assert "01_complex_numbers.ipynb may be open in the JupyterLab serving learn" in said
+    assert (learn / "01_complex_numbers.course-update.ipynb").exists()
+    # Both JupyterLabs stopped: the untouched notebook is refreshed, the learner's kept.
+    build = [str(clone / ".venv" / "bin" / "python"), "-m", "quatlesson.course.editions"]
+    environment = make_environment(JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"))
+    rebuilt = subprocess.run(
+        [*build, "learner", "notebooks", "learn"],
+        cwd=clone,
+        env=environment,
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=START_SECONDS,
+    )
+    assert rebuilt.stdout.endswith("(1 refreshed)\n"), rebuilt.stdout
+    assert "New in the course." in (learn / "01_complex_numbers.ipynb").read_text("utf-8")
+    assert json.loads((learn / "00_start_here.ipynb").read_text(encoding="utf-8")) == mine
 
 
 def test_make_teach_serves_the_teachers_edition(tmp_path):
