@@ -10,7 +10,7 @@ ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 # Strict nbval needs stable output: a fixed hash seed, no outside matplotlib backend.
 RUN := env -u MPLBACKEND PYTHONHASHSEED=0
 
-.PHONY: lab teach test test-notebook notebooks student student-repo slides teacher-slides solutions handout grade venv clean
+.PHONY: lab teach present test test-notebook notebooks student student-repo slides teacher-slides solutions handout grade venv clean
 
 venv: $(STAMP)
 
@@ -44,6 +44,16 @@ lab: $(STAMP) $(LAB_DEFAULTS)
 # The teacher's edition: notebooks/ itself, with the solutions.
 teach: $(STAMP) $(LAB_DEFAULTS)
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) notebooks/00_start_here.ipynb
+
+# The lecture: live slides (jupyterlab-slideshow) of a presenter's copy of the learner's
+# edition, in present/: each exercise is posed with `answer = ...` and its worked solution
+# shows only when asked for, with solution("id"). Slide metadata is set there for a
+# 1280x720 projector (quatlesson/course/presenting.py); notebooks/ is not touched.
+present: $(STAMP) $(LAB_DEFAULTS)
+	$(BIN)/python -m quatlesson.course.presenting notebooks present
+	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) --ServerApp.root_dir=present \
+	  --LabApp.default_url=/lab/tree/00_start_here.ipynb \
+	  --LabApp.workspaces_dir=present/.quatlesson/workspaces $(LAB_ARGS)
 
 # Every test, spread over 4 pytest-xdist workers (groups: see conftest.py): the browser
 # tests mostly wait for a page or a kernel, so 4 keep 2 cores busy. TEST_WORKERS=auto is
@@ -99,4 +109,4 @@ grade: $(STAMP)
 	$(RUN) $(BIN)/python -m quatlesson.course.grade $(SUBMISSIONS) --grades $(or $(GRADES),grades) $(HANDOUT_CHOICE) $(GRADE_ARGS)
 
 clean:
-	rm -rf $(VENV) student slides slides-teacher solutions handout
+	rm -rf $(VENV) student present slides slides-teacher solutions handout

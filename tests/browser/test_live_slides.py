@@ -28,6 +28,8 @@ from pathlib import Path
 
 import pytest
 
+from quatlesson.course.presenting import PRESENTER_FOLDER, build_presenters_copy
+
 from .helpers import NOTEBOOKS, PANEL, WIDGET_VIEW
 
 REPOSITORY = Path(__file__).resolve().parents[2]
@@ -63,13 +65,35 @@ ON_SCREEN = """(args) => {
                   text: element.textContent.trim().slice(0, 40)});
     }
   }
+  // How far the slide's content reaches on the screen, and what scrolls sideways.
+  let top = Infinity, bottom = -Infinity, right = -Infinity;
+  for (const [cell] of shown) {
+    for (const element of cell.querySelectorAll(args.content)) {
+      const r = element.getBoundingClientRect();
+      if (!r.width || !r.height) continue;
+      top = Math.min(top, r.top); bottom = Math.max(bottom, r.bottom);
+      right = Math.max(right, r.right);
+    }
+  }
+  const sideways = shown.flatMap(([cell, index]) =>
+    Array.from(cell.querySelectorAll('.cm-scroller, .jp-OutputArea-output'))
+      .filter((e) => e.scrollWidth > e.clientWidth + 2)
+      .map((e) => `cell ${index} ${e.className.split(" ")[0]}: ${e.scrollWidth}>${e.clientWidth}`));
   return {
     presenting: panel.classList.contains('jp-Deck'),
     cells: shown.map(([, index]) => index),
     sliders: shown.filter(([cell]) => cell.querySelector('.widget-slider')).map(([, i]) => i),
     fonts,
+    fit: {top: Math.round(top), bottom: Math.round(bottom), right: Math.round(right), sideways,
+          width: window.innerWidth, height: window.innerHeight},
+    text: shown.map(([cell]) => cell.innerText).join(' | '),
   };
 }"""
+# What a slide shows (for its fit): lines of code and text, outputs, pictures, widgets.
+CONTENT = (
+    ".jp-InputArea .cm-line, .jp-RenderedMarkdown > *, .jp-OutputArea-output > *,"
+    " .jp-OutputArea-output img, .widget-slider, .widget-readout, .widget-html"
+)
 # Markdown text, code, printed output and the widgets' labels and readouts.
 TEXT = (
     ".jp-RenderedMarkdown p, .jp-RenderedMarkdown li, .jp-InputArea .cm-line,"
@@ -165,7 +189,12 @@ def present(notebook, pictures: Path) -> tuple[list[dict], dict[int, bool]]:
     page, path = notebook.page, notebook.path
     page.evaluate(START_DECK, path)
     slide = poll(
-        lambda: (now := notebook._in_page(ON_SCREEN, text=TEXT)) and now["presenting"] and now, 30
+        lambda: (
+            (now := notebook._in_page(ON_SCREEN, text=TEXT, content=CONTENT))
+            and now["presenting"]
+            and now
+        ),
+        30,
     )
     shown, moved = [slide], {}
     while len(shown) < MOST_SLIDES:
@@ -174,12 +203,29 @@ def present(notebook, pictures: Path) -> tuple[list[dict], dict[int, bool]]:
                 moved[cell] = move_slider_on_slide(notebook, cell)
                 page.screenshot(path=str(pictures / f"live_{Path(path).stem}_cell{cell}.png"))
         walked = notebook._in_page(
-            WALK, path=path, text=TEXT, moved=list(moved), most=MOST_SLIDES - len(shown)
+            WALK,
+            path=path,
+            text=TEXT,
+            content=CONTENT,
+            moved=list(moved),
+            most=MOST_SLIDES - len(shown),
         )
         shown += walked["slides"]
         if walked["done"]:
             return shown, moved
     raise AssertionError(f"{path}: the deck did not end after {MOST_SLIDES} slides")
+
+
+def present_on_a_projector(notebook, pictures: Path) -> tuple[list[dict], dict[int, bool]]:
+    """:func:`present` on a 1280x720 page; the deck is stopped and the page restored after."""
+    viewport = notebook.page.viewport_size
+    notebook.page.set_viewport_size({"width": 1280, "height": 720})
+    try:
+        return present(notebook, pictures)
+    finally:
+        notebook.page.evaluate("() => { window.jupyterapp.commands.execute('deck:stop'); }")
+        notebook.page.wait_for_selector(".jp-Deck", state="detached", timeout=10_000)
+        notebook.page.set_viewport_size(viewport)
 
 
 def move_slider_on_slide(notebook, cell: int) -> bool:
@@ -196,14 +242,7 @@ def test_each_widget_moves_on_its_slide_and_the_text_is_readable(
 ):
     notebook = ran_notebook(name)
     slider_cells = {notebook.cell_index_of(s) for s in notebook.sliders()}
-    viewport = notebook.page.viewport_size
-    notebook.page.set_viewport_size({"width": 1280, "height": 720})
-    try:
-        shown, moved = present(notebook, artifacts_dir)
-    finally:
-        notebook.page.evaluate("() => { window.jupyterapp.commands.execute('deck:stop'); }")
-        notebook.page.wait_for_selector(".jp-Deck", state="detached", timeout=10_000)
-        notebook.page.set_viewport_size(viewport)
+    shown, moved = present_on_a_projector(notebook, artifacts_dir)
     assert all(slide["presenting"] for slide in shown)
     assert len(shown) > 1, f"{name}: the deck did not move on"
     assert set(moved) == slider_cells, (
@@ -228,3 +267,81 @@ def test_only_make_teach_presents(command, presents, made_lab):
     assert bool(seen["deck_elements"]) == presents, (
         f"make {command}: {seen['deck_elements']} deck elements"
     )
+
+
+# --- the lecture: the presenter's copy (make present) ---------------------------------
+
+PRESENTED = ["03_rotating_a_point.ipynb", "06_animating_rotations.ipynb"]
+CORRECT = "✓ Correct"
+HALL_FONT_PX = 18  # the least a hall can read (a cell of much code is set at 18 px)
+SLACK = 2  # px: rounding of the layout
+
+
+@pytest.fixture(scope="module")
+def presenters_copy(lab_root) -> Path:
+    """The presenter's copy, built as `make present` builds it, in the served folder."""
+    build_presenters_copy(NOTEBOOKS, lab_root / PRESENTER_FOLDER)
+    return lab_root / PRESENTER_FOLDER
+
+
+def solution_lines(copy: Path, stem: str) -> dict[str, list[str]]:
+    """{exercise id: the lines of its worked solution found nowhere else in the notebook}."""
+    solutions = json.loads((copy / ".quatlesson" / "solutions.json").read_text(encoding="utf-8"))
+    notebook = (copy / f"{stem}.ipynb").read_text(encoding="utf-8")
+    return {
+        exercise: [
+            line.strip()
+            for line in found["code"].splitlines()
+            if line.strip()
+            and not line.strip().startswith("#")
+            and json.dumps(line.strip())[1:-1] not in notebook
+        ]
+        for exercise, found in solutions.items()
+        if found["notebook"] == stem
+    }
+
+
+def slides_that_do_not_fit(shown: list[dict]) -> list[str]:
+    """One line for each slide whose content is cut off at an edge of the screen."""
+    problems = []
+    for number, slide in enumerate(shown):
+        fit, where = slide["fit"], f"slide {number} (cells {slide['cells']})"
+        if fit["top"] < -SLACK or fit["bottom"] > fit["height"] + SLACK:
+            problems.append(f"{where}: from {fit['top']} to {fit['bottom']} px of {fit['height']}")
+        if fit["right"] > fit["width"] + SLACK or fit["sideways"]:
+            problems.append(
+                f"{where}: runs off the right edge ({fit['right']} px, {fit['sideways']})"
+            )
+    return problems
+
+
+@pytest.mark.parametrize("name", PRESENTED)
+def test_the_presenters_deck_poses_the_exercises_fits_and_its_sliders_move(
+    name, presenters_copy, deck_styles, open_notebook, artifacts_dir
+):
+    """`make present`: every slide fits 1280x720, each slider redraws its picture on its
+    slide, and no worked solution (nor a "✓ Correct") shows until solution(id) is asked."""
+    notebook = open_notebook(f"{PRESENTER_FOLDER}/{name}")
+    notebook.run_all()
+    slider_cells = {notebook.cell_index_of(s) for s in notebook.sliders()}
+    shown, moved = present_on_a_projector(notebook, artifacts_dir)
+    assert slider_cells and set(moved) == slider_cells, (
+        f"{name}: cells with sliders {sorted(slider_cells)}, on a slide {sorted(moved)}"
+    )
+    assert [cell for cell, changed in moved.items() if not changed] == [], (
+        f"{name}: these cells' pictures did not follow their slider"
+    )
+    cut = slides_that_do_not_fit(shown)
+    assert not cut, f"{name}: slides cut off on a 1280x720 screen:\n" + "\n".join(cut)
+    said = "\n".join(slide["text"] for slide in shown)
+    solutions = solution_lines(presenters_copy, Path(name).stem)
+    seen = {
+        exercise: [line for line in lines if line in said] for exercise, lines in solutions.items()
+    }
+    assert solutions and not any(seen.values()), f"{name}: solutions on the slides: {seen}"
+    assert CORRECT not in said
+    small = [f for slide in shown for f in slide["fonts"] if f["size"] < HALL_FONT_PX]
+    assert small == [], f"{name}: text smaller than {HALL_FONT_PX} px: {small[:5]}"
+    exercise, lines = next((e, lines) for e, lines in solutions.items() if lines)
+    asked = notebook.kernel_eval(f"str(solution({exercise!r}))")
+    assert lines[0] in asked.replace("\\n", "\n"), f"solution({exercise!r}) said {asked}"

@@ -1,0 +1,398 @@
+"""The presenter's copy: the learner's edition, set up for live slides (``make present``).
+
+In a lecture the teacher presents the notebooks as live slides (jupyterlab-slideshow,
+inside JupyterLab, so the sliders work) and poses each exercise to the room. The deck is
+therefore the *learner's* edition: each exercise reads ``answer = ...``, and the worked
+solution shows only when the teacher asks for it with ``solution("id")``. The teacher's
+edition (``make teach``) is for preparing, never for the projector: its every exercise
+slide shows the solution and its "✓ Correct".
+
+The copy is built in its own folder (``present/``) by the learner's edition's own builder
+(:func:`quatlesson.course.editions.build_learner_edition`), so what the teacher types in a
+lecture is kept as a learner's work is, and the solutions are read from
+``present/.quatlesson/solutions.json``. Then each notebook's slide metadata is set for a
+1280x720 projector, from the cells' content (so it stays right as the notebooks change;
+nothing in ``notebooks/`` is touched):
+
+- set-up cells (the imports) are not slides
+  (:func:`quatlesson.course.slide_layout.skip_set_up_cells`);
+- each widget cell starts a sub-slide of its own, its controls and readout in a column on
+  the left and its picture on the right, as wide as that column allows and never taller
+  than the screen (:data:`WIDGET_STYLES`, applied by jupyterlab-fonts, which
+  jupyterlab-slideshow installs);
+- long code lines wrap instead of running off the slide, and no picture is taller than
+  the screen (:data:`CODE_STYLES`);
+- a step (a fragment) is a sub-slide of its own, and a code cell that would make its slide
+  taller than the screen (:func:`estimated_lines`) starts one;
+- a markdown cell taller than the screen is cut in two at a paragraph break;
+- an error shows its last line only (``%xmode Minimal`` in the set-up cell), as the
+  stored notebooks do: a lecture's slide has no room for a traceback.
+
+Usage::
+
+    python -m quatlesson.course.presenting notebooks present
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+from quatlesson.course.editions import build_learner_edition
+from quatlesson.course.slide_layout import (
+    STARTS,
+    is_set_up_cell,
+    set_slide_type,
+    skip_set_up_cells,
+    slide_type_of,
+)
+
+PRESENTER_FOLDER = "present"
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+STYLES_KEY = "@deathbeds/jupyterlab-fonts"  # jupyterlab-fonts reads a cell's styles here
+
+# Each code cell: code wraps at the slide's edge, outputs too, pictures fit the screen.
+CODE_STYLES = {
+    # As CodeMirror's own line wrapping does: its content otherwise never shrinks.
+    ".jp-InputArea .cm-content": {
+        "white-space": "pre-wrap",
+        "overflow-wrap": "anywhere",
+        "flex-shrink": "1",
+    },
+    ".jp-InputArea .cm-line": {"white-space": "pre-wrap"},
+    ".jp-OutputArea-output pre": {"white-space": "pre-wrap", "word-break": "break-word"},
+}
+PICTURE = ".jp-OutputArea-output img"
+SCREEN_PX = 720
+SMALLEST_PICTURE_PX = 240
+# A cell with much code and a picture: the cell as two columns, its code beside its output.
+BESIDE = {
+    ":root": {
+        "display": "grid",
+        "grid-template-columns": "minmax(0, 3fr) minmax(0, 2fr)",
+        "align-items": "start",
+    },
+    ".jp-Cell-inputWrapper": {"grid-column": "1"},
+    # 18 px, the least a hall can read, is the floor; the deck's code is 20 px elsewhere.
+    ".jp-InputArea .cm-content": {"font-size": "18px"},
+    ".jp-Cell-outputWrapper": {"grid-column": "2", "grid-row": "1 / span 3"},
+    PICTURE: {"max-height": "calc(100vh - 40px)", "width": "auto", "max-width": "100%"},
+}
+LINE_PX = 32  # a line of code or printed text on a live slide, in CSS pixels
+# A widget's box (controls, picture, readout: see quatlesson.widgets._frame.interactive_view)
+# as two columns: the controls and the readout on the left, the picture on the right.
+WIDGET_BOX = ".jp-OutputArea-output > .widget-vbox"
+WIDGET_STYLES = {
+    WIDGET_BOX: {
+        "display": "grid",
+        "grid-template-columns": "minmax(0, 2fr) minmax(0, 3fr)",
+        "grid-auto-rows": "min-content",
+        "column-gap": "24px",
+        "align-items": "start",
+        "width": "100%",
+    },
+    f"{WIDGET_BOX} > *": {"grid-column": "1"},
+    f"{WIDGET_BOX} > :nth-child(2):not(:last-child)": {
+        "grid-column": "2",
+        "grid-row": "1 / span 3",
+    },
+    f"{WIDGET_BOX} > .widget-image": {
+        "width": "100% !important",
+        "height": "auto",
+        "max-height": "calc(100vh - 80px)",
+        "object-fit": "contain",
+    },
+    f"{WIDGET_BOX} .widget-slider, {WIDGET_BOX} .widget-hbox": {"max-width": "100%"},
+}
+
+
+def shows_a_widget(cell: dict) -> bool:
+    """Does the cell's stored output display a widget?
+
+    Example
+    -------
+    >>> shows_a_widget({"cell_type": "code", "outputs": [{"data": {WIDGET_VIEW: {}}}]})
+    True
+    """
+    return any(WIDGET_VIEW in output.get("data", {}) for output in cell.get("outputs", []))
+
+
+def add_styles(metadata: dict, styles: dict) -> None:
+    """Add CSS ``styles`` (selector: properties) to what jupyterlab-fonts applies there.
+
+    Example
+    -------
+    >>> metadata = {}
+    >>> add_styles(metadata, {"pre": {"color": "black"}})
+    >>> metadata
+    {'@deathbeds/jupyterlab-fonts': {'styles': {'pre': {'color': 'black'}}}}
+    """
+    known = metadata.setdefault(STYLES_KEY, {}).setdefault("styles", {})
+    for selector, properties in styles.items():
+        known[selector] = {**known.get(selector, {}), **properties}
+
+
+LINES_ON_A_SLIDE = 16  # lines of 24 px text, with the cells' padding, in 720 px
+CHARACTERS_ON_A_LINE = 80
+PICTURE_LINES = 12  # a figure on a slide, in lines of text
+
+
+def estimated_lines(cell: dict) -> int:
+    """Roughly how many lines of text ``cell`` takes on a slide, with its stored outputs.
+
+    Example
+    -------
+    >>> estimated_lines({"cell_type": "code", "source": "x = 1\\nprint(x)",
+    ...     "outputs": [{"output_type": "stream", "text": "1\\n"}]})
+    3
+    """
+    source = cell.get("source", "")
+    text = source if isinstance(source, str) else "".join(source)
+    lines = sum(1 + len(line) // CHARACTERS_ON_A_LINE for line in text.splitlines())
+    for output in cell.get("outputs", []):
+        data = output.get("data", {})
+        if "image/png" in data or WIDGET_VIEW in data:
+            lines += PICTURE_LINES
+        elif output.get("output_type") == "error":
+            lines += 1
+        else:
+            shown = output.get("text", data.get("text/plain", ""))
+            lines += len((shown if isinstance(shown, str) else "".join(shown)).splitlines())
+    return lines
+
+
+def has_picture(cell: dict) -> bool:
+    """Does the cell's stored output hold a picture?"""
+    return any("image/png" in output.get("data", {}) for output in cell.get("outputs", []))
+
+
+def picture_fits(cell: dict) -> dict:
+    """The style that keeps a cell's stored picture on the screen beside the cell's text.
+
+    Example
+    -------
+    >>> picture_fits({"cell_type": "code", "source": "show()", "outputs": []})[PICTURE]
+    {'max-height': 'max(240px, calc(100vh - 112px))', 'width': 'auto', 'max-width': '100%'}
+    """
+    text_lines = estimated_lines(
+        {
+            **cell,
+            "outputs": [o for o in cell.get("outputs", []) if "image/png" not in o.get("data", {})],
+        }
+    )
+    if text_lines * LINE_PX + SMALLEST_PICTURE_PX + 80 > SCREEN_PX and has_picture(cell):
+        return BESIDE  # code on the left, its picture on the right, as tall as the screen
+    room = f"max({SMALLEST_PICTURE_PX}px, calc(100vh - {text_lines * LINE_PX + 80}px))"
+    return {PICTURE: {"max-height": room, "width": "auto", "max-width": "100%"}}
+
+
+def split_tall_slides(cells: list[dict]) -> int:
+    """Make each fragment a sub-slide, and start one where a slide would outgrow the screen.
+
+    Returns how many cells were made to start a sub-slide.
+    """
+    started, lines = 0, 0
+    for cell in cells:
+        if slide_type_of(cell) == "skip":
+            continue
+        if slide_type_of(cell) == "fragment":
+            set_slide_type(cell, "subslide")
+            started += 1
+        height = estimated_lines(cell)
+        if slide_type_of(cell) in STARTS:
+            lines = height
+        elif lines and lines + height > LINES_ON_A_SLIDE and cell.get("cell_type") == "code":
+            set_slide_type(cell, "subslide")
+            started, lines = started + 1, height
+        else:
+            lines += height
+    return started
+
+
+def set_for_presenting(notebook: dict) -> dict[str, int]:
+    """Set a notebook's slide metadata for the live deck, in place; say what was done.
+
+    Set-up cells become ``skip``; tall slides are split (:func:`split_tall_slides`); each
+    widget cell starts a sub-slide laid out by :data:`WIDGET_STYLES`; every code cell gets
+    :data:`CODE_STYLES`.
+
+    Returns
+    -------
+    dict
+        ``{"skipped": n, "split": n, "widgets": n}``: the set-up cells left out, the cells
+        made to start a sub-slide, the widget cells laid out.
+
+    Example
+    -------
+    >>> notebook = {"metadata": {}, "cells": [
+    ...     {"cell_type": "markdown", "metadata": {"slideshow": {"slide_type": "slide"}},
+    ...      "source": "# Try it"},
+    ...     {"cell_type": "code", "metadata": {}, "source": "import math", "outputs": []},
+    ...     {"cell_type": "code", "metadata": {}, "source": "rotation_widget()",
+    ...      "outputs": [{"output_type": "display_data", "data": {WIDGET_VIEW: {}}}]}]}
+    >>> set_for_presenting(notebook)
+    {'skipped': 1, 'split': 0, 'widgets': 1}
+    >>> notebook["cells"][2]["metadata"]["slideshow"]
+    {'slide_type': 'subslide'}
+    """
+    skipped = skip_set_up_cells(notebook)
+    cells = notebook.get("cells", [])
+    split = split_tall_slides(cells)
+    widgets = 0
+    for cell in cells:
+        if cell.get("cell_type") != "code":
+            continue
+        add_styles(cell.setdefault("metadata", {}), CODE_STYLES)
+        add_styles(cell["metadata"], picture_fits(cell))
+        if shows_a_widget(cell):
+            if slide_type_of(cell) not in STARTS:
+                set_slide_type(cell, "subslide")
+            add_styles(cell["metadata"], WIDGET_STYLES)
+            widgets += 1
+    return {"skipped": skipped, "split": split, "widgets": widgets}
+
+
+def set_folder_for_presenting(folder: Path) -> int:
+    """Set every notebook in ``folder`` for presenting (:func:`set_for_presenting`).
+
+    Only metadata changes, which the learner's edition builder does not count as a change
+    of the notebook (it compares the cells' kind and text): a notebook the teacher changed
+    stays theirs, and one they did not is still refreshed when the course changes.
+    Returns how many notebooks were set.
+    """
+    count = 0
+    for path in sorted(folder.glob("*.ipynb")):
+        notebook = json.loads(path.read_text(encoding="utf-8"))
+        set_for_presenting(notebook)
+        path.write_text(json.dumps(notebook, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+        count += 1
+    return count
+
+
+MINIMAL_ERRORS = "%xmode Minimal\n"
+
+
+def split_point(text: str) -> int | None:
+    """Where to cut a long markdown text in two: the paragraph break nearest its middle.
+
+    A break inside a ``$$`` formula or a code block is no place to cut; None when there is
+    no other.
+
+    Example
+    -------
+    >>> split_point("One.\\n\\nTwo.\\n\\nThree, a longer one.")
+    12
+    """
+    breaks = [
+        end
+        for end in range(len(text))
+        if text.startswith("\n\n", end - 2)
+        and end > 2
+        and text[:end].count("$$") % 2 == 0
+        and text[:end].count("```") % 2 == 0
+    ]
+    return min(breaks, key=lambda end: abs(len(text) / 2 - end)) if breaks else None
+
+
+def split_long_markdown(notebook: dict) -> int:
+    """Cut each markdown cell taller than a slide in two, the second half a sub-slide.
+
+    Returns how many cells were cut. The second half's id is the first's, with ``-2``.
+    """
+    cells, cut = [], 0
+    for cell in notebook.get("cells", []):
+        cells.append(cell)
+        source = cell.get("source", "")
+        text = source if isinstance(source, str) else "".join(source)
+        end = split_point(text) if cell.get("cell_type") == "markdown" else None
+        if end is None or estimated_lines(cell) <= LINES_ON_A_SLIDE:
+            continue
+        second = json.loads(json.dumps(cell))
+        cell["source"], second["source"] = text[:end].rstrip() + "\n", text[end:]
+        if "id" in cell:
+            second["id"] = f"{cell['id']}-2"
+        set_slide_type(second, "subslide")
+        cells.append(second)
+        cut += 1
+    notebook["cells"] = cells
+    return cut
+
+
+def stage_source(source_dir: Path, staging: Path) -> None:
+    """Copy the notebooks of ``source_dir`` into ``staging``, errors shown in one line.
+
+    ``%xmode Minimal`` goes at the top of each notebook's first set-up cell (a skipped
+    cell, never on a slide), and a markdown cell taller than a slide is cut in two
+    (:func:`split_long_markdown`). The cells' text is the learner's edition's to compare, so it is
+    changed here, before the edition is built, and the same way at every build.
+    """
+    for path in sorted(source_dir.glob("*.ipynb")):
+        notebook = json.loads(path.read_text(encoding="utf-8"))
+        for cell in notebook.get("cells", [])[1:]:
+            if cell.get("cell_type") == "code" and is_set_up_cell(cell):
+                source = cell["source"]
+                text = source if isinstance(source, str) else "".join(source)
+                cell["source"] = MINIMAL_ERRORS + text
+                break
+        split_long_markdown(notebook)
+        text = json.dumps(notebook, indent=1, ensure_ascii=False) + "\n"
+        (staging / path.name).write_text(text, encoding="utf-8")
+
+
+def build_presenters_copy(
+    source_dir: Path | str = "notebooks", target_dir: Path | str = PRESENTER_FOLDER
+) -> list[str]:
+    """Build or update the presenter's copy of the learner's edition in ``target_dir``.
+
+    The learner's edition's own builder writes it (never overwriting a notebook the
+    teacher changed there: the course's new version goes beside it), from the notebooks
+    with errors shown in one line (:func:`stage_source`); then each notebook's slide
+    metadata is set for presenting (:func:`set_for_presenting`).
+
+    Returns
+    -------
+    list of str
+        The learner's edition builder's lines, the last one a summary naming the copy.
+
+    Example
+    -------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     print(build_presenters_copy(folder, Path(folder) / "present")[-1].split(": ")[1])
+    the presenter's copy of the learner's edition, 0 notebooks (nothing changed)
+    """
+    source_dir, target_dir = Path(source_dir), Path(target_dir)
+    if not source_dir.is_dir():
+        raise FileNotFoundError(f"no folder of notebooks {source_dir}")
+    with tempfile.TemporaryDirectory(prefix="quatlesson-present-") as staging:
+        stage_source(source_dir, Path(staging))
+        lines = build_learner_edition(staging, target_dir)
+    set_folder_for_presenting(target_dir)
+    lines[-1] = lines[-1].replace(
+        "the learner's edition", "the presenter's copy of the learner's edition"
+    )
+    return lines
+
+
+USAGE = "usage: python -m quatlesson.course.presenting [SOURCE_DIR [TARGET_DIR]]"
+
+
+def main(arguments: list[str] | None = None) -> int:
+    """Command line: ``python -m quatlesson.course.presenting notebooks present``."""
+    arguments = sys.argv[1:] if arguments is None else arguments
+    if len(arguments) > 2 or any(argument.startswith("-") for argument in arguments):
+        print(USAGE, file=sys.stderr)
+        return 2
+    try:
+        lines = build_presenters_copy(*arguments)
+    except (ValueError, FileNotFoundError) as error:
+        print(f"presenting: {error}", file=sys.stderr)
+        return 1
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
