@@ -45,22 +45,34 @@ from matplotlib.patches import FancyArrow, Polygon
 from mpl_toolkits.mplot3d import Axes3D
 from mpl_toolkits.mplot3d.art3d import Line3D, Line3DCollection, Poly3DCollection
 
+from quatlesson.described_figures import (
+    figure_description,
+    set_description,
+    show_with_alt_text,
+)
 from quatlesson.quaternion import Quaternion
 
-#: The colour of each coordinate axis, the same in every figure of the course.
-AXIS_COLOURS = {"x": "#d62728", "y": "#2ca02c", "z": "#1f77b4"}
+# The colours are Okabe and Ito's, chosen to stay apart for readers with red-green colour
+# blindness: tests/test_accessibility.py checks that every pair that must be told apart
+# differs by a CIEDE2000 distance of at least 10 under normal vision, protanopia and
+# deuteranopia. Colour is never the only cue: axes carry their letters, points and
+# arrows their names, the F's faces the words "front" and "back".
 
-#: The colour of things before a rotation (drawn faint) and after it.
+#: The colour of each coordinate axis, the same in every figure of the course: x a
+#: vermilion red, y a bluish green, z a blue.
+AXIS_COLOURS = {"x": "#d55e00", "y": "#009e73", "z": "#0072b2"}
+
+#: The colour of things before a rotation (drawn faint or dashed) and after it.
 ORIGINAL_COLOUR = "#7f7f7f"
-ROTATED_COLOUR = "#ff7f0e"
+ROTATED_COLOUR = "#e69f00"
 
-#: The colour of a rotation axis: purple, so it is never mistaken for x, y or z.
-ROTATION_AXIS_COLOUR = "#9467bd"
+#: The colour of a rotation axis: a reddish purple, never mistaken for x, y or z.
+ROTATION_AXIS_COLOUR = "#cc79a7"
 
 #: The colours of the solid F's faces: its front (the side you read the F from), its back,
 #: and its edges. Front and back differ, so a half turn that shows the back is visible.
-FRONT_COLOUR = "#ff7f0e"
-BACK_COLOUR = "#8c564b"
+FRONT_COLOUR = "#e69f00"
+BACK_COLOUR = "#56b4e9"
 SIDE_COLOUR = "#dddddd"
 EDGE_COLOUR = "#333333"
 
@@ -360,7 +372,43 @@ def plot_plane(
             draw_arrow_2d(ax, end)
     if len(np.asarray(points)):
         draw_points_2d(ax, points, labels=labels)
+    set_description(ax, plane_description(title, points, arrows, polygons, labels))
     return ax.figure
+
+
+def _format_pair(point: np.ndarray) -> str:
+    return "(" + ", ".join(f"{round(float(c), 3) + 0.0:g}" for c in point) + ")"
+
+
+def plane_description(
+    title: str,
+    points: object = (),
+    arrows: object = (),
+    polygons: Sequence[object] = (),
+    labels: Sequence[str] | None = None,
+) -> str:
+    """The words for a figure of :func:`plot_plane`: its title, points, arrows and shapes.
+
+    Examples
+    --------
+    >>> plane_description("Turned", [1 + 2j, -2 + 1j], labels=["c", "c'"])
+    "Turned. The complex plane with the points c at (1, 2), c' at (-2, 1)."
+    """
+    parts = []
+    if len(np.asarray(points)):
+        xy = as_points_2d(points)
+        names = labels if labels is not None else [""] * len(xy)
+        parts.append(
+            "the points "
+            + ", ".join(f"{name} at {_format_pair(p)}".lstrip() for name, p in zip(names, xy))
+        )
+    if len(np.asarray(arrows)):
+        ends = ", ".join(_format_pair(end) for end in as_points_2d(arrows))
+        parts.append(f"arrows from the origin to {ends}")
+    if len(polygons):
+        parts.append(f"{len(polygons)} shapes (the first grey, the others orange)")
+    shown = " and ".join(parts) if parts else "nothing drawn"
+    return f"{title}. The complex plane with {shown}."
 
 
 def letter_f_outline() -> np.ndarray:
@@ -648,6 +696,32 @@ def draw_rotation_axis(ax: Axes3D, q: Quaternion, length: float = 1.3) -> Rotati
     return RotationAxisArrow(ax, q, length=length)
 
 
+def format_direction(vector: object) -> str:
+    """A direction written ``(x, y, z)`` with two decimals, as the figures' titles write it.
+
+    Examples
+    --------
+    >>> format_direction((0.7071, -1e-17, 0.7071))
+    '(0.71, 0.00, 0.71)'
+    """
+    return "(" + ", ".join(f"{round(float(c), 2) + 0.0:.2f}" for c in np.ravel(vector)) + ")"
+
+
+def direction_words(vector: object) -> str:
+    """A direction as a description says it: ``+x``, ``−z``..., or its coordinates.
+
+    Examples
+    --------
+    >>> direction_words((0, 0, -1)), direction_words((0.6, 0.8, 0))
+    ('−z', '(0.60, 0.80, 0.00)')
+    """
+    unit = np.asarray(vector, dtype=float) / np.linalg.norm(vector)
+    nearest = int(np.argmax(np.abs(unit)))
+    if abs(unit[nearest]) > 0.9999:  # within about 1° of an axis
+        return ("+" if unit[nearest] > 0 else "−") + "xyz"[nearest]
+    return format_direction(unit)
+
+
 # ----- the solid F -----------------------------------------------------------------------
 
 
@@ -665,12 +739,17 @@ class Solid:
         One colour per face.
     edge_colours : tuple of str, optional
         One colour per face for its edges; by default all dark grey.
+    face_labels : tuple of (name, point, normal), optional
+        Words written on faces, so that they are told apart by more than their colour:
+        each is written at ``point``, on the face whose outward direction is ``normal``,
+        and shown only while that face looks towards the viewer.
     """
 
     vertices: np.ndarray
     faces: tuple[tuple[int, ...], ...]
     face_colours: tuple[str, ...]
     edge_colours: tuple[str, ...] | None = None
+    face_labels: tuple[tuple[str, tuple[float, ...], tuple[float, ...]], ...] = ()
 
     def rotated(self, q: Quaternion) -> Solid:
         """The same solid turned by the unit quaternion ``q`` (all corners at once).
@@ -683,7 +762,29 @@ class Solid:
         >>> bool(np.allclose(f.rotated(q).vertices[:, :2], -f.vertices[:, :2]))
         True
         """
-        return Solid(q.rotate(self.vertices), self.faces, self.face_colours, self.edge_colours)
+        labels = tuple(
+            (name, tuple(q.rotate(point)), tuple(q.rotate(normal)))
+            for name, point, normal in self.face_labels
+        )
+        return Solid(
+            q.rotate(self.vertices), self.faces, self.face_colours, self.edge_colours, labels
+        )
+
+    def scaled(self, factor: float) -> Solid:
+        """The same solid made ``factor`` times larger (about the origin).
+
+        Examples
+        --------
+        >>> letter_f_solid().scaled(2).vertices[0].round(2).tolist()
+        [-0.72, -0.3, -1.35]
+        """
+        labels = tuple(
+            (name, tuple(factor * np.asarray(point)), normal)
+            for name, point, normal in self.face_labels
+        )
+        return Solid(
+            factor * self.vertices, self.faces, self.face_colours, self.edge_colours, labels
+        )
 
     def polygons(self) -> list[np.ndarray]:
         """The corners of each face, one (n, 3) array per face (what matplotlib draws)."""
@@ -702,9 +803,10 @@ def letter_f_solid(thickness: float = 0.3) -> Solid:
 
     The F of :func:`letter_f_outline` stands in the x-z plane (stem along z, arms
     pointing to +x) and is ``thickness`` thick along y. You read it from the front, at
-    ``y = -thickness/2`` (orange); the back is brown and the edges are light grey. An F has
-    no symmetry, so every rotation of it looks different. The front and the back are each
-    made of three rectangles (listed first: front, then back), then come the ten sides.
+    ``y = -thickness/2`` (orange, labelled "front"); the back is sky blue (labelled
+    "back") and the edges are light grey. An F has no symmetry, so every rotation of it
+    looks different. The front and the back are each made of three rectangles (listed
+    first: front, then back), then come the ten sides.
 
     Examples
     --------
@@ -713,6 +815,8 @@ def letter_f_solid(thickness: float = 0.3) -> Solid:
     ((22, 3), 16)
     >>> f.face_colours[0] == FRONT_COLOUR and f.face_colours[3] == BACK_COLOUR
     True
+    >>> [(name, normal) for name, point, normal in f.face_labels]
+    [('front', (0.0, -1.0, 0.0)), ('back', (0.0, 1.0, 0.0))]
     """
     outline = letter_f_outline()
     corners = np.append(outline, complex(outline[6].real, outline[9].imag))
@@ -728,7 +832,34 @@ def letter_f_solid(thickness: float = 0.3) -> Solid:
     face_colours = (FRONT_COLOUR,) * pieces + (BACK_COLOUR,) * pieces + (SIDE_COLOUR,) * n
     # The rectangles of a face get edges of their own colour, so no seam shows between them.
     edge_colours = face_colours[: 2 * pieces] + (EDGE_COLOUR,) * n
-    return Solid(vertices, tuple(faces), face_colours, edge_colours)
+    # The words go on the top arm, the widest part of the F.
+    arm = corners[list(_F_PIECES[1])].mean()
+    labels = (
+        ("front", (arm.real, -half, arm.imag), (0.0, -1.0, 0.0)),
+        ("back", (arm.real, half, arm.imag), (0.0, 1.0, 0.0)),
+    )
+    return Solid(vertices, tuple(faces), face_colours, edge_colours, labels)
+
+
+def towards_viewer(ax: Axes3D) -> np.ndarray:
+    """The unit direction from the centre of ``ax`` towards the viewer (its elev and azim).
+
+    Examples
+    --------
+    >>> ax = space_axes()
+    >>> ax.view_init(elev=90, azim=0)
+    >>> towards_viewer(ax).round(6) + 0.0
+    array([0., 0., 1.])
+    >>> plt.close(ax.figure)
+    """
+    elevation, azimuth = np.radians(ax.elev), np.radians(ax.azim)
+    return np.array(
+        [
+            np.cos(elevation) * np.cos(azimuth),
+            np.cos(elevation) * np.sin(azimuth),
+            np.sin(elevation),
+        ]
+    )
 
 
 class SolidArtist:
@@ -746,12 +877,21 @@ class SolidArtist:
         The corners as drawn, i.e. turned by ``q``.
     collection : Poly3DCollection
         The matplotlib artist.
+    labels : list of Text3D
+        The solid's face labels (when made with ``show_labels=True``), each shown only
+        while its face looks towards the viewer.
     """
 
     def __init__(
-        self, ax: Axes3D, solid: Solid, q: Quaternion | None = None, alpha: float = 1.0
+        self,
+        ax: Axes3D,
+        solid: Solid,
+        q: Quaternion | None = None,
+        alpha: float = 1.0,
+        show_labels: bool = False,
     ) -> None:
         self.solid = solid
+        self.ax = ax
         self.collection = Poly3DCollection(
             [],
             facecolors=list(solid.face_colours),
@@ -760,6 +900,11 @@ class SolidArtist:
             alpha=alpha,
         )
         ax.add_collection3d(self.collection)
+        face_labels = solid.face_labels if show_labels else ()
+        self.labels = [
+            ax.text(0, 0, 0, name, fontsize=8, ha="center", va="center", color=EDGE_COLOUR)
+            for name, _, _ in face_labels
+        ]
         self.set_rotation(q)
 
     def set_rotation(self, q: Quaternion | None) -> None:
@@ -768,12 +913,20 @@ class SolidArtist:
         self.q = q
         self.vertices = shown.vertices
         self.collection.set_verts(shown.polygons())
+        viewer = towards_viewer(self.ax)
+        for text, (_, point, normal) in zip(self.labels, shown.face_labels):
+            text.set_position_3d(np.asarray(point) + 0.02 * np.asarray(normal))
+            text.set_visible(bool(np.dot(normal, viewer) > 0))
 
 
 def draw_solid(
-    ax: Axes3D, solid: Solid, q: Quaternion | None = None, alpha: float = 1.0
+    ax: Axes3D,
+    solid: Solid,
+    q: Quaternion | None = None,
+    alpha: float = 1.0,
+    show_labels: bool = False,
 ) -> SolidArtist:
-    """Draw ``solid``, turned by ``q`` if given, with its faces coloured.
+    """Draw ``solid``, turned by ``q`` if given, with its faces coloured (and labelled).
 
     Examples
     --------
@@ -787,7 +940,7 @@ def draw_solid(
     [0.15, -0.36, -0.675]
     >>> plt.close(ax.figure)
     """
-    return SolidArtist(ax, solid, q, alpha=alpha)
+    return SolidArtist(ax, solid, q, alpha=alpha, show_labels=show_labels)
 
 
 class RotationScene:
@@ -833,7 +986,7 @@ class RotationScene:
         self.original_artist = (
             draw_solid(self.ax, self.solid, alpha=0.15) if show_original else None
         )
-        self.solid_artist = draw_solid(self.ax, self.solid, q)
+        self.solid_artist = draw_solid(self.ax, self.solid, q, show_labels=True)
         self.axis_arrow = draw_rotation_axis(self.ax, q, length=limit) if show_axis else None
         self.q = q
         self.shown_axis_angle = _axis_angle_or_none(q)
@@ -858,12 +1011,41 @@ class RotationScene:
             self.axis_arrow.set_axis_angle(*self.shown_axis_angle)
         self._set_title()
 
+    def description(self) -> str:
+        """What the picture shows, in words: the turn, and where the F's top, arms and
+        front now point (the F stands with its top along +z, arms along +x, front to -y).
+
+        Examples
+        --------
+        >>> from quatlesson import Quaternion
+        >>> scene = plot_rotation(Quaternion.from_axis_angle((0, 0, 1), 90, degrees=True))
+        >>> print(scene.description())  # doctest: +NORMALIZE_WHITESPACE
+        The F turned 90° about (0.00, 0.00, 1.00): its top points along +z, its arms along +y,
+        its front faces +x.
+        >>> plt.close(scene.figure)
+        """
+        axis, angle = self.shown_axis_angle
+        q = self.q
+        top, arms, front = (
+            direction_words(q.rotate(direction)) for direction in ((0, 0, 1), (1, 0, 0), (0, -1, 0))
+        )
+        turn = (
+            "The F, not turned"
+            if axis is None
+            else f"The F turned {angle:.0f}° about {format_direction(axis)}"
+        )
+        text = (
+            f"{turn}: its top points along {top}, its arms along {arms}, its front faces {front}."
+        )
+        return text if self.fixed_title is None else f"{self.fixed_title}. {text}"
+
     @property
     def rotated_vertices(self) -> np.ndarray:
         """The corners of the turned object, shape (N, 3), as drawn."""
         return self.solid_artist.vertices
 
     def _set_title(self) -> None:
+        set_description(self.ax, self.description())
         if self.fixed_title is not None:
             self.ax.set_title(self.fixed_title)
             return
@@ -956,14 +1138,23 @@ __all__ = [
     "draw_rotation_axis",
     "draw_solid",
     "draw_vector_3d",
+    "direction_words",
+    "figure_description",
+    "format_direction",
     "figure_png",
     "letter_f_outline",
     "letter_f_solid",
     "new_figure",
     "plane_axes",
+    "plane_description",
     "plot_plane",
     "plot_rotation",
     "set_arrow_2d",
+    "set_description",
     "set_points_3d",
     "space_axes",
+    "towards_viewer",
 ]
+
+# In a notebook, figures are from now on shown with their descriptions as alt text.
+show_with_alt_text()

@@ -814,6 +814,28 @@ class Quaternion:
         # about twice as fast on 10**6 points.
         return (self.to_matrix() @ p.T).T
 
+    def spoken(self) -> str:
+        """``q`` in words a screen reader reads sensibly, e.g. ``0.707 plus 0.707 j``.
+
+        The numbers are those ``str(q)`` prints; "+" and "-" become "plus" and "minus",
+        ``i``, ``j``, ``k`` stand apart and a fraction is read "1 over 2".
+
+        Examples
+        --------
+        >>> Quaternion(0.707, 0, 0.707, 0).spoken()
+        '0.707 plus 0.707 j'
+        >>> Quaternion(Fraction(1, 2), -2, 0, -1).spoken()
+        '1 over 2 minus 2 i minus k'
+        """
+        words = []
+        for sign, term in self._terms() or [("+", "0")]:
+            unit = term[-1] if term[-1] in "ijk" else ""
+            number = term[: len(term) - len(unit)].strip("()").replace("/", " over ")
+            said = " ".join(part for part in (number, unit) if part)
+            joiner = "minus " if sign == "-" else ("plus " if words else "")
+            words.append(joiner + said)
+        return " ".join(words)
+
 
 def _format_norm(value: float) -> str:
     """6 significant digits, or more when 6 would round a norm just outside 1 to "1"."""

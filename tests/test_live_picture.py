@@ -93,7 +93,6 @@ def test_every_live_frame_has_the_pixels_of_a_full_draw(name, make, steps):
 def test_a_view_leaves_its_figure_as_it_found_it():
     """After live pictures, a still picture of the frame is the one a fresh view gives."""
     view = rotation_frame(30, 20, 0)
-    shown = [artist.get_visible() for artist in view.ax.get_children()]
     live = LivePicture(view.figure, dpi=PICTURE_DPI)
     for angle in (10, 20, 120):
         view.update(30, 20, angle)
@@ -101,6 +100,9 @@ def test_a_view_leaves_its_figure_as_it_found_it():
     after_live = pixels(figure_png(view.figure, dpi=PICTURE_DPI))
     fresh = rotation_frame(30, 20, 120)
     assert np.array_equal(after_live, pixels(figure_png(fresh.figure, dpi=PICTURE_DPI)))
+    # The same artists shown as in the fresh view (the F's "front"/"back" labels depend on
+    # the angle): none left hidden by the live pictures.
+    shown = [artist.get_visible() for artist in fresh.ax.get_children()]
     assert [artist.get_visible() for artist in view.ax.get_children()] == shown
     assert view.ax._axis3don and view.ax.patch.get_visible()
     view.close()

@@ -31,6 +31,7 @@ from quatlesson.widgets import (  # noqa: E402
     plane_widget,
     products_frame,
     products_widget,
+    readout_html,
 )
 
 
@@ -210,7 +211,8 @@ def test_a_view_without_a_figure_is_just_controls_and_a_readout():
     box = interactive_view(Refusing(1), {"n": slider})
     assert len(box.children) == 2
     slider.value = 2
-    assert box.children[1].value == "<pre style='margin: 0'>n = 2</pre>"
+    assert box.children[1].value == readout_html("n = 2")
+    assert "<pre style='margin: 0'>n = 2</pre>" in box.children[1].value
 
 
 def test_a_refused_value_is_shown_in_red_and_the_view_keeps_its_last_frame():

@@ -29,7 +29,7 @@ import matplotlib.pyplot as plt
 from IPython.display import display
 from matplotlib.figure import Figure
 
-from quatlesson.plotting import figure_png
+from quatlesson.plotting import figure_description, figure_png
 from quatlesson.widgets.live import LivePicture
 
 #: The resolution (dots per inch) of the PNG pictures of inline views: the same as
@@ -67,6 +67,15 @@ class FrameView:
     def readout(self) -> str:
         """The numbers this frame shows, as text (printed under the picture)."""
         raise NotImplementedError
+
+    def description(self) -> str:
+        """What the picture shows, in words: its alt text, read out as it changes.
+
+        By default the figure's own description (see
+        :func:`~quatlesson.described_figures.figure_description`), made by the code that
+        draws it; a view without a figure has none.
+        """
+        return "" if self.figure is None else figure_description(self.figure)
 
     def close(self) -> None:
         """Forget the figure (frees its memory; the view cannot be shown after this)."""
@@ -129,9 +138,28 @@ def refresh_picture(picture: widgets.Widget, figure: Figure) -> None:
             picture.value = live.jpeg()
 
 
-def readout_html(text: str) -> str:
-    """A readout's text as HTML: monospaced, line breaks kept."""
-    return f"<pre style='margin: 0'>{html.escape(text)}</pre>"
+def readout_html(text: str, description: str = "", colour: str | None = None) -> str:
+    """A readout's text as HTML: monospaced, line breaks kept, after the picture's words.
+
+    The whole is a polite live region, so a screen reader reads the new description and
+    numbers each time a control changes them.
+
+    Examples
+    --------
+    >>> text = readout_html("n = 2", "A dot at 2.")
+    >>> text.startswith('<div role="status" aria-live="polite">'), "A dot at 2." in text
+    (True, True)
+    """
+    style = "margin: 0" if colour is None else f"margin: 0; color: {colour}"
+    words = (
+        f"<p style='margin: 0 0 4px 0; font-style: italic'>{html.escape(description)}</p>"
+        if description
+        else ""
+    )
+    return (
+        f'<div role="status" aria-live="polite">{words}'
+        f"<pre style='{style}'>{html.escape(text)}</pre></div>"
+    )
 
 
 def interactive_view(
@@ -176,11 +204,13 @@ def interactive_view(
     90.0
     >>> box.view.close()
     """
-    readout = widgets.HTML(value=readout_html(view.readout()))
+    readout = widgets.HTML(value=readout_html(view.readout(), view.description()))
     children = [layout if layout is not None else widgets.VBox(list(controls.values()))]
     picture = None
     if view.figure is not None:
         picture = picture_widget(view.figure)
+        # The tooltip is the picture's title: its name for a screen reader, and its alt.
+        picture.tooltip = view.description()
         children.append(picture)
     children.append(readout)
 
@@ -189,13 +219,12 @@ def interactive_view(
         try:
             view.update(**(convert(**values) if convert else values))
         except (ValueError, TypeError) as error:
-            readout.value = (
-                f"<pre style='margin: 0; color: #cf222e'>{html.escape(str(error))}</pre>"
-            )
+            readout.value = readout_html(str(error), colour="#cf222e")
             return
         if picture is not None:
             refresh_picture(picture, view.figure)
-        readout.value = readout_html(view.readout())
+            picture.tooltip = view.description()
+        readout.value = readout_html(view.readout(), view.description())
 
     for control in controls.values():
         control.observe(refresh, names="value")
@@ -238,7 +267,9 @@ def angle_slider(
     >>> angle_slider("θ (°)", 90).value
     90.0
     """
-    return number_slider(description, value, minimum, maximum, step, readout_format=".0f")
+    slider = number_slider(description, value, minimum, maximum, step, readout_format=".0f")
+    slider.tooltip = f"{description}: an angle in degrees, from {minimum:g} to {maximum:g}"
+    return slider
 
 
 def number_slider(
@@ -264,6 +295,7 @@ def number_slider(
         description=description,
         continuous_update=True,
         readout_format=readout_format,
+        tooltip=f"{description}: from {minimum:g} to {maximum:g}, in steps of {step:g}",
         style={"description_width": "initial"},
         layout=widgets.Layout(width="420px"),
     )
@@ -286,6 +318,7 @@ def integer_slider(
         step=1,
         description=description,
         continuous_update=True,
+        tooltip=f"{description}: a whole number from {minimum} to {maximum}",
         style={"description_width": "initial"},
         layout=widgets.Layout(width="220px"),
     )

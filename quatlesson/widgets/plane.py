@@ -21,6 +21,7 @@ from quatlesson.plotting import (
     letter_f_outline,
     plane_axes,
     set_arrow_2d,
+    set_description,
 )
 from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view
 
@@ -108,6 +109,13 @@ class PlaneRotationView(FrameView):
         self.dot.set_offsets([[self.rotated_point.real, self.rotated_point.imag]])
         self.label.xy = (self.rotated_point.real, self.rotated_point.imag)
         self.ax.set_title(f"z · e^(iθ), θ = {self.angle_degrees:.0f}°")
+        w = self.rotated_point
+        set_description(
+            self.ax,
+            f"The F and the point z = {format_complex(self.point)} turned by "
+            f"θ = {self.angle_degrees:.0f}° about the origin: z · e^(iθ) = {format_complex(w)}, "
+            f"the point ({w.real + 0.0:.3f}, {w.imag + 0.0:.3f}). The unturned F is dashed grey.",
+        )
 
     def readout(self) -> str:
         """θ, e^{iθ}, and where z goes, with 3 decimals."""

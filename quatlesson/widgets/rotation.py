@@ -25,6 +25,7 @@ from quatlesson.plotting import (
     Solid,
     draw_vector_3d,
     letter_f_solid,
+    set_description,
 )
 from quatlesson.quaternion import Quaternion
 from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view, number_slider
@@ -97,8 +98,7 @@ def large_f_solid(scale: float = 1.5) -> Solid:
     >>> bool(np.allclose(large_f_solid(2).vertices, 2 * letter_f_solid().vertices))
     True
     """
-    f = letter_f_solid()
-    return Solid(scale * f.vertices, f.faces, f.face_colours)
+    return letter_f_solid().scaled(scale)
 
 
 def path_of_point(axis: np.ndarray, angle_degrees: float, point: Sequence[float]) -> np.ndarray:
@@ -200,6 +200,11 @@ class AxisAngleView(FrameView):
         self.rotated_arrow.set_vector(self.rotated_point)
         self.path_line.set_data_3d(self.path[:, 0], self.path[:, 1], self.path[:, 2])
         self.ax.set_title(f"θ = {self.angle_degrees:.0f}° about a = {format_point(self.axis, 2)}")
+        set_description(
+            self.ax,
+            f"{self.scene.description()} The point p = {format_point(self.point, 2)} "
+            f"moved to p' = {format_point(self.rotated_point, 2)}, along the dotted arc.",
+        )
 
     def readout(self) -> str:
         """The axis, the angle, q, and p → p' with their lengths, to 3 decimals."""

@@ -26,6 +26,7 @@ from quatlesson.plotting import (
     ROTATION_AXIS_COLOUR,
     RotationScene,
     new_figure,
+    set_description,
     space_axes,
 )
 from quatlesson.quaternion import Quaternion
@@ -123,6 +124,18 @@ class SphereView(FrameView):
             dot.set_data_3d(*([[], [], []] if shown is None else [[value] for value in shown]))
         self.scene.update(self.q, axis_angle=(self.axis, self.angle_degrees))
         self.ax.set_title(f"q on the 3-sphere, projected: {self.angle_degrees:.0f}°")
+        set_description(self.ax, self._sphere_words())
+
+    def _sphere_words(self) -> str:
+        """The right panel in words: where q and -q land."""
+        where = [
+            f"{name} at infinity" if point is None else f"{name} at {format_point(point, 2)}"
+            for name, point in (("q", self.point), ("−q", self.opposite))
+        ]
+        return (
+            f"q on the 3-sphere, projected, after {self.angle_degrees:.0f}°: the path of the "
+            f"turn from 1 at the origin, {where[0]} (filled dot), {where[1]} (hollow dot)."
+        )
 
     def readout(self) -> str:
         """q and −q, where each lands, and how far from the origin."""

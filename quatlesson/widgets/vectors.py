@@ -13,12 +13,19 @@ import math
 import ipywidgets as widgets
 import numpy as np
 
-from quatlesson.plotting import ORIGINAL_COLOUR, ROTATED_COLOUR, draw_vector_3d, space_axes
+from quatlesson.plotting import (
+    ORIGINAL_COLOUR,
+    ROTATED_COLOUR,
+    ROTATION_AXIS_COLOUR,
+    draw_vector_3d,
+    set_description,
+    space_axes,
+)
 from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view
 from quatlesson.widgets.rotation import format_point
 
-#: The colour of the cross product's arrow.
-CROSS_COLOUR = "#9467bd"
+#: The colour of the cross product's arrow: not blue, though it lies along z.
+CROSS_COLOUR = ROTATION_AXIS_COLOUR
 
 
 class DotCrossView(FrameView):
@@ -43,6 +50,7 @@ class DotCrossView(FrameView):
         self.figure = ax.figure
         self.u = np.array([1.0, 0.0, 0.0])
         draw_vector_3d(ax, self.u, color=ORIGINAL_COLOUR, label="u")
+        self.ax = ax
         self.v_arrow = draw_vector_3d(ax, self.u, color=ROTATED_COLOUR, label="v")
         self.cross_arrow = draw_vector_3d(ax, (0, 0, 0), color=CROSS_COLOUR, label="u × v")
         self.update(angle)
@@ -56,6 +64,12 @@ class DotCrossView(FrameView):
         self.cross = np.cross(self.u, self.v)
         self.v_arrow.set_vector(self.v)
         self.cross_arrow.set_vector(self.cross)
+        set_description(
+            self.ax,
+            f"The arrows u = (1, 0, 0) and v = {format_point(self.v, 2)}, {self.angle:.0f}° "
+            f"apart in the x-y plane: u · v = {self.dot + 0.0:.2f}; the arrow u × v = "
+            f"{format_point(self.cross, 2)} stands along z.",
+        )
 
     def readout(self) -> str:
         """The angle, the vectors and both products, to 3 decimals."""
