@@ -266,3 +266,12 @@ def test_the_editions_keep_each_cells_slide_metadata(edition, tmp_path):
     built = json.loads((tmp_path / edition / "demo.ipynb").read_text(encoding="utf-8"))
     assert [cell["metadata"] for cell in built["cells"]] == [cell.metadata for cell in cells]
     assert "answer = ..." in "".join(built["cells"][2]["source"])
+
+
+def test_a_posted_deck_has_no_import_block_on_a_slide(tmp_path):
+    """06's second slide was its 30-line import block: set-up cells are skipped in decks."""
+    notebook = ROOT / "notebooks" / "06_animating_rotations.ipynb"
+    deck = build_slides.build_deck(notebook, tmp_path).read_text(encoding="utf-8")
+    text = html.unescape(re.sub(r"<[^>]+>", "", deck))
+    assert "from quatlesson.animation import" not in text
+    assert "%matplotlib inline" not in text

@@ -44,6 +44,8 @@ from execute_notebooks import hide_install_paths, shorten_tracebacks
 from nbconvert import HTMLExporter, SlidesExporter
 from traitlets.config import Config
 
+from quatlesson.course.slide_layout import skip_set_up_cells
+
 ASSETS = "_assets"
 TEMPLATES = Path(__file__).resolve().parent / "slides_template"
 REVEAL_PREFIX = f"{ASSETS}/reveal.js"
@@ -209,6 +211,7 @@ def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = N
     node = nbformat.read(notebook, as_version=4)
     for problem in slide_metadata_problems(node):
         print(f"warning: {notebook}: {problem}", file=sys.stderr)
+    skip_set_up_cells(node)  # the imports are no slide (quatlesson/course/slide_layout.py)
     mark_live_widgets(node)
     shorten_tracebacks(node)
     hide_install_paths(node)
