@@ -1,0 +1,163 @@
+"""Endless practice: ``another(id)`` gives a new variant of an exercise, and the learner's
+``check`` then judges that variant, as many times as wanted.
+
+This module keeps, per exercise, the variant in front of the learner (the fixed one until
+``another`` or :func:`use_student` is called) and the variants solved. The learner's
+``check``, ``solution`` and ``progress`` (in ``self_study``) ask it:
+:func:`check_current`, :func:`current_solution`, :func:`solved_line`.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+
+from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.variants.judging import check_variant, solution_text
+from quatlesson.exercises.variants.seeds import (
+    Variant,
+    generators,
+    has_variants,
+    variant_from_seed,
+    variant_of,
+)
+
+#: The variant in front of the learner, per exercise (absent: the fixed one, seed 0).
+_current: dict[str, Variant] = {}
+#: The seeds of the variants solved in this kernel, per exercise.
+_solved: dict[str, set[int]] = {}
+_draw = random.SystemRandom()
+
+
+def another(exercise_id: str) -> Variant | str:
+    """A new variant of ``exercise_id``, put in front of the learner: ``check`` judges it
+    from now on. Shows its task with its numbers; ``.numbers`` holds them.
+
+    Examples
+    --------
+    >>> fresh = another("ps-inverse")
+    >>> current_variant("ps-inverse") is fresh and fresh.seed != 0
+    True
+    >>> print(another("dot-product"))  # doctest: +ELLIPSIS
+    'dot-product' has no variants; these do: ps-complex-2d, ...
+    >>> forget()
+    """
+    if not has_variants(exercise_id):
+        return f"{exercise_id!r} has no variants; these do: {', '.join(generators())}."
+    previous = current_variant(exercise_id)
+    for _ in range(20):  # a fresh seed seldom gives the same numbers; try again if it does
+        fresh = variant_from_seed(exercise_id, _draw.randrange(1, 2**63))
+        if fresh.numbers != previous.numbers:
+            break
+    _current[exercise_id] = fresh
+    return fresh
+
+
+def current_variant(exercise_id: str) -> Variant:
+    """The variant in front of the learner (the fixed one until ``another`` is called).
+
+    Examples
+    --------
+    >>> current_variant("ps-inverse").seed
+    0
+    """
+    return _current.get(exercise_id) or variant_from_seed(exercise_id, 0)
+
+
+def check_current(exercise_id: str, answer: object) -> Feedback | None:
+    """Judge ``answer`` on the variant in front of the learner, and count it solved when
+    right; ``None`` for an exercise without variants (``check`` judges it as before).
+
+    Examples
+    --------
+    >>> check_current("ps-inverse", (0.04, -0.08, -0.08, -0.16)).correct
+    True
+    >>> check_current("dot-product", 32) is None
+    True
+    >>> forget()
+    """
+    if not has_variants(exercise_id):
+        return None
+    variant = current_variant(exercise_id)
+    feedback = check_variant(exercise_id, answer, variant)
+    if feedback.correct:
+        _solved.setdefault(exercise_id, set()).add(variant.seed)
+    return feedback
+
+
+def current_solution(exercise_id: str) -> str | None:
+    """The worked solution of the variant in front of the learner (``None`` without
+    variants), for the learner's ``solution(id)``.
+
+    Examples
+    --------
+    >>> print(current_solution("ps-inverse"))  # doctest: +ELLIPSIS
+    Worked solution of your variant of 'ps-inverse'. q = 1 + 2i + 2j + 4k. ...
+    """
+    if not has_variants(exercise_id):
+        return None
+    return solution_text(current_variant(exercise_id))
+
+
+def variants_solved(exercise_id: str) -> int:
+    """How many different variants of ``exercise_id`` were solved in this kernel.
+
+    Examples
+    --------
+    >>> variants_solved("ps-inverse")
+    0
+    """
+    return len(_solved.get(exercise_id, ()))
+
+
+def solved_line() -> str:
+    """The line ``progress()`` adds: the variants solved per exercise ("" when none).
+
+    Examples
+    --------
+    >>> _ = check_current("ps-inverse", (0.04, -0.08, -0.08, -0.16))
+    >>> solved_line()
+    'Variants solved (another(id) gives a new one): ps-inverse 1'
+    >>> forget()
+    """
+    counts = [f"{exercise_id} {len(seeds)}" for exercise_id, seeds in _solved.items() if seeds]
+    if not counts:
+        return ""
+    return "Variants solved (another(id) gives a new one): " + ", ".join(counts)
+
+
+def student_of(student: object, environ: dict | None = None) -> object:
+    """The student a notebook's ``student = ...`` line names; left ``None``, the
+    JupyterHub user (``JUPYTERHUB_USER``) if there is one.
+
+    Examples
+    --------
+    >>> student_of(None, {"JUPYTERHUB_USER": "alice"}), student_of("bob", {}), student_of(None, {})
+    ('alice', 'bob', None)
+    """
+    environ = os.environ if environ is None else environ
+    if student is None:
+        return environ.get("JUPYTERHUB_USER") or None
+    return student
+
+
+def use_student(student: object) -> None:
+    """Put ``student``'s own variant of every exercise in front of them (the first code
+    cell of the student's edition calls it with its ``student`` line).
+
+    Examples
+    --------
+    >>> use_student("alice")
+    >>> current_variant("ps-inverse") == variant_of("ps-inverse", "alice")
+    True
+    >>> forget()
+    """
+    student = student_of(student)
+    for exercise_id in generators():
+        _current[exercise_id] = variant_of(exercise_id, student)
+
+
+def forget() -> None:
+    """Back to the fixed variants, nothing solved (as in a new kernel)."""
+    _current.clear()
+    _solved.clear()
