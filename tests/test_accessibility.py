@@ -3,6 +3,7 @@ described, the widgets announce what changes, quaternions can be read aloud."""
 
 from __future__ import annotations
 
+import html
 import itertools
 import os
 
@@ -130,10 +131,12 @@ def test_the_widget_announces_its_new_picture_and_numbers():
     picture, readout = box.children[1], box.children[2]
     assert 'aria-live="polite"' in readout.value and 'role="status"' in readout.value
     assert "p&#x27; = (2.00, 0.00, -1.00)" in readout.value
-    assert picture.tooltip == box.view.description()
+    assert html.escape(box.view.description()) in readout.value
     box.children[0].children[2].value = 180  # the angle
     assert "The F turned 180°" in readout.value
-    assert "p&#x27; = (-1.00, 0.00, -2.00)" in readout.value and "180°" in picture.tooltip
+    assert "p&#x27; = (-1.00, 0.00, -2.00)" in readout.value
+    # No tooltip on the picture: ipywidgets 8's Image view fails to render with one.
+    assert picture.tooltip is None
     box.view.close()
 
 

@@ -209,8 +209,6 @@ def interactive_view(
     picture = None
     if view.figure is not None:
         picture = picture_widget(view.figure)
-        # The tooltip is the picture's title: its name for a screen reader, and its alt.
-        picture.tooltip = view.description()
         children.append(picture)
     children.append(readout)
 
@@ -223,7 +221,6 @@ def interactive_view(
             return
         if picture is not None:
             refresh_picture(picture, view.figure)
-            picture.tooltip = view.description()
         readout.value = readout_html(view.readout(), view.description())
 
     for control in controls.values():

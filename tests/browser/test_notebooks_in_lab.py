@@ -188,6 +188,46 @@ def check_widgets_render(notebook: NotebookInLab, stored_views: list[int]) -> li
     return problems
 
 
+# Issue 26: figures carry alt text, and a widget can be driven by keyboard alone.
+FIGURES_WITHOUT_ALT = """(panelId) => Array.from(document.getElementById(panelId)
+  .querySelectorAll('.jp-OutputArea-output img')).filter(img => !img.closest('.jupyter-widgets')
+  && !(img.getAttribute('alt') || '').trim()).length"""
+LIVE_TEXT = "(box) => box.querySelector('[aria-live]').textContent"
+
+
+def check_accessibility(notebook: NotebookInLab) -> list[str]:
+    """Figures have alt text; Tab reaches the first view's slider, ArrowRight moves it,
+    and its picture and the description in its live region change."""
+    page = notebook.page
+    problems = []
+    if page.evaluate(FIGURES_WITHOUT_ALT, notebook.panel_id):
+        problems.append("a figure has no alt text")
+    views = page.locator(f"#{notebook.panel_id} .widget-vbox:has(.widget-image):has([aria-live])")
+    if not views.count():
+        return problems
+    view = views.first
+    handles = view.locator(".noUi-handle")
+    if handles.count() < 2:
+        return problems
+    handles.first.focus()  # from the first slider, Tab on to the second one
+    for _ in range(3):
+        page.keyboard.press("Tab")
+        if handles.nth(1).evaluate("h => h === document.activeElement"):
+            break
+    else:
+        return problems + ["Tab from a view's first slider did not reach its second"]
+    cell = notebook.cell_index_of(view)
+    state = notebook.wait_until_settled()
+    before = view.evaluate(LIVE_TEXT)
+    page.keyboard.press("ArrowRight")
+    after = notebook.wait_until_settled(changed_from=state)
+    if view.evaluate(LIVE_TEXT) == before or after[cell]["figures"] == state[cell]["figures"]:
+        problems.append(
+            f"cell {cell}: ArrowRight on its slider did not change its picture and words"
+        )
+    return problems
+
+
 @pytest.mark.parametrize("name", NOTEBOOK_NAMES, ids=[Path(n).stem for n in NOTEBOOK_NAMES])
 def test_notebook_runs_and_its_widgets_work(name, ran_notebook, lab_root, artifacts_dir):
     tags = cell_tags(lab_root / name)
@@ -210,6 +250,7 @@ def test_notebook_runs_and_its_widgets_work(name, ran_notebook, lab_root, artifa
             timings["widgets"] = time.monotonic()
             problems += check_sliders(notebook, quiet_cells=expected_errors)
             problems += check_plays(notebook)
+            problems += check_accessibility(notebook)
             problems += check_no_errors(notebook, expected_errors, "after pressing Play")
             moved = f"{len(notebook.sliders())} sliders, {len(notebook.plays())} Play widgets moved"
         passed = not problems
