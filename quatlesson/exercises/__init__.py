@@ -1,5 +1,6 @@
 """Exercise checkers: ``check(exercise_id, answer)`` returns a ``Feedback``; ``hint(id)``,
-``solution(id)`` and ``progress()`` help a student working alone (see ``self_study``).
+``solution(id)``, ``progress()`` and ``another(id)`` (a new variant of a problem with
+numbers of its own) help a student working alone (see ``self_study``).
 
 Each part of the course registers its exercises in a module of its own here; importing
 this package imports them all.
@@ -24,16 +25,19 @@ from quatlesson.exercises import problem_set  # noqa: F401  (notebook 09)
 
 # isort: on
 from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.practice_variants import use_student
 from quatlesson.exercises.registry import Exercise, all_exercises, exercise
-from quatlesson.exercises.self_study import check, hint, progress, solution
+from quatlesson.exercises.self_study import another, check, hint, progress, solution
 
 __all__ = [
     "Exercise",
     "Feedback",
     "all_exercises",
+    "another",
     "check",
     "exercise",
     "hint",
     "progress",
     "solution",
+    "use_student",
 ]

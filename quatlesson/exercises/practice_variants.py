@@ -4,17 +4,21 @@
 This module keeps, per exercise, the variant in front of the learner (the fixed one until
 ``another`` or :func:`use_student` is called) and the variants solved. The learner's
 ``check``, ``solution`` and ``progress`` (in ``self_study``) ask it:
-:func:`check_current`, :func:`current_solution`, :func:`solved_line`.
+:func:`check_current`, :func:`current_solution`, :func:`solved_line`. While the fixed
+variant is in front, they leave it to the notebook's own checker and worked solution, so
+a notebook nobody asked for another variant of reads exactly as it always has.
 """
 
 from __future__ import annotations
 
 import os
 import random
+from collections.abc import Iterable, Mapping
 
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.variants.judging import check_variant, solution_text
 from quatlesson.exercises.variants.seeds import (
+    FIXED_SEED,
     Variant,
     generators,
     has_variants,
@@ -64,21 +68,45 @@ def current_variant(exercise_id: str) -> Variant:
     return _current.get(exercise_id) or variant_from_seed(exercise_id, 0)
 
 
-def check_current(exercise_id: str, answer: object) -> Feedback | None:
-    """Judge ``answer`` on the variant in front of the learner, and count it solved when
-    right; ``None`` for an exercise without variants (``check`` judges it as before).
+def in_front(exercise_id: object) -> Variant | None:
+    """The variant in front of the learner when it is not the notebook's own (``another``
+    or :func:`use_student` put it there); ``None`` otherwise, and for an exercise without
+    variants: the notebook's own checker and solution serve it, with the notebook's words.
 
     Examples
     --------
-    >>> check_current("ps-inverse", (0.04, -0.08, -0.08, -0.16)).correct
+    >>> in_front("ps-inverse") is None
     True
-    >>> check_current("dot-product", 32) is None
+    >>> another("ps-inverse") == in_front("ps-inverse")
     True
     >>> forget()
     """
     if not has_variants(exercise_id):
         return None
     variant = current_variant(exercise_id)
+    return None if variant.seed == FIXED_SEED else variant
+
+
+def check_current(exercise_id: str, answer: object) -> Feedback | None:
+    """Judge ``answer`` on the variant in front of the learner, and count it solved when
+    right; ``None`` when that is the notebook's own (the fixed one) or the exercise has no
+    variants: ``check`` judges it as before.
+
+    Examples
+    --------
+    >>> check_current("ps-inverse", (0.04, -0.08, -0.08, -0.16)) is None  # the fixed one
+    True
+    >>> variant = another("ps-inverse")
+    >>> from quatlesson.exercises.variants.judging import solve
+    >>> check_current("ps-inverse", solve(variant)).correct
+    True
+    >>> check_current("dot-product", 32) is None
+    True
+    >>> forget()
+    """
+    variant = in_front(exercise_id)
+    if variant is None:
+        return None
     feedback = check_variant(exercise_id, answer, variant)
     if feedback.correct:
         _solved.setdefault(exercise_id, set()).add(variant.seed)
@@ -86,17 +114,21 @@ def check_current(exercise_id: str, answer: object) -> Feedback | None:
 
 
 def current_solution(exercise_id: str) -> str | None:
-    """The worked solution of the variant in front of the learner (``None`` without
-    variants), for the learner's ``solution(id)``.
+    """The worked solution of the variant in front of the learner, for the learner's
+    ``solution(id)``; ``None`` when that is the notebook's own (its solution serves) or
+    the exercise has no variants.
 
     Examples
     --------
+    >>> current_solution("ps-inverse") is None
+    True
+    >>> use_student("alice")
     >>> print(current_solution("ps-inverse"))  # doctest: +ELLIPSIS
-    Worked solution of your variant of 'ps-inverse'. q = 1 + 2i + 2j + 4k. ...
+    Worked solution of your variant of 'ps-inverse'. q = ...
+    >>> forget()
     """
-    if not has_variants(exercise_id):
-        return None
-    return solution_text(current_variant(exercise_id))
+    variant = in_front(exercise_id)
+    return None if variant is None else solution_text(variant)
 
 
 def variants_solved(exercise_id: str) -> int:
@@ -110,17 +142,35 @@ def variants_solved(exercise_id: str) -> int:
     return len(_solved.get(exercise_id, ()))
 
 
-def solved_line() -> str:
-    """The line ``progress()`` adds: the variants solved per exercise ("" when none).
+def solved_seeds() -> dict[str, list[int]]:
+    """The seeds of the variants solved in this kernel, per exercise (to record them).
 
     Examples
     --------
-    >>> _ = check_current("ps-inverse", (0.04, -0.08, -0.08, -0.16))
+    >>> solved_seeds()
+    {}
+    """
+    return {exercise_id: sorted(seeds) for exercise_id, seeds in _solved.items() if seeds}
+
+
+def solved_line(recorded: Mapping[str, Iterable[int]] | None = None) -> str:
+    """The line ``progress()`` adds: the variants solved per exercise, in this kernel and
+    in the ``recorded`` seeds (the learner's progress file); "" when none.
+
+    Examples
+    --------
+    >>> from quatlesson.exercises.variants.judging import solve
+    >>> _ = check_current("ps-inverse", solve(another("ps-inverse")))
     >>> solved_line()
     'Variants solved (another(id) gives a new one): ps-inverse 1'
+    >>> solved_line({"ps-inverse": [7, 8]})
+    'Variants solved (another(id) gives a new one): ps-inverse 3'
     >>> forget()
     """
-    counts = [f"{exercise_id} {len(seeds)}" for exercise_id, seeds in _solved.items() if seeds]
+    every: dict[str, set[int]] = {}
+    for exercise_id, seeds in [*(recorded or {}).items(), *_solved.items()]:
+        every.setdefault(exercise_id, set()).update(seeds)
+    counts = [f"{exercise_id} {len(seeds)}" for exercise_id, seeds in every.items() if seeds]
     if not counts:
         return ""
     return "Variants solved (another(id) gives a new one): " + ", ".join(counts)

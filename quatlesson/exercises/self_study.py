@@ -6,10 +6,14 @@ folder, which is the notebook's own folder (see :func:`quatlesson.course.edition
 
 - in the **learner's edition** (``learn/``), every ``check`` that says correct is recorded
   in ``progress.json`` there, and ``solution(id)`` shows the worked solution;
+  ``another(id)`` gives a new variant of an exercise that has them, which ``check``,
+  ``solution(id)`` and ``progress()`` then serve (:mod:`~quatlesson.exercises.practice_variants`),
+  as many times as wanted;
 - in the **student's** and the **teacher's** edition nothing is written to disk:
   ``progress()`` counts this kernel's correct checks. ``solution(id)`` says where the
   solution is: in the teacher's edition, in the exercise's own cell; in the student's
   (homework) edition, nowhere yet: the teacher releases the solutions after the deadline.
+  There ``another(id)`` says it is for practice, and the exercise stays the one handed out.
 
 None of these functions raises on what a student types: a wrong id, a number or None
 gets a message saying what is expected.
@@ -38,9 +42,10 @@ from quatlesson.course.editions import (
     read_edition,
 )
 from quatlesson.course.safe_writing import keep_aside, locked, write_atomically
-from quatlesson.exercises import registry
+from quatlesson.exercises import practice_variants, registry
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.hints import HINTS
+from quatlesson.exercises.variants import Variant
 
 
 class Note:
@@ -106,13 +111,25 @@ def check(exercise_id: str, answer: object) -> Feedback:
     >>> print(check("dot-product", ...))  # doctest: +ELLIPSIS
     … Not answered yet. ...
     """
-    feedback = registry.check(exercise_id, answer)
+    variant = None if _graded_here(exercise_id) else practice_variants.in_front(exercise_id)
+    if variant is None:
+        feedback = registry.check(exercise_id, answer)
+    else:  # a variant from another(id), or the student's own: judged on its numbers
+        feedback = practice_variants.check_current(exercise_id, answer)
     if feedback.correct:
         _done_this_session[exercise_id] = None
         edition = _edition()
         if edition.kind == "learner":
-            _record(edition.folder / PROGRESS_FILE, exercise_id)
+            seed = None if variant is None else variant.seed
+            _record(edition.folder / PROGRESS_FILE, exercise_id, seed)
     return feedback
+
+
+def _graded_here(exercise_id: object) -> bool:
+    """True when this copy of the course only receives answers to ``exercise_id`` (a
+    graded hand-out, :mod:`quatlesson.exercises.graded`): no variant is judged here either."""
+    found = {one.id: one for one in registry.all_exercises()}.get(exercise_id)
+    return found is not None and found.judge.__module__ == "quatlesson.exercises.graded"
 
 
 def _say_once(text: str, about: str = "") -> None:
@@ -127,14 +144,15 @@ def _progress_lock(path: Path) -> Path:
     return path.parent / STATE_FOLDER / PROGRESS_LOCK
 
 
-def _recorded(path: Path) -> list[str]:
-    """The exercises recorded as done in ``path``, read holding the progress lock."""
+def _recorded(path: Path) -> tuple[list[str], dict[str, list[int]]]:
+    """The exercises recorded as done in ``path`` and the variants solved (their seeds,
+    per exercise), read holding the progress lock."""
     try:
         with locked(_progress_lock(path)):
-            return _read_progress(path)
+            return _read_progress(path), _read_variants(path)
     except OSError as error:
         _say_once(f"(Your progress in {path} could not be read: {error}.)")
-        return []
+        return [], {}
 
 
 def _read_progress(path: Path) -> list[str]:
@@ -168,17 +186,56 @@ def _read_progress(path: Path) -> list[str]:
     return valid
 
 
-def _record(path: Path, exercise_id: str) -> None:
-    """Add ``exercise_id`` to the progress file, holding the progress lock, so that two
-    kernels recording at once both keep theirs; a file that cannot be written only says so."""
+def _read_variants(path: Path) -> dict[str, list[int]]:
+    """The variants solved that ``path`` records, ``{"variants": {id: [seeds...]}}``
+    beside ``"done"``; whatever cannot be read as that counts as none. Call it holding
+    the progress lock, after :func:`_read_progress` (which says what is wrong with a file)."""
+    try:
+        variants = json.loads(path.read_text(encoding="utf-8")).get("variants", {})
+        return {
+            exercise_id: [seed for seed in seeds if isinstance(seed, int)]
+            for exercise_id, seeds in variants.items()
+            if isinstance(exercise_id, str) and isinstance(seeds, list)
+        }
+    except (OSError, ValueError, AttributeError):
+        return {}
+
+
+def _record(path: Path, exercise_id: str, seed: int | None = None) -> None:
+    """Add ``exercise_id`` to the progress file (and, given the ``seed`` of the variant
+    solved, that variant), holding the progress lock, so that two kernels recording at
+    once both keep theirs; a file that cannot be written only says so."""
     try:
         with locked(_progress_lock(path)):
-            done = _read_progress(path)
-            if exercise_id not in done:
-                text = json.dumps({"done": [*done, exercise_id]}, indent=1)
-                write_atomically(path, text + "\n")
+            done, variants = _read_progress(path), _read_variants(path)
+            seeds = variants.get(exercise_id, [])
+            if exercise_id in done and (seed is None or seed in seeds):
+                return
+            if seed is not None and seed not in seeds:
+                variants[exercise_id] = [*seeds, seed]
+            done = done if exercise_id in done else [*done, exercise_id]
+            write_atomically(path, _progress_text(done, variants))
     except OSError as error:
         _say_once(f"(Your progress could not be saved in {path}: {error}.)")
+
+
+def _progress_text(done: list[str], variants: dict[str, list[int]]) -> str:
+    """The progress file's text: ``{"done": [...]}``, and the variants solved if any.
+
+    Examples
+    --------
+    >>> print(_progress_text(["dot-product"], {}))
+    {
+     "done": [
+      "dot-product"
+     ]
+    }
+    <BLANKLINE>
+    """
+    record: dict[str, object] = {"done": done}
+    if any(variants.values()):
+        record["variants"] = {id: seeds for id, seeds in variants.items() if seeds}
+    return json.dumps(record, indent=1) + "\n"
 
 
 # ----- hint, solution ---------------------------------------------------------------------
@@ -239,6 +296,9 @@ def solution(exercise_id: str) -> Note:
             "Worked solutions are not available in this edition: your teacher releases them "
             f"after the deadline. Until then, hint({exercise!r}) gives hints, one step at a time."
         )
+    of_variant = practice_variants.current_solution(exercise)
+    if of_variant is not None:  # the variant another(id) put in front of the learner
+        return Note(of_variant)
     path = edition.folder / STATE_FOLDER / SOLUTIONS_FILE
     try:
         found = json.loads(path.read_text(encoding="utf-8"))[exercise]
@@ -269,9 +329,10 @@ def progress(notebook: str | None = None) -> Note:
     progress takes a notebook's name, such as '03_rotating_a_point', or nothing; got 7.
     """
     edition = _edition()
-    done = set(_done_this_session)
+    done, variants = set(_done_this_session), {}
     if edition.kind == "learner":
-        done |= set(_recorded(edition.folder / PROGRESS_FILE))
+        recorded, variants = _recorded(edition.folder / PROGRESS_FILE)
+        done |= set(recorded)
     if notebook is None:
         names = list(edition.exercises)
     elif isinstance(notebook, str) and notebook.removesuffix(".ipynb") in edition.exercises:
@@ -286,7 +347,8 @@ def progress(notebook: str | None = None) -> Note:
         )
     lines = [_where(edition)]
     lines += [_notebook_line(name, edition.exercises[name], done) for name in names]
-    return Note("\n".join(lines))
+    lines.append(practice_variants.solved_line(variants))
+    return Note("\n".join(line for line in lines if line))
 
 
 def _where(edition: Edition) -> str:
@@ -302,3 +364,28 @@ def _notebook_line(name: str, exercises: list[str], done: set[str]) -> str:
     marks = "  ".join(("✓ " if exercise in done else "· ") + exercise for exercise in exercises)
     count = sum(exercise in done for exercise in exercises)
     return f"{name}: {count} of {len(exercises)} done   {marks}".rstrip()
+
+
+# ----- another ----------------------------------------------------------------------------
+
+
+def another(exercise_id: str) -> Variant | Note:
+    """A new variant of an exercise, for practice in the learner's edition: ``check``,
+    ``solution`` and ``progress`` then serve it. Call it again for one more.
+
+    In the student's edition (homework) it changes nothing and says so: the exercise to
+    hand in stays the one handed out (as here: a folder that is no edition counts as the
+    student's).
+
+    Examples
+    --------
+    >>> print(another("ps-inverse"))  # doctest: +ELLIPSIS
+    another(id) is for practice, in the learner's edition. This is homework: the exercise ...
+    """
+    if _edition().kind == "student":
+        return Note(
+            "another(id) is for practice, in the learner's edition. This is homework: "
+            "the exercise stays the one handed out."
+        )
+    fresh = practice_variants.another(exercise_id)
+    return Note(fresh) if isinstance(fresh, str) else fresh
