@@ -21,6 +21,13 @@
   that show ``progress(...)`` are cleared too: the teacher's copy shows every exercise done.
   Every other cell, and every other line of the file, is left as it was, except:
 
+- **the first code cell's helpers.** In the learner's edition of a notebook with an
+  exercise that has variants (``another(id)``), its ``from quatlesson.exercises import
+  ...`` line imports ``another`` too. In the student's edition of a notebook that declares
+  variants (metadata ``{"quatlesson": {"variants": true}}``), it imports ``another`` and
+  ``use_student``, and the cell ends with the student's line and its registration
+  (:data:`STUDENT_LINES`), so each student gets their own numbers
+  (:func:`first_cell_additions`).
 - **cells for some editions only.** A cell tagged ``edition-teacher``, ``edition-learner``
   or ``edition-student`` (one tag or more) is in those editions only: each edition's text
   is its own, e.g. what ``solution(id)`` does. ``notebooks/`` holds every cell, since it is
@@ -113,6 +120,19 @@ ONE_EDITION_WORDING = {
     "shows its worked solution": ("teacher", "learner"),  # solution(id) shows it
     "your teacher releases them after the deadline": ("student",),  # solution(id), homework
 }
+
+
+#: The first code cell's import of the helpers (a comment may follow it).
+_HELPERS_IMPORT = re.compile(
+    r"^from quatlesson\.exercises import (?P<names>[\w ,]+?)\s*(#.*)?$",
+    re.MULTILINE,
+)
+#: What the student's edition of a notebook that declares variants adds to its first cell.
+STUDENT_LINES = (
+    "student = None  # write your name or id here; on a JupyterHub it is filled from "
+    "JUPYTERHUB_USER",
+    "use_student(student)",
+)
 
 
 class SolutionMarkerError(ValueError):
@@ -331,6 +351,72 @@ def foreign_wording(notebook: dict, edition: str) -> list[str]:
     return found
 
 
+def declares_variants(notebook: dict) -> bool:
+    """True when the teacher's notebook gives each student their own numbers: its metadata
+    says ``{"quatlesson": {"variants": true}}``.
+
+    Examples
+    --------
+    >>> declares_variants({"metadata": {"quatlesson": {"variants": True}}})
+    True
+    >>> declares_variants({"metadata": {}}), declares_variants({})
+    (False, False)
+    """
+    declared = notebook.get("metadata", {}).get("quatlesson", {})
+    return isinstance(declared, dict) and declared.get("variants") is True
+
+
+def has_variant_exercises(notebook: dict) -> bool:
+    """True when an exercise of the notebook has variants (a generator: ``another(id)``).
+
+    Examples
+    --------
+    >>> stub = "\\n".join(STUB) + '\\ncheck("ps-inverse", answer)'
+    >>> has_variant_exercises({"cells": [{"cell_type": "code", "source": stub}]})
+    True
+    """
+    # Imported here: importing quatlesson.exercises imports this module.
+    from quatlesson.exercises.variants import has_variants
+
+    return any(has_variants(exercise) for exercise in exercise_cells(notebook))
+
+
+def first_cell_additions(notebook: dict, edition: str) -> None:
+    """Give the first code cell, in place, what ``edition`` of this notebook offers beyond
+    ``check, hint, progress, solution``: ``another`` in the learner's edition of a
+    notebook with variants; in the student's edition of one that declares them,
+    ``another``, ``use_student`` and :data:`STUDENT_LINES`. Otherwise nothing changes.
+
+    Examples
+    --------
+    >>> cell = {"cell_type": "code", "source": "from quatlesson.exercises import check, hint"}
+    >>> notebook = {"metadata": {"quatlesson": {"variants": True}}, "cells": [cell]}
+    >>> first_cell_additions(notebook, "student")
+    >>> print(cell["source"])  # doctest: +ELLIPSIS
+    from quatlesson.exercises import another, check, hint, use_student
+    student = None  # write your name or id here; on a JupyterHub it is filled from ...
+    use_student(student)
+    """
+    if edition == "student" and declares_variants(notebook):
+        names, lines = ("another", "use_student"), STUDENT_LINES
+    elif edition == "learner" and has_variant_exercises(notebook):
+        names, lines = ("another",), ()
+    else:
+        return
+    cells = _code_cells(notebook)
+    if not cells:
+        return
+    _, cell, source = cells[0]
+    found = _HELPERS_IMPORT.search(source)
+    if found:
+        listed = [name.strip() for name in found["names"].split(",") if name.strip()]
+        imported = ", ".join(sorted({*listed, *names}))
+        source = source[: found.start("names")] + imported + source[found.end("names") :]
+    else:
+        lines = (f"from quatlesson.exercises import {', '.join(names)}", *lines)
+    _set_source(cell, "\n".join([source.rstrip("\n"), *lines]) if lines else source)
+
+
 def make_edition_notebook(
     notebook: dict, name: str = "notebook", edition: str = "student"
 ) -> dict[str, str]:
@@ -338,7 +424,8 @@ def make_edition_notebook(
 
     In place: the cells tagged for other editions only are dropped (see
     :func:`editions_of`); each solution cell gets the stub, no outputs and no execution
-    count, and so does the output of each cell calling ``progress(``. Returns the solutions
+    count, and so does the output of each cell calling ``progress(``; the first code cell
+    gets the edition's helpers (:func:`first_cell_additions`). Returns the solutions
     taken out, {exercise id: solution code}. ``name`` is used in error messages.
 
     Raises
@@ -385,6 +472,7 @@ def make_edition_notebook(
             continue
         cell["outputs"] = []
         cell["execution_count"] = None
+    first_cell_additions(notebook, edition)
     return solutions
 
 
