@@ -3,8 +3,9 @@
 Each page stands alone (no script, no other file: the math of the checkers' messages is
 MathML, which browsers draw themselves), is named after the student safely
 (:func:`~quatlesson.course.grade_text.file_name_for`), and holds only what is theirs: their
-points, each exercise as the notebook names it with ✓ or ✗ and the checker's message, and
-the notes on their submission. What the grader flagged for the teacher is not on it.
+points, each exercise as the notebook names it (with their own numbers, where the notebook
+declares variants) with ✓ or ✗ and the checker's message, and the notes on their
+submission. What the grader flagged for the teacher is not on it.
 
 A blank answer reads "Not answered." (the notebook's own message, "then run the cell
 again", is for a student at work, not for one reading their grades).
@@ -86,6 +87,9 @@ def _row(sheet: ClassSheet, student: str, exercise_id: str) -> str:
     message = html_text(report_message(verdict))
     shown = math_html(message) if verdict.status in ("answered", "not answered") else message
     name = html.escape(sheet.names.get(exercise_id, ""))
+    numbers = sheet.students[student].numbers.get(exercise_id)
+    if numbers:  # the notebook declares variants: these were this student's numbers
+        name += f"<br><small>your numbers: {html.escape(numbers)}</small>"
     return (
         f"<tr><td>{name} <code>{html.escape(exercise_id)}</code></td>{mark}"
         f"<td>{points_text(points)} of {points_text(sheet.out_of(exercise_id))}</td>"

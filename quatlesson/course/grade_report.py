@@ -11,7 +11,10 @@
   class in one table (each name links to the student's own feedback page,
   :mod:`quatlesson.course.grade_feedback`), and per exercise the share of the class right,
   with a bar chart (inline SVG, so it opens offline), and the named mistakes counted
-  ("18 of 60: the order reversed").
+  ("18 of 60: the order reversed"); where a notebook declares variants, each student's
+  numbers beside their marks, and a section of copies: answers wrong for the student's own
+  variant but right for another student's (:func:`~quatlesson.exercises.variants.copying.
+  copies`).
 
 A notebook counts as assigned when the grading file lists it, or else when most of the
 class handed it in: one student handing in another notebook as well gives no one else a
@@ -38,6 +41,7 @@ from datetime import datetime
 from pathlib import Path
 
 from quatlesson.course.grade_points import Grading
+from quatlesson.course.grade_probe import read_answer_json
 from quatlesson.course.grade_text import (
     NAME_LIMIT,
     html_text,
@@ -45,6 +49,7 @@ from quatlesson.course.grade_text import (
     spreadsheet_safe,
 )
 from quatlesson.course.grade_verdicts import Graded, Verdict
+from quatlesson.exercises.variants.copying import Copy, copies
 
 NOT_SUBMITTED = Verdict(False, "Not submitted.", "missing")
 
@@ -73,6 +78,8 @@ class ClassSheet:
     times: dict[str, datetime] = field(default_factory=dict)
     #: The notebooks assigned, whose exercises are the columns.
     notebooks: list[str] = field(default_factory=list)
+    #: Answers wrong for their student's own variant but right for another's.
+    copies: list[Copy] = field(default_factory=list)
 
     def label(self, exercise_id: str) -> str:
         """The exercise as the notebook names it, its id beside."""
@@ -123,7 +130,25 @@ def class_sheet(
     columns = [id for notebook in assigned for id in teacher[notebook]]
     students = by_student(graded, teacher, assigned)
     known = {**(times or {}), **grading.handed_in}
-    return ClassSheet(students, columns, names or {}, grading, known, assigned)
+    found = class_copies(students)
+    return ClassSheet(students, columns, names or {}, grading, known, assigned, found)
+
+
+def class_copies(students: dict[str, Graded]) -> list[Copy]:
+    """The copies among the answers judged on the students' own variants (none where no
+    notebook declares variants).
+
+    Examples
+    --------
+    >>> class_copies({"ann": Graded("ann", "a.ipynb")})
+    []
+    """
+    answers = {
+        name: {id: read_answer_json(text) for id, text in student.answers.items()}
+        for name, student in students.items()
+        if student.answers
+    }
+    return copies(answers) if len(answers) > 1 else []
 
 
 def assigned_notebooks(graded: list[Graded], teacher: dict[str, list[str]],
@@ -166,6 +191,8 @@ def by_student(graded: list[Graded], teacher: dict[str, list[str]],
                                 "assigned: not counted")  # fmt: skip
         else:
             merged.verdicts.update(one.verdicts)
+            merged.numbers.update(one.numbers)
+            merged.answers.update(one.answers)
         merged.notes += one.notes
         merged.seconds += one.seconds
         merged.flags = flags_of(merged) + flags_of(one)
@@ -279,6 +306,7 @@ def report_html(sheet: ClassSheet, tasks: dict[str, str], pages: dict[str, str])
         f"{points_text(average)} of {points_text(sheet.out_of())} points.{_deadline(sheet)}</p>",
         f"<p>{html.escape(UNKNOWN_TIMES)}</p>" if sheet.times_unknown() else "",
         *_flagged_section(sheet.students),
+        *_copies_section(sheet),
         "<h2>Scores</h2>",
         *_scores_table(sheet, pages),
         "<h2>The class, exercise by exercise</h2>",
@@ -340,7 +368,37 @@ def _scores_table(sheet: ClassSheet, pages: dict[str, str]) -> list[str]:
 def _mark(sheet: ClassSheet, student: str, exercise_id: str) -> str:
     points = sheet.points(student, exercise_id)
     kind = "right" if sheet.verdict(student, exercise_id).correct else "wrong"
-    return f'<span class="{kind}">{points_text(points)}</span>'
+    numbers = sheet.students[student].numbers.get(exercise_id)
+    shown = f"<br><small>{html.escape(numbers)}</small>" if numbers else ""
+    return f'<span class="{kind}">{points_text(points)}</span>{shown}'
+
+
+def copy_text(sheet: ClassSheet, copy: Copy) -> str:
+    """One copy as the report says it.
+
+    Examples
+    --------
+    >>> sheet = ClassSheet({}, [], {"ps-inverse": "Problem 4 · The inverse"})
+    >>> copy_text(sheet, Copy("ps-inverse", "carol", "bob"))
+    "carol's answer to Problem 4 matches the answer of bob's variant"
+    """
+    return (
+        f"{plain_text(copy.student, NAME_LIMIT)}'s answer to {sheet.short_label(copy.exercise_id)} "
+        f"matches the answer of {plain_text(copy.matches, NAME_LIMIT)}'s variant"
+    )
+
+
+def _copies_section(sheet: ClassSheet) -> list[str]:
+    """The answers wrong for their student's own variant but right for another's."""
+    if not sheet.copies:
+        return []
+    items = "".join(f"<li>{html.escape(copy_text(sheet, copy))}</li>" for copy in sheet.copies)
+    return [
+        '<h2 id="copies">Copies</h2>',
+        "<p>Each student was judged on their own numbers. These answers are wrong for the "
+        "student's own variant and right for another student's: look at them.</p>",
+        f"<ul>{items}</ul>",
+    ]
 
 
 def mistake_counts(students: dict[str, Graded], exercise_id: str) -> list[tuple[str, int]]:

@@ -28,6 +28,8 @@ from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 
+from quatlesson.course.editions import declares_variants
+
 #: A submission larger than this is not read (no notebook of the course comes close).
 MAX_NOTEBOOK_BYTES = 50 * 1024 * 1024
 
@@ -397,12 +399,69 @@ def _line_starts(source: bytes) -> list[int]:
     return [0] + [found.end() for found in re.finditer(rb"\r\n|\r|\n", source)]
 
 
+# ----- the student's line -------------------------------------------------------------------
+
+
+def student_line(cells: list[str]) -> object:
+    """What the submission's ``student = ...`` line says (the first such line of its code
+    cells, read from the syntax tree, never run); ``None`` when there is none, it says
+    ``None``, or it is not written out as a constant.
+
+    Examples
+    --------
+    >>> student_line(["import math", 'student = "Bob"  # write your name', "use_student(student)"])
+    'Bob'
+    >>> student_line(["student = None"]), student_line(["student = input()"]), student_line([])
+    (None, None, None)
+    """
+    for code in cells:
+        try:
+            tree = ast.parse(code)
+        except (SyntaxError, ValueError, RecursionError, MemoryError):
+            continue
+        for node in tree.body:
+            if isinstance(node, ast.Assign) and [
+                getattr(target, "id", None) for target in node.targets
+            ] == ["student"]:
+                return node.value.value if isinstance(node.value, ast.Constant) else None
+    return None
+
+
 # ----- the teacher's notebooks: which exercises to expect ----------------------------------
 
 
-def teacher_exercises(folder: Path) -> dict[str, list[str]]:
+class TeacherExercises(dict):
+    """The exercise ids of each teacher's notebook, by file name (a ``dict``), and
+    ``with_variants``: the notebooks that declare variants, whose students are each judged
+    on their own numbers (metadata ``{"quatlesson": {"variants": true}}``).
+
+    Examples
+    --------
+    >>> TeacherExercises({"09.ipynb": ["ps-inverse"]}, {"09.ipynb"}).with_variants
+    frozenset({'09.ipynb'})
+    """
+
+    def __init__(self, exercises: dict[str, list[str]], with_variants: object = ()) -> None:
+        super().__init__(exercises)
+        self.with_variants = frozenset(with_variants)
+
+
+def judged_on_variants(teacher: dict[str, list[str]], notebook: str) -> bool:
+    """True when the teacher's ``notebook`` declares variants (see :class:`TeacherExercises`;
+    a plain dict declares none).
+
+    Examples
+    --------
+    >>> judged_on_variants({"09.ipynb": []}, "09.ipynb")
+    False
+    """
+    return notebook in getattr(teacher, "with_variants", ())
+
+
+def teacher_exercises(folder: Path) -> TeacherExercises:
     """For each teacher's notebook in ``folder``, by file name, its exercise ids in the
-    order of their exercise cells (as the notebook numbers its problems).
+    order of their exercise cells (as the notebook numbers its problems), and which of
+    them declare variants.
 
     Examples
     --------
@@ -410,12 +469,21 @@ def teacher_exercises(folder: Path) -> dict[str, list[str]]:
     >>> teacher_exercises(REPOSITORY_NOTEBOOKS)["00_start_here.ipynb"][:2]
     ['dot-product', 'cross-product']
     """
-    exercises = {}
+    exercises, with_variants = {}, set()
     for path in _teacher_notebooks(folder):
         named = exercise_headings(read_cells(path))
         if named:
             exercises[path.name] = list(named)
-    return exercises
+        if _declares_variants(path):
+            with_variants.add(path.name)
+    return TeacherExercises(exercises, with_variants)
+
+
+def _declares_variants(path: Path) -> bool:
+    try:
+        return declares_variants(json.loads(read_notebook_bytes(path)))
+    except (NotANotebook, ValueError, AttributeError):
+        return False
 
 
 def exercise_names(folder: Path) -> dict[str, str]:

@@ -7,6 +7,11 @@ course's own ``check``: what the notebook itself printed plays no part. Each ``c
 stored in the file that its run here did not print, are flagged for the teacher (the
 grade is still the one its own answers earn).
 
+Where the teacher's notebook declares variants, each answer to an exercise with variants
+is judged on the submitter's own numbers (:func:`~quatlesson.exercises.variants.copying.
+judge_for_student`), the numbers are kept beside the verdicts, and a ``student = ...``
+line naming someone else is flagged.
+
 Examples
 --------
 >>> from quatlesson.exercises import check
@@ -17,9 +22,11 @@ Examples
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import signal
 import threading
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -29,11 +36,16 @@ from quatlesson.course.grade_submissions import (
     NotANotebook,
     Submission,
     exercise_calls,
+    judged_on_variants,
     matching_notebook,
     read_code_cells,
     read_notebook_bytes,
+    student_line,
 )
 from quatlesson.exercises import Feedback, check
+from quatlesson.exercises.variants import has_variants, variant_of
+from quatlesson.exercises.variants.copying import judge_for_student, student_line_flag
+from quatlesson.exercises.variants.judging import numbers_text
 
 
 @dataclass(frozen=True)
@@ -62,6 +74,11 @@ class Graded:
     #: What the teacher should look at: what the notebook changed of the checking, ticks
     #: stored in the file that its run did not print.
     flags: list[str] = field(default_factory=list)
+    #: Where the notebook declares variants: the student's numbers, per exercise with
+    #: variants (as :func:`~quatlesson.exercises.variants.judging.numbers_text`), and the
+    #: answers to those exercises as the kernel sent them (JSON), to look for copies.
+    numbers: dict[str, str] = field(default_factory=dict)
+    answers: dict[str, str] = field(default_factory=dict)
 
 
 #: The longest the course's ``check`` may take over one answer, in seconds.
@@ -83,8 +100,11 @@ def verdict_of(exercise_id: str, feedback: Feedback) -> Verdict:
     return Verdict(feedback.correct, feedback.message, status, feedback.mistake)
 
 
-def judge(exercise_id: str, run: Run) -> Verdict:
-    """Judge one exercise of a notebook that was run: from the probe's JSON, by ``check``.
+def judge(
+    exercise_id: str, run: Run, checker: Callable[[str, object], Feedback] = check
+) -> Verdict:
+    """Judge one exercise of a notebook that was run: from the probe's JSON, by ``checker``
+    (the course's ``check``, or a judge of the student's own variant).
 
     Examples
     --------
@@ -102,7 +122,7 @@ def judge(exercise_id: str, run: Run) -> Verdict:
                 "numbers, a tuple or list, or a Quaternion.",
                 "unreadable",
             )
-        feedback = check_in_time(exercise_id, answer, CHECK_SECONDS)
+        feedback = check_in_time(exercise_id, answer, CHECK_SECONDS, checker)
         if feedback is None:
             return Verdict(False, "The checker took too long to read this answer.", "unreadable")
         return verdict_of(exercise_id, feedback)
@@ -134,8 +154,14 @@ class _TookTooLong(BaseException):
     that the checker's own ``except Exception`` does not turn it into a verdict."""
 
 
-def check_in_time(exercise_id: str, answer: object, seconds: float = CHECK_SECONDS):
-    """The course's ``check`` of ``answer``, or ``None`` when it took over ``seconds``.
+def check_in_time(
+    exercise_id: str,
+    answer: object,
+    seconds: float = CHECK_SECONDS,
+    checker: Callable[[str, object], Feedback] = check,
+):
+    """The course's ``check`` of ``answer`` (or ``checker``'s), or ``None`` when it took
+    over ``seconds``.
 
     The limit is an alarm signal, which only the main thread of a process receives (each
     grading worker runs its submissions there); in another thread, ``check`` has no limit.
@@ -146,7 +172,7 @@ def check_in_time(exercise_id: str, answer: object, seconds: float = CHECK_SECON
     True
     """
     if threading.current_thread() is not threading.main_thread():
-        return check(exercise_id, answer)
+        return checker(exercise_id, answer)
 
     def stop(signal_number, frame):
         raise _TookTooLong
@@ -155,7 +181,7 @@ def check_in_time(exercise_id: str, answer: object, seconds: float = CHECK_SECON
     try:
         try:
             signal.setitimer(signal.ITIMER_REAL, seconds)
-            return check(exercise_id, answer)
+            return checker(exercise_id, answer)
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
     except _TookTooLong:  # also when the alarm rang just as check returned
@@ -242,7 +268,36 @@ def grade_submission(
     graded.verdicts = {id: judge(id, run) for id in teacher[graded.notebook]}
     graded.notes += [note for note in (run.stopped, *run.notes) if note]
     graded.flags = run.flags + output_flags(cells, stored_outputs(submission.path), run.ticked)
+    if judged_on_variants(teacher, graded.notebook):
+        judged_on_own_variants(graded, run, teacher[graded.notebook], cells)
     return graded
+
+
+def judged_on_own_variants(graded: Graded, run: Run, exercise_ids: list[str],
+                           cells: list[str]) -> None:  # fmt: skip
+    """In place: each exercise of ``exercise_ids`` that has variants judged again, on
+    ``graded.student``'s own variant, with their numbers and answers kept; a ``student``
+    line of the ``cells`` naming someone else flagged.
+
+    Examples
+    --------
+    >>> graded = Graded("alice", "09.ipynb")
+    >>> run = Run(answers={"ps-inverse": "[0.04, -0.08, -0.08, -0.16]"})
+    >>> judged_on_own_variants(graded, run, ["ps-inverse"], ['student = "bob"'])
+    >>> graded.verdicts["ps-inverse"].correct, graded.numbers["ps-inverse"] != "q = (1, 2, 2, 4)"
+    (False, True)
+    >>> graded.flags
+    ["the notebook's student line says 'bob', not alice: judged on alice's variant"]
+    """
+    own = functools.partial(judge_for_student, student=graded.student)
+    for exercise_id in filter(has_variants, exercise_ids):
+        graded.verdicts[exercise_id] = judge(exercise_id, run, own)
+        graded.numbers[exercise_id] = numbers_text(variant_of(exercise_id, graded.student).numbers)
+        if exercise_id in run.answers:
+            graded.answers[exercise_id] = run.answers[exercise_id]
+    flag = student_line_flag(graded.student, student_line(cells))
+    if flag:
+        graded.flags.append(flag)
 
 
 def without_expected_errors(graded: Graded, cells: list[str], expected: set[str]) -> Graded:
