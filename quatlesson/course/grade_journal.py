@@ -36,8 +36,8 @@ JOURNAL_NAME = "results.jsonl"
 
 
 def submission_key(content: bytes, student: str, name: str, teacher: dict) -> str:
-    """What makes two gradings the same: the student, the file's name and bytes, and the
-    exercises expected (the teacher's notebooks' ids).
+    """What makes two gradings the same: the student, the file's name and bytes, the
+    exercises expected (the teacher's notebooks' ids) and the notebooks with variants.
 
     Examples
     --------
@@ -50,6 +50,8 @@ def submission_key(content: bytes, student: str, name: str, teacher: dict) -> st
     for part in (student.encode("utf-8", "replace"), name.encode("utf-8", "replace"), content):
         digest.update(len(part).to_bytes(8, "big") + part)
     digest.update(json.dumps(teacher, sort_keys=True).encode())
+    # Which notebooks judge each student on their own variant (see grade_submissions).
+    digest.update(json.dumps(sorted(getattr(teacher, "with_variants", []))).encode())
     return digest.hexdigest()
 
 
