@@ -12,6 +12,7 @@ import importlib.util
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -29,6 +30,23 @@ sys.path.insert(0, str(ROOT / "tools"))
 import make_handout  # noqa: E402  (tools/ is a folder of scripts, not a package)
 
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+# What only the teacher runs: the grader and its kernel, the hand-out, the class's
+# repository, the lecture's slides. None of it is in the hand-out.
+TEACHERS_MODULES = {
+    *(p.relative_to(ROOT).as_posix() for p in (ROOT / "quatlesson/course").glob("grade*.py")),
+    "quatlesson/course/limited_kernel.py",
+    "quatlesson/course/handing_out.py",
+    "quatlesson/course/student_repo.py",
+    "quatlesson/course/presenting.py",
+    "quatlesson/course/slide_layout.py",
+}
+# Words for teachers, not students: none is in the hand-out's README, Makefile or tests of
+# the student's notebooks.
+TEACHERS_PHRASES = (
+    "teacher's helpers", "teacher's edition", "teacher's targets", "make teach",
+    "make grade", "make present", "make student", "make handout", "nbval", "grader",
+    "the solutions", "presenter", "lecture",
+)  # fmt: skip
 
 
 @pytest.fixture(scope="module")
@@ -77,7 +95,11 @@ def test_it_holds_what_a_student_needs(unpacked):
         "environment.yml", "postBuild", "Makefile", "README.md", "jupyter",
     }  # fmt: skip
     assert sorted(p.name for p in (unpacked / "notebooks").iterdir()) == [p.name for p in NOTEBOOKS]
-    package = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "quatlesson").rglob("*.py"))
+    package = sorted(
+        p.relative_to(ROOT).as_posix()
+        for p in (ROOT / "quatlesson").rglob("*.py")
+        if p.relative_to(ROOT).as_posix() not in TEACHERS_MODULES
+    )
     shipped = sorted(
         p.relative_to(unpacked).as_posix() for p in (unpacked / "quatlesson").rglob("*.py")
     )
@@ -110,23 +132,44 @@ def test_post_build_stays_executable(archive):
     assert mode & 0o111
 
 
-def test_its_makefile_keeps_lab_and_test_only(unpacked):
+def recipe(makefile: str, target: str) -> str:
+    """The rule of ``target`` in a Makefile's text: its first line and its recipe lines."""
+    match = re.search(rf"(?m)^{re.escape(target)}:.*\n(\t.*\n)*", makefile)
+    assert match, f"no target {target} in the Makefile"
+    return match.group(0)
+
+
+def test_its_makefile_has_lab_and_test_only(unpacked):
     makefile = (unpacked / "Makefile").read_text(encoding="utf-8")
-    targets = {make_handout.defined_target(block) for block in makefile.split("\n\n")}
-    assert {"lab", "test", "venv", "clean"} <= targets
-    assert not targets & set(make_handout.TEACHER_TARGETS)
+    targets = set(re.findall(r"(?m)^([a-z][\w-]*):(?!=)", makefile))
+    assert targets == {"venv", "lab", "test", "clean"}
+    assert re.search(r"(?m)^\.PHONY: lab test venv clean$", makefile)
+    teachers = (ROOT / "Makefile").read_text(encoding="utf-8")
+    assert recipe(makefile, "lab") == recipe(teachers, "lab")  # the same make lab
+    assert recipe(makefile, "$(LAB_DEFAULTS)") == recipe(teachers, "$(LAB_DEFAULTS)")
+    assert recipe(makefile, "$(STAMP)") == recipe(teachers, "$(STAMP)").replace(
+        "-e '.[test,slides,lecture]'", "-e '.[check]'"
+    )  # only the notebooks' packages and the tests': no slide, lecture or browser tools
     dry_run = subprocess.run(
         ["make", "-n", "test"], cwd=unpacked, capture_output=True, text=True, check=True
     )
-    assert "-m pytest tests" in dry_run.stdout
-    assert "--nbval" not in dry_run.stdout
-    # Only the notebooks' packages and the tests': no slide, lecture or browser tools.
-    assert "-e '.[check]'" in makefile and "build_slides" not in makefile
+    # learn/, the student's own notebooks, made (never overwritten) before the tests run.
+    assert dry_run.stdout.splitlines()[-2:] == [
+        ".venv/bin/python -m quatlesson.course.editions learner notebooks learn",
+        "env -u MPLBACKEND PYTHONHASHSEED=0 .venv/bin/python -m pytest tests",
+    ]
+    assert recipe(makefile, "clean") == "clean:\n\trm -rf $(VENV)\n"  # learn/ stays
 
 
-def test_a_makefile_without_a_test_target_is_refused():
-    with pytest.raises(ValueError, match="no `test:` target"):
-        make_handout.handout_makefile("lab:\n\tjupyter lab\n")
+def test_it_speaks_only_to_students_and_carries_no_grader(archive, unpacked):
+    for name in ("README.md", "Makefile", "tests/test_notebooks_run.py"):
+        text = (unpacked / name).read_text(encoding="utf-8").lower()
+        assert [phrase for phrase in TEACHERS_PHRASES if phrase.lower() in text] == [], name
+    with zipfile.ZipFile(archive) as packed:
+        names = {name.removeprefix(f"{make_handout.TOP}/") for name in packed.namelist()}
+    assert not names & TEACHERS_MODULES
+    assert not [name for name in names if re.fullmatch(r"grade(_\w+)?\.py", Path(name).name)]
+    assert "quatlesson/course/editions.py" in names  # make lab builds learn/ with it
 
 
 def test_no_student_notebooks_is_explained(tmp_path):
@@ -193,30 +236,52 @@ def test_only_unfinished_exercises_are_forgiven():
             ran_cell("# YOUR CODE HERE: replace ... by your answer\nanswer = ...", None),
         ]
     )
-    assert shipped_notebook_test().unexpected_errors(notebook) == [
-        "cell 1: NotImplementedError: x",
-        "cell 2: NameError: x",
+    assert shipped_notebook_test().unexpected_errors(notebook, "mine.ipynb") == [
+        "notebook mine.ipynb, cell 2 (it starts `raise NotImplementedError()`) raised "
+        "NotImplementedError: x",
+        "notebook mine.ipynb, cell 3 (it starts `print(answer)`) raised NameError: x",
     ]
 
 
-def test_the_handouts_notebooks_run_up_to_the_exercises(unpacked):
+def raise_in_cell(path: Path, marker: str, source: str) -> int:
+    """Make the first cell of the notebook at ``path`` holding ``marker`` read ``source``
+    (a student's edit); return its number, counted from 1 as the hand-out's test counts."""
+    notebook = nbformat.read(path, as_version=4)
+    index = next(i for i, cell in enumerate(notebook.cells) if marker in cell.source)
+    notebook.cells[index].source = source
+    nbformat.write(notebook, path)
+    return index + 1
+
+
+def test_make_test_runs_the_students_own_notebooks_and_names_the_cell(unpacked, tmp_path):
+    """In a fresh venv with the hand-out's package only: make lab's build of learn/ works,
+    every untouched notebook of learn/ runs (unanswered exercises are no error), and a cell
+    of the student's that raises is reported with its notebook and number."""
+    folder = shutil.copytree(unpacked, tmp_path / make_handout.TOP)
+    python, _ = fresh_venv(tmp_path / "venv")
+    env = {**handout_env(folder), "HOME": str(tmp_path)}
+    build = [str(python), "-m", "quatlesson.course.editions", "learner", "notebooks", "learn"]
+    built = subprocess.run(build, cwd=folder, env=env, capture_output=True, text=True)
+    assert built.returncode == 0, built.stderr[-3000:]
+    learn = folder / "learn"
+    assert sorted(p.name for p in learn.glob("*.ipynb")) == [p.name for p in NOTEBOOKS]
+    mine = learn / "01_complex_numbers.ipynb"
+    edited = "answer = rotated_point\ncheck('rotate-2d', answer)"  # a name never defined
+    number = raise_in_cell(mine, "answer = ...", edited)
+    (learn / "01_complex_numbers.course-update.ipynb").write_bytes(mine.read_bytes())  # not theirs
+    run_tests = ["-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/test_notebooks_run.py"]
     result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "pytest",
-            "-q",
-            "-p",
-            "no:cacheprovider",
-            "tests/test_notebooks_run.py",
-        ],
-        cwd=unpacked,
-        env=handout_env(unpacked),
-        capture_output=True,
-        text=True,
-    )
-    assert result.returncode == 0, result.stdout[-4000:]
-    assert f"{len(NOTEBOOKS) + 1} passed" in result.stdout
+        [str(python), *run_tests],
+        cwd=folder, env=env, capture_output=True, text=True, timeout=1200,
+    )  # fmt: skip
+    report = result.stdout
+    assert result.returncode == 1, report[-4000:]
+    assert f"1 failed, {len(NOTEBOOKS)} passed" in report, report[-4000:]
+    assert (
+        f"notebook 01_complex_numbers.ipynb, cell {number} (it starts `answer = rotated_point`) "
+        "raised NameError: name 'rotated_point' is not defined"
+    ) in report
+    assert "Traceback" not in report  # plain words
 
 
 # --- no answer key in anything given to students (issue 22) ----------------------------

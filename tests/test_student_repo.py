@@ -60,6 +60,12 @@ def test_it_holds_the_students_edition_and_a_student_readme(repo):
     assert not list(repo.rglob("__pycache__"))
 
 
+def test_it_holds_none_of_the_teachers_parts(repo):
+    """No grader, hand-out or slide builder: only what the students' notebooks use."""
+    course = sorted(p.name for p in (repo / "quatlesson" / "course").iterdir())
+    assert course == ["__init__.py", "editions.py", "safe_writing.py"]
+
+
 def test_its_environment_has_only_what_the_notebooks_need(repo):
     environment = yaml.safe_load((repo / "environment.yml").read_text(encoding="utf-8"))
     names = packages(environment)

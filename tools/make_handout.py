@@ -4,27 +4,30 @@ Used by ``make handout`` (after ``make student``). It writes
 ``handout/quatlesson-handout.zip``, one folder ``quatlesson-handout/`` holding:
 
 - ``notebooks/``: the student notebooks from ``student/`` (each solution replaced by
-  ``# YOUR CODE HERE: replace ... by your answer`` / ``answer = ...``), same names;
-- ``quatlesson/``: the helper package (its checkers give the feedback), less the
-  checkers of the notebooks handed out *graded* (``--graded``; by default the problem
-  set): those are replaced by checkers of the answer's form only, which hold no answer
-  (see :mod:`quatlesson.course.handing_out`); ``--practice`` keeps a notebook's checkers;
-- ``README.md``: for the student (how to open it, answer, check, get a hint, where the
-  progress is), not the teacher's README;
+  ``# YOUR CODE HERE: replace ... by your answer`` / ``answer = ...``), same names.
+  The student works in ``learn/``, which ``make lab`` makes from them;
+- ``quatlesson/``: the helper package (its checkers give the feedback), less the teacher's
+  parts (:data:`~quatlesson.course.handing_out.TEACHERS_PARTS`: the grader, the hand-out,
+  the class's repository, the lecture's slides) and less the checkers of the notebooks
+  handed out *graded* (``--graded``; by default the problem set): those are replaced by
+  checkers of the answer's form only, which hold no answer (see
+  :mod:`quatlesson.course.handing_out`); ``--practice`` keeps a notebook's checkers;
+- ``README.md`` and ``Makefile``: written for the student (``make lab``, ``make test``);
 - ``pyproject.toml``, ``constraints.txt``, ``environment.yml``, ``postBuild``: the same
   set-up as the teacher's copy (pip, conda or Binder);
-- ``Makefile``: the teacher's, with the same ``make lab`` and ``make test``, less the
-  teacher's targets (notebooks, student, slides, handout...), installing only the
-  notebooks' packages and the tests' (no slide tools);
 - ``tests/``: the package tests of :data:`SHIPPED_TESTS`, which hold no exercise's
-  answer, and ``test_notebooks_run.py``, which runs each notebook top to bottom: an
-  exercise not answered yet says so and is no error.
+  answer, and ``test_notebooks_run.py``, which runs each of the student's own notebooks
+  in ``learn/`` top to bottom: an exercise not answered yet says so and is no error, a
+  cell that raises is named with its notebook and number.
 
-README.md and test_notebooks_run.py come from ``tools/handout_files/``, copied as they are.
+README.md and tests/test_notebooks_run.py come from ``tools/handout_files/``, copied as
+they are (the README's graded line filled in); the Makefile from its
+``Makefile.template`` there, whose ``{{ the course's lab }}`` lines take the rules of the
+course's own Makefile (:func:`handout_makefile`), so ``make lab`` is the same in both.
 
 Why ``make test`` there does not compare outputs with nbval: what a filled-in exercise
 cell prints is the student's own. So the hand-out's ``make test`` checks what can
-honestly be checked: the package works, and every notebook runs to its end.
+honestly be checked: the package works, and every notebook of the student's runs to its end.
 
 Usage: python tools/make_handout.py student handout [--graded NAME ...] [--practice NAME ...]
 """
@@ -38,6 +41,7 @@ import zipfile
 from pathlib import Path
 
 from quatlesson.course.handing_out import (
+    TEACHERS_PARTS,
     add_choice_options,
     graded_notebooks,
     readme_for,
@@ -56,26 +60,14 @@ SETUP_FILES = (
     "jupyter/overrides.json",
     "jupyter/learner/labconfig/page_config.json",
 )
-TEACHER_TARGETS = (
-    "teach",
-    "test-notebook",
-    "notebooks",
-    "student",
-    "student-repo",
-    "slides",
-    "teacher-slides",
-    "solutions",
-    "handout",
-    "grade",
-)
 # The teacher's tests a student gets: they test the package and hold no exercise's answer.
 # The others stay with the teacher: they hold the right answers (test_checker_truth.py,
-# test_problem_set.py...) or need what the hand-out leaves out (notebooks, tools/, docs/).
+# test_problem_set.py...) or need what the hand-out leaves out (notebooks, tools/, docs/,
+# the teacher's parts of the package: test_environment.py reads student_repo's versions).
 SHIPPED_TESTS = (
     "test_against_scipy.py",
     "test_angular_speed.py",
     "test_binder.py",
-    "test_environment.py",
     "test_facing.py",
     "test_live_picture.py",
     "test_numerical_edges.py",
@@ -87,65 +79,75 @@ SHIPPED_TESTS = (
     "test_widgets_increments.py",
 )
 NEEDS_TEACHER_FILES = re.compile(r"notebooks|tools|docs")
-HANDOUT_TEST = "\t$(RUN) $(BIN)/python -m pytest tests"
+# An import of a module the hand-out leaves out (TEACHERS_PARTS), e.g. quatlesson.course.grade.
+NEEDS_TEACHERS_PARTS = re.compile(
+    "|".join(
+        re.escape(part.removesuffix(".py").replace("/", ".")).replace(r"\*", r"\w*") + r"\b"
+        for part in TEACHERS_PARTS
+        if part.endswith(".py")
+    )
+)
+MAKEFILE_TEMPLATE = "Makefile.template"
+# A line of the template that stands for a rule or variable of the course's own Makefile.
+BORROWED = re.compile(r"(?m)^\{\{ the course's (\S+) \}\}$")
 # A student needs the notebooks' packages and the tests' (make test), not the slide tools.
 HANDOUT_EXTRAS = "'.[check]'"
 
 
-def handout_makefile(text: str) -> str:
-    """The teacher's Makefile made into the hand-out's: teacher targets out, ``test`` changed.
-
-    Blocks (paragraphs separated by blank lines) that define a teacher target are dropped;
-    the ``test`` recipe becomes ``pytest tests`` (the package tests and the notebook run);
-    the install of the package and its extras becomes :data:`HANDOUT_EXTRAS`.
+def handout_makefile(template: str, course_makefile: str) -> str:
+    """The hand-out's Makefile: ``template``, written for students, with each line
+    ``{{ the course's NAME }}`` replaced by the rule or variable ``NAME`` of the course's
+    Makefile, so ``make lab`` is the teacher's own; the package's extras become
+    :data:`HANDOUT_EXTRAS`.
 
     Example
     -------
-    >>> print(handout_makefile(".PHONY: lab test slides\\n\\ntest: x\\n\\tpytest --nbval a\\n\\n"
-    ...     "# Decks.\\nslides: x\\n\\tbuild\\n"))  # doctest: +NORMALIZE_WHITESPACE
-    .PHONY: lab test
-    <BLANKLINE>
-    test: x
-        $(RUN) $(BIN)/python -m pytest tests
+    >>> course = "lab: venv\\n\\tjupyter lab\\n\\nvenv:\\n\\tpip install -e '.[test]'\\n"
+    >>> template = "# Yours.\\n{{ the course's lab }}\\n{{ the course's venv }}\\n"
+    >>> print(handout_makefile(template, course))  # doctest: +NORMALIZE_WHITESPACE
+    # Yours.
+    lab: venv
+        jupyter lab
+    venv:
+        pip install -e '.[check]'
     <BLANKLINE>
     """
-    blocks = text.split("\n\n")
-    kept = [block for block in blocks if defined_target(block) not in TEACHER_TARGETS]
-    result = "\n\n".join(kept)
-    result, found = re.subn(
-        r"(?m)^(test:.*\n)\t.*pytest.*$", lambda m: m.group(1) + HANDOUT_TEST, result
-    )
-    if found != 1:
-        raise ValueError("the Makefile has no `test:` target running pytest to adapt")
-    result = re.sub(r"(-e )'\.\[[^\]]*\]'", lambda m: m.group(1) + HANDOUT_EXTRAS, result)
-    result = re.sub(
-        r"(?m)^\.PHONY:.*$",
-        lambda m: " ".join(word for word in m.group(0).split() if word not in TEACHER_TARGETS),
-        result,
-    )
-    result = re.sub(
-        r"(?m)^(\trm -rf .*)$",
-        lambda m: " ".join(word for word in m.group(1).split(" ") if word not in TEACHER_TARGETS),
-        result,
-    )
-    return result if result.endswith("\n") else result + "\n"
+    text = BORROWED.sub(lambda match: makefile_part(course_makefile, match.group(1)), template)
+    return re.sub(r"(-e )'\.\[[^\]]*\]'", lambda match: match.group(1) + HANDOUT_EXTRAS, text)
 
 
-def defined_target(block: str) -> str | None:
-    """The target a Makefile block defines (``name:`` at a line start), or None."""
-    match = re.search(r"(?m)^([A-Za-z_][\w.-]*)\s*:(?!=)", block)
-    return match.group(1) if match else None
+def makefile_part(makefile: str, name: str) -> str:
+    """The variable ``name`` (``NAME := ...``) or the rule ``name:`` with its recipe lines.
+
+    Example
+    -------
+    >>> makefile_part("A := 1\\nlab: x\\n\\trun\\n\\nb:\\n", "lab")
+    'lab: x\\n\\trun'
+    """
+    variable = re.search(rf"(?m)^{re.escape(name)} *:=.*$", makefile)
+    rule = re.search(rf"(?m)^{re.escape(name)}:(?!=).*\n(?:\t.*(?:\n|$))*", makefile)
+    if not (variable or rule):
+        raise ValueError(f"the course's Makefile has no {name} to give the hand-out")
+    return (variable or rule).group(0).rstrip("\n")
 
 
 def package_tests(tests_dir: Path) -> list[Path]:
     """The teacher's test files shipped to students: those of :data:`SHIPPED_TESTS`.
 
     Raises ``ValueError`` when one of them needs what the hand-out leaves out.
+
+    Example
+    -------
+    >>> NEEDS_TEACHERS_PARTS.search("from quatlesson.course.grade_text import x").group(0)
+    'quatlesson.course.grade_text'
     """
     paths = [tests_dir / name for name in SHIPPED_TESTS]
     for path in paths:
-        if NEEDS_TEACHER_FILES.search(path.read_text(encoding="utf-8")):
+        text = path.read_text(encoding="utf-8")
+        if NEEDS_TEACHER_FILES.search(text):
             raise ValueError(f"{path.name} needs notebooks/, tools/ or docs/: do not ship it")
+        if found := NEEDS_TEACHERS_PARTS.search(text):
+            raise ValueError(f"{path.name} needs {found.group(0)}, not handed out: do not ship it")
     return paths
 
 
@@ -168,16 +170,17 @@ def handout_contents(
     files: dict[str, bytes] = {}
     for notebook in notebooks:
         files[f"notebooks/{notebook.name}"] = notebook.read_bytes()
-    files.update(students_package(student_dir, chosen, root))
+    files.update(students_package(student_dir, chosen, root, leave_out=TEACHERS_PARTS))
     for name in SETUP_FILES:
         files[name] = (root / name).read_bytes()
-    makefile = (root / "Makefile").read_text(encoding="utf-8")
-    files["Makefile"] = handout_makefile(makefile).encode("utf-8")
     for path in package_tests(root / "tests"):
         files[f"tests/{path.name}"] = path.read_bytes()
     for path in sorted(HANDOUT_FILES.rglob("*")):
-        if path.is_file() and "__pycache__" not in path.parts:
+        if path.is_file() and "__pycache__" not in path.parts and path.name != MAKEFILE_TEMPLATE:
             files[path.relative_to(HANDOUT_FILES).as_posix()] = path.read_bytes()
+    template = (HANDOUT_FILES / MAKEFILE_TEMPLATE).read_text(encoding="utf-8")
+    course_makefile = (root / "Makefile").read_text(encoding="utf-8")
+    files["Makefile"] = handout_makefile(template, course_makefile).encode("utf-8")
     files["README.md"] = readme_for(files["README.md"].decode("utf-8"), chosen).encode("utf-8")
     return files
 

@@ -31,6 +31,7 @@ import argparse
 import ast
 import importlib
 from collections.abc import Iterable
+from fnmatch import fnmatch
 from pathlib import Path
 
 from quatlesson.course.editions import read_edition
@@ -38,6 +39,19 @@ from quatlesson.course.editions import read_edition
 ROOT = Path(__file__).resolve().parents[2]
 GRADED_BY_DEFAULT = ("09_problem_set",)
 PACKAGE = "quatlesson"
+#: The teacher's parts of the package, left out of what students get (the hand-out, the
+#: class's repository): the grader and its kernel, the hand-out and the class's repository
+#: themselves, the lecture's slides. What ``make lab`` needs (``editions``,
+#: ``safe_writing``) stays. The grader's sandbox keeps them all: its kernel runs from there.
+TEACHERS_PARTS = (
+    "quatlesson/course/grade*.py",
+    "quatlesson/course/limited_kernel.py",
+    "quatlesson/course/handing_out.py",
+    "quatlesson/course/student_repo.py",
+    "quatlesson/course/student_repo_README.md",
+    "quatlesson/course/presenting.py",
+    "quatlesson/course/slide_layout.py",
+)
 
 
 def graded_notebooks(
@@ -211,11 +225,17 @@ def exercises_of(edition_dir: Path) -> dict[str, list[str]]:
     }
 
 
-def students_package(edition_dir: Path, graded: list[str], root: Path = ROOT) -> dict[str, bytes]:
+def students_package(
+    edition_dir: Path,
+    graded: list[str],
+    root: Path = ROOT,
+    leave_out: Iterable[str] = (),
+) -> dict[str, bytes]:
     """Every file of the package as students get it: path (``quatlesson/...``) to bytes.
 
     The modules holding the checkers of the ``graded`` notebooks of ``edition_dir`` are
-    replaced by stand-ins (:func:`stand_in_source`); every other file is copied.
+    replaced by stand-ins (:func:`stand_in_source`); the files matching a pattern of
+    ``leave_out`` (e.g. :data:`TEACHERS_PARTS`) are left out; every other file is copied.
 
     Examples
     --------
@@ -224,15 +244,19 @@ def students_package(edition_dir: Path, graded: list[str], root: Path = ROOT) ->
     >>> with tempfile.TemporaryDirectory() as folder:
     ...     _ = write_student_edition(ROOT / "notebooks", folder)
     ...     files = students_package(Path(folder), ["09_problem_set"])
+    ...     handed_out = students_package(Path(folder), [], leave_out=TEACHERS_PARTS)
     >>> b"_ANSWER" in files["quatlesson/exercises/problem_set.py"]
     False
+    >>> "quatlesson/course/grade.py" in handed_out, "quatlesson/course/grade.py" in files
+    (False, True)
     """
     package_dir = root / PACKAGE
     files = {
         path.relative_to(root).as_posix(): path.read_bytes()
         for path in sorted(package_dir.rglob("*"))
         if path.is_file() and "__pycache__" not in path.parts and path.suffix != ".pyc"
-    }
+        and not any(fnmatch(path.relative_to(root).as_posix(), part) for part in leave_out)
+    }  # fmt: skip
     by_notebook = exercises_of(edition_dir)
     graded_ids = {exercise for name in graded for exercise in by_notebook.get(name, [])}
     replaced = modules_to_replace(graded_ids)

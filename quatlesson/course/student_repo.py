@@ -4,7 +4,8 @@ Used by ``make student-repo``. It writes one folder (``student-repo/`` by defaul
 as a Git repository of its own:
 
 - ``notebooks/``: the student's edition (as ``make student``: no solution, none on request);
-- ``quatlesson/`` and ``pyproject.toml``: the helper package with its checkers, less those
+- ``quatlesson/`` and ``pyproject.toml``: the helper package with its checkers, less the
+  teacher's parts (the grader, the hand-out, this module, the lecture's slides), less those
   of the notebooks handed out graded (``--graded``, by default the problem set; see
   :mod:`quatlesson.course.handing_out`), whose checkers only check an answer's form;
 - ``README.md``: for the student (how to open, answer, check, get a hint, see progress);
@@ -32,6 +33,7 @@ from pathlib import Path
 
 from quatlesson.course.editions import write_student_edition
 from quatlesson.course.handing_out import (
+    TEACHERS_PARTS,
     add_choice_options,
     graded_notebooks,
     readme_for,
@@ -136,7 +138,8 @@ def write_student_repo(
     write_student_edition(source, target / "notebooks")
     names = [path.stem for path in sorted(Path(source).glob("*.ipynb"))]
     chosen = graded_notebooks(names, graded, practice)
-    for name, data in students_package(target / "notebooks", chosen, root).items():
+    package = students_package(target / "notebooks", chosen, root, leave_out=TEACHERS_PARTS)
+    for name, data in package.items():
         (target / name).parent.mkdir(parents=True, exist_ok=True)
         (target / name).write_bytes(data)
     shutil.copy(root / "pyproject.toml", target / "pyproject.toml")
