@@ -9,7 +9,10 @@ another, exp and log, integrating an angular velocity, and reading a matrix near
   quaternion of ``θ`` about ``a``, and back.
 * :func:`derivative`, :func:`euler_step`, :func:`exact_step`, :func:`simulate_gyroscope`:
   ``q̇ = ½ q ω`` for ``ω`` in body axes (what a gyroscope measures), or ``q̇ = ½ ω q`` for
-  ``ω`` in world axes.
+  ``ω`` in world axes. ``exact_step`` is exact only while ``ω`` is constant.
+* :func:`integrate_rate` and :func:`fine_integration`: the same equation for an ``ω`` that
+  changes with time, by Euler, exponential, midpoint or Runge–Kutta steps, and the truth to
+  compare them with (Runge–Kutta steps ten times finer).
 * :func:`from_matrix_naive`: reading ``q`` off a matrix by its trace alone, the method that
   fails near 180° (``Quaternion.from_matrix`` uses Shepperd's method, which does not).
 
@@ -36,6 +39,7 @@ from quatlesson.quaternion import (
     _number_array,
     _unit_vector,
     _vector3,
+    _whole_number,
     as_matrix3,
 )
 
@@ -157,9 +161,11 @@ def exp(q: Quaternion) -> Quaternion:
 def log(q: Quaternion) -> Quaternion:
     """The logarithm ``log q = ln|q| + (v/|v|) atan2(|v|, w)`` of a non-zero ``q = w + v``.
 
-    For a unit ``q = cos(θ/2) + sin(θ/2) a`` it is the pure quaternion ``(θ/2) a``, half the
-    rotation vector, with ``θ`` in [0°, 360°]: ``exp(log q) = q``. Read the rotation off it:
-    the angle is twice its length, the axis its direction.
+    For a unit ``q = cos(θ/2) + sin(θ/2) a`` it is the pure quaternion ``(θ/2) a``, with
+    ``θ`` in [0°, 360°]: ``exp(log q) = q``. Read the rotation off it: the angle is twice its
+    length, the axis its direction. Twice it is the *rotation vector* ``θ a`` (scipy's
+    ``as_rotvec``, ``θ`` at most 180°) only when ``w >= 0``: for ``w < 0`` it is the long
+    way round, over 180°, and ``2 log(-q)`` is the rotation vector.
 
     Raises
     ------
@@ -235,8 +241,13 @@ def euler_step(q: Quaternion, omega: Sequence[float], dt: float, axes: str = "bo
 
 
 def exact_step(q: Quaternion, omega: Sequence[float], dt: float, axes: str = "body") -> Quaternion:
-    """One step that is exact for ``ω`` constant during ``dt``: the turn ``Δ = exp(½ ω dt)``
-    (by ``|ω| dt`` about ``ω``), applied as ``q Δ`` in body axes or ``Δ q`` in world axes.
+    """The exponential step: the turn ``Δ = exp(½ ω dt)`` (by ``|ω| dt`` about ``ω``),
+    applied as ``q Δ`` in body axes or ``Δ q`` in world axes.
+
+    It is exact **only while ω is constant** during ``dt``. For an ``ω`` that changes, it
+    uses one reading for the whole step: taken at the step's start, it lags half a step
+    behind and its error grows like ``dt`` (as Euler's does); taken at the step's middle
+    (:func:`integrate_rate` with ``method="midpoint"``) the error falls like ``dt²``.
 
     Examples
     --------
@@ -272,7 +283,8 @@ def simulate_gyroscope(
     axes : "body" or "world"
         The frame ``ω`` is given in: ``q̇ = ½ q ω`` or ``q̇ = ½ ω q``.
     method : "euler" or "exact"
-        :func:`euler_step` or :func:`exact_step`.
+        :func:`euler_step` or :func:`exact_step` (exact only for an ``ω`` constant during
+        each step; for a changing ``ω`` see :func:`integrate_rate`).
     renormalise : bool
         Divide by ``|q|`` after every step (the usual repair in a real loop).
 
@@ -308,6 +320,159 @@ def simulate_gyroscope(
             q = q.normalized()
         path.append(q)
     return path
+
+
+#: The methods of :func:`integrate_rate`, each with what one step does.
+INTEGRATION_METHODS = {
+    "euler": "q + dt q̇(t), then q / |q|",
+    "exponential": "q exp(½ ω(t) dt): exact only for a constant ω",
+    "midpoint": "q exp(½ ω(t + dt/2) dt): the rate in the middle of the step",
+    "rk4": "Runge–Kutta, four slopes a step, then q / |q|",
+}
+
+
+def _product_arrays(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The Hamilton product of two quaternions stored as arrays (w, x, y, z)."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return np.array(
+        [
+            aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+        ]
+    )
+
+
+def _slope(q: np.ndarray, omega: np.ndarray, axes: str) -> np.ndarray:
+    """``q̇ = ½ q ω`` (body axes) or ``½ ω q`` (world axes), on arrays."""
+    w = np.array([0.0, *omega])
+    return 0.5 * (_product_arrays(q, w) if axes == "body" else _product_arrays(w, q))
+
+
+def _turn(q: np.ndarray, omega: np.ndarray, dt: float, axes: str) -> np.ndarray:
+    """``q exp(½ ω dt)`` (body axes) or ``exp(½ ω dt) q`` (world axes), on arrays."""
+    half_angle = 0.5 * dt * float(np.linalg.norm(omega))
+    delta = np.array([1.0, 0.0, 0.0, 0.0])
+    if half_angle > 0:
+        axis = omega / np.linalg.norm(omega)
+        delta = np.array([math.cos(half_angle), *(math.sin(half_angle) * axis)])
+    return _product_arrays(q, delta) if axes == "body" else _product_arrays(delta, q)
+
+
+def integrate_rate(
+    q0: Quaternion,
+    rate: object,
+    duration: float,
+    steps: int,
+    method: str = "midpoint",
+    axes: str = "body",
+) -> list[Quaternion]:
+    """Integrate ``q̇ = ½ q ω(t)`` (or ``½ ω(t) q``) for an ``ω`` that changes with time.
+
+    Parameters
+    ----------
+    q0 : Quaternion
+        The orientation at ``t = 0``.
+    rate : callable
+        ``rate(t)`` gives ``ω`` at time ``t`` (seconds), in rad/s.
+    duration : float
+        How long, in seconds.
+    steps : int
+        How many equal steps, each ``dt = duration / steps``.
+    method : one of :data:`INTEGRATION_METHODS`
+        ``"euler"`` (renormalised), ``"exponential"`` (the reading at the step's start,
+        turned exactly: exact only if ``ω`` is constant), ``"midpoint"`` (the reading in
+        the middle of the step, turned exactly) or ``"rk4"``.
+    axes : "body" or "world"
+        The frame ``ω`` is given in.
+
+    Why the midpoint: over one step the true turn is not ``exp(½ ω(t) dt)`` of any one
+    reading when ``ω`` changes. The reading at the start is half a step early, an error of
+    order ``dt²`` each step that adds up to order ``dt``. The reading in the middle cancels
+    that; what is left is of order ``dt³`` a step: the change of ``ω``'s *size* along the
+    step, and *coning*, the turn that appears when ``ω``'s *direction* changes, because
+    the small turns of the step do not commute (``½ ∫ ω × ω̇``, Bortz's correction).
+
+    Returns
+    -------
+    list of Quaternion
+        ``steps + 1`` orientations, at ``t = 0, dt, …, duration``.
+
+    Examples
+    --------
+    >>> spin = lambda t: (0.0, 0.0, 2.0)  # a constant ω: every method but Euler is exact
+    >>> q = integrate_rate(Quaternion(1.0), spin, 0.5, 10, "exponential")[-1]
+    >>> print(q)  # 1 rad about z
+    0.877583 + 0.479426k
+    """
+    _check_axes(axes)
+    if method not in INTEGRATION_METHODS:
+        raise ValueError(f"method must be one of {sorted(INTEGRATION_METHODS)}, got {method!r}")
+    if not callable(rate):
+        raise TypeError(f"rate must be a function of t giving ω, got {type(rate).__name__}")
+    if not isinstance(q0, Quaternion):
+        raise TypeError(f"q0 must be a Quaternion (the orientation), got {type(q0).__name__}")
+    duration = _number(duration, "duration", "a number: the time in seconds")
+    steps = _whole_number(steps, "steps", minimum=1)
+    dt = duration / steps
+    return [Quaternion(*q) for q in _integrate(q0.to_array(), rate, dt, steps, method, axes)]
+
+
+def _integrate(
+    q: np.ndarray, rate: object, dt: float, steps: int, method: str, axes: str, keep: bool = True
+) -> list[np.ndarray]:
+    """The orientations of :func:`integrate_rate` as arrays (only the last if not keep)."""
+
+    def omega(t: float) -> np.ndarray:
+        return np.array(_vector3(rate(t), "rate(t)"))
+
+    path = [q]
+    for n in range(steps):
+        t = n * dt
+        if method == "euler":
+            q = q + dt * _slope(q, omega(t), axes)
+        elif method == "exponential":
+            q = _turn(q, omega(t), dt, axes)
+        elif method == "midpoint":
+            q = _turn(q, omega(t + dt / 2), dt, axes)
+        else:
+            middle = omega(t + dt / 2)
+            k1 = _slope(q, omega(t), axes)
+            k2 = _slope(q + 0.5 * dt * k1, middle, axes)
+            k3 = _slope(q + 0.5 * dt * k2, middle, axes)
+            k4 = _slope(q + dt * k3, omega(t + dt), axes)
+            q = q + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        q = q / np.linalg.norm(q)
+        if keep:
+            path.append(q)
+    return path if keep else [q]
+
+
+def fine_integration(
+    q0: Quaternion, rate: object, duration: float, steps: int, axes: str = "body"
+) -> Quaternion:
+    """The truth to compare a loop with: Runge–Kutta steps 10 times finer than ``steps``.
+
+    RK4's error falls like ``dt⁴``: steps 10 times finer make it 10,000 times smaller than
+    RK4's own with ``steps`` steps, far below what any loop of ``steps`` steps reaches.
+
+    Examples
+    --------
+    >>> spin = lambda t: (0.0, 0.0, 2.0)
+    >>> print(fine_integration(Quaternion(1.0), spin, 0.5, 5))
+    0.877583 + 0.479426k
+    """
+    _check_axes(axes)
+    if not isinstance(q0, Quaternion):
+        raise TypeError(f"q0 must be a Quaternion (the orientation), got {type(q0).__name__}")
+    if not callable(rate):
+        raise TypeError(f"rate must be a function of t giving ω, got {type(rate).__name__}")
+    steps = 10 * _whole_number(steps, "steps", minimum=1)
+    dt = _number(duration, "duration", "a number: the time in seconds") / steps
+    (last,) = _integrate(q0.to_array(), rate, dt, steps, "rk4", axes, keep=False)
+    return Quaternion(*last)
 
 
 def from_matrix_naive(matrix: object) -> Quaternion:
