@@ -268,7 +268,22 @@ def students_package(
         }
         source = stand_in_source(module, ids, kept_texts(module, sorted(wanted)))
         files[module.replace(".", "/") + ".py"] = source.encode("utf-8")
+        if module in VARIANT_JUDGES:  # the same answers, for every student's numbers
+            files[VARIANT_JUDGES[module]] = VARIANT_JUDGES_LEFT_OUT.encode("utf-8")
     return files
+
+
+#: The module of variant judges (right answers and worked solutions for any numbers) that
+#: goes with a checkers' module: when that one is replaced, this one is emptied.
+VARIANT_JUDGES = {
+    "quatlesson.exercises.problem_set": "quatlesson/exercises/variants/problem_set_judges.py",
+}
+
+#: What the students get instead of a module of variant judges of graded exercises.
+VARIANT_JUDGES_LEFT_OUT = (
+    '"""Left out of this copy: its exercises are graded homework here, judged by your '
+    'teacher."""\n'
+)
 
 
 # ----- the teacher's choice, on the command line; the students' README ---------------------
