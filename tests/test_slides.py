@@ -175,7 +175,7 @@ def course_decks(tmp_path_factory):
 def test_every_notebook_gets_an_offline_deck(course_decks):
     assert [deck.name for deck in course_decks] == [f"{p.stem}.slides.html" for p in NOTEBOOKS]
     for deck, path in zip(course_decks, NOTEBOOKS):
-        assert_offline_deck(deck, nbformat.read(path, as_version=4))
+        assert_offline_deck(deck, build_slides.deck_notebook(path))
 
 
 def test_decks_keep_the_stored_outputs(course_decks):
@@ -275,3 +275,119 @@ def test_a_posted_deck_has_no_import_block_on_a_slide(tmp_path):
     text = html.unescape(re.sub(r"<[^>]+>", "", deck))
     assert "from quatlesson.animation import" not in text
     assert "%matplotlib inline" not in text
+
+
+# --- decks a hall can read: tall slides split, not shrunk; each edition's own cells --------
+
+
+def test_a_tall_slide_is_split_into_sub_slides_not_shrunk(tmp_path):
+    """At 24 px text a slide holds about 20 lines: longer markdown is cut at a paragraph
+    break, a cell that would outgrow its slide starts a sub-slide, and a code cell taller
+    than a slide with its output shows the output on a sub-slide of its own."""
+    paragraphs = "\n\n".join(f"Paragraph {n}: " + "words " * 60 for n in range(12))
+    long_code = slide_cell("code", "-", "\n".join(f"x{n} = {n}" for n in range(18)))
+    long_code.outputs = [
+        nbformat.v4.new_output("stream", name="stdout", text="".join(f"{n}\n" for n in range(18)))
+    ]
+    cells = [
+        slide_cell("markdown", "slide", "# Long\n\n" + paragraphs),
+        slide_cell("markdown", "slide", "# Code"),
+        long_code,
+        slide_cell("code", "fragment", "\n".join(f"y{n} = {n}" for n in range(16))),
+    ]
+    notebook = nbformat.v4.new_notebook(cells=cells, metadata={"rise": {"theme": "white"}})
+    nbformat.write(notebook, tmp_path / "tall.ipynb")
+    shown = build_slides.deck_notebook(tmp_path / "tall.ipynb")
+    types = [build_slides.slide_type_of(cell) for cell in shown.cells]
+    assert types.count("slide") == 2 and types.count("subslide") >= 4, types
+    texts = [cell.source for cell in shown.cells if cell.cell_type == "markdown"]
+    assert all(text.rstrip().endswith("words") for text in texts[:-2]), "cut mid-paragraph"
+    assert "".join(texts).count("Paragraph") == 12
+    code_only = [cell for cell in shown.cells if cell.metadata.get("transient")]
+    assert len(code_only) == 1 and code_only[0].outputs and not code_only[0].source
+    for cell in shown.cells:
+        if build_slides.slide_type_of(cell) in ("slide", "subslide", "-"):
+            assert build_slides.cell_height(cell) <= build_slides.SLIDE_PX
+    [deck] = build_slides.build_all([tmp_path / "tall.ipynb"], tmp_path / "slides")
+    page = deck.read_text(encoding="utf-8")
+    assert page.count("<section") == expected_sections(shown)
+    assert plain_words(page).count("x17 = 17") == 1  # the code once, its output apart
+
+
+def test_the_deck_css_sets_text_a_hall_can_read():
+    """24 px text, 20 px code and tables, a 1280x720 slide with no margin (scale 1 in a
+    1280x720 window), shrunk to 0.9 at most: 18 px. The browser measures it too
+    (tests/browser/test_deck_fit.py)."""
+    template = (build_slides.TEMPLATES / "offline_reveal" / "index.html.j2").read_text()
+    assert "var FIT_FLOOR = 0.9;" in template and "margin: 0," in template
+    assert "--jp-code-font-size: 20px;" in template
+    assert ".reveal table { font-size: 20px; }" in template
+    assert 'scriptminsize = "20px"' in template
+
+
+def editions_of(cell: dict) -> tuple[str, ...]:
+    from quatlesson.course.editions import editions_of as of
+
+    return of(cell)
+
+
+def edition_notebook() -> nbformat.NotebookNode:
+    """A notebook whose cells are for some editions only, and one exercise."""
+    teacher = slide_cell("markdown", "-", "TEACHER-ONLY: solution(id) shows it.")
+    teacher.metadata["tags"] = ["edition-teacher"]
+    learner = slide_cell("markdown", "-", "LEARNER-AND-TEACHER: ask solution(id).")
+    learner.metadata["tags"] = ["edition-learner", "edition-teacher"]
+    student = slide_cell("markdown", "-", "STUDENT-ONLY: your teacher releases them.")
+    student.metadata["tags"] = ["edition-student"]
+    exercise = slide_cell(
+        "code", "-", '### BEGIN SOLUTION\nanswer = 3\n### END SOLUTION\ncheck("x", answer)'
+    )
+    cells = [slide_cell("markdown", "slide", "# Editions"), teacher, learner, student, exercise]
+    return nbformat.v4.new_notebook(cells=cells, metadata={"rise": {"theme": "white"}})
+
+
+def test_each_deck_shows_the_cells_of_its_own_edition(tmp_path):
+    """make teacher-slides (from notebooks/) drops the student's cells; make slides (from
+    student/) keeps them and drops the teacher's."""
+    from quatlesson.course import editions
+
+    source = tmp_path / "notebooks"
+    source.mkdir()
+    nbformat.write(edition_notebook(), source / "demo.ipynb")
+    editions.write_student_edition(source, tmp_path / "student")
+    [teacher] = build_slides.build_all([source], tmp_path / "slides-teacher")
+    [student] = build_slides.build_all([tmp_path / "student"], tmp_path / "slides")
+    teacher_text, student_text = (deck.read_text(encoding="utf-8") for deck in (teacher, student))
+    assert "TEACHER-ONLY" in teacher_text and "LEARNER-AND-TEACHER" in teacher_text
+    assert "STUDENT-ONLY" not in teacher_text
+    assert "STUDENT-ONLY" in student_text
+    assert "TEACHER-ONLY" not in student_text and "LEARNER-AND-TEACHER" not in student_text
+    [page] = build_slides.build_solution_pages([source], tmp_path / "solutions")
+    assert "STUDENT-ONLY" not in page.read_text(encoding="utf-8")
+
+
+def plain_words(text: str) -> str:
+    """Text with markdown's and HTML's markup gone and its spaces collapsed, to compare."""
+    text = html.unescape(re.sub(r"<[^>]+>", " ", text))
+    return " ".join(re.sub(r"[*`$#_]", "", text).split())
+
+
+def test_the_teachers_deck_says_only_what_the_teachers_edition_says(course_decks):
+    """A cell of the student's edition only (e.g. 00's: solutions are released by the
+    teacher) is not in the teacher's decks, built from notebooks/."""
+    found = 0
+    for deck, path in zip(course_decks, NOTEBOOKS):
+        cells = nbformat.read(path, as_version=4).cells
+        teachers = " ".join(
+            plain_words(cell.source) for cell in cells if "teacher" in editions_of(cell)
+        )
+        text = plain_words(deck.read_text(encoding="utf-8"))
+        for cell in cells:
+            if "teacher" in editions_of(cell):
+                continue
+            for sentence in re.split(r"(?<=[.:;])\s+", plain_words(cell.source)):
+                if len(sentence) > 30 and sentence not in teachers:
+                    assert sentence not in text, f"{deck.name} shows {sentence!r}"
+                    found += 1
+    if not found:
+        pytest.skip("no notebook has a cell for the student's or learner's edition only")

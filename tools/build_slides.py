@@ -32,6 +32,8 @@ Usage: python tools/build_slides.py student slides
 from __future__ import annotations
 
 import importlib.util
+import json
+import re
 import shutil
 import sys
 from pathlib import Path
@@ -44,7 +46,10 @@ from execute_notebooks import hide_install_paths, shorten_tracebacks
 from nbconvert import HTMLExporter, SlidesExporter
 from traitlets.config import Config
 
-from quatlesson.course.slide_layout import skip_set_up_cells
+from quatlesson.course.editions import editions_of, read_edition
+from quatlesson.course.presenting import split_point
+from quatlesson.course.slide_layout import set_slide_type, skip_set_up_cells
+from quatlesson.course.slide_layout import slide_type_of as stored_slide_type
 
 ASSETS = "_assets"
 TEMPLATES = Path(__file__).resolve().parent / "slides_template"
@@ -153,7 +158,12 @@ def page_exporter() -> HTMLExporter:
     return HTMLExporter(config=offline_config("offline_page"))
 
 
-def build_solution_page(notebook: Path, output: Path, exporter: HTMLExporter | None = None) -> Path:
+def build_solution_page(
+    notebook: Path,
+    output: Path,
+    exporter: HTMLExporter | None = None,
+    edition: str | None = None,
+) -> Path:
     """Write the teacher's notebook, solutions and checked outputs, as ``output/<name>.html``.
 
     These are the worked solutions a teacher releases after the deadline (``make
@@ -168,6 +178,7 @@ def build_solution_page(notebook: Path, output: Path, exporter: HTMLExporter | N
     exporter = exporter or page_exporter()
     copy_assets(output, reveal=False)
     node = nbformat.read(notebook, as_version=4)
+    keep_edition_cells(node, edition or edition_of_folder(notebook.parent))
     mark_live_widgets(node)
     node.metadata.pop("widgets", None)  # no widget state: nothing for a page to load
     body, _ = exporter.from_notebook_node(node, resources={"metadata": {"name": notebook.stem}})
@@ -198,8 +209,283 @@ def mark_live_widgets(notebook: nbformat.NotebookNode) -> int:
     return marked
 
 
-def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = None) -> Path:
-    """Write the deck of one notebook into ``output`` and return its path.
+# --- fitting a slide without shrinking its text -----------------------------------------
+# The decks' sizes (tools/slides_template/offline_reveal): a 1280x720 slide, text 24 px,
+# code, outputs and tables 20 px, pictures at most PICTURE_PX tall. A slide may be shrunk
+# to 0.9 of its size (20 px text is then 18 px, the least a hall can read) and no further:
+# a slide whose cells would be taller than SLIDE_PX is split before a cell, into a
+# sub-slide, and a markdown cell taller than it at a paragraph break. The heights are
+# estimates from the cells' text, in the slide's pixels; tests/browser/test_deck_fit.py
+# measures the result.
+SLIDE_PX = 700
+TEXT_LINE_PX, TEXT_CHARACTERS = 31, 92  # a line of 24 px text, and how many characters fit
+CODE_LINE_PX, CODE_CHARACTERS = 26, 100  # a line of 20 px code or printed output
+HEADING_PX = {1: 66, 2: 54, 3: 46}
+PICTURE_PX, PICTURE_WIDTH_PX = 420, 1224
+CELL_PX = 14  # a cell's padding and a block's margins
+PNG = "image/png"
+TABLE_RULE = re.compile(r"\s*\|[-:| ]+\|\s*$")  # a markdown table's |---|---| line
+
+
+def picture_height(output: dict) -> int:
+    """The height in slide pixels of an output's PNG picture as a deck shows it."""
+    import base64
+    import struct
+
+    data = output.get("data", {}).get(PNG, "")
+    text = data if isinstance(data, str) else "".join(data)
+    try:
+        width, height = struct.unpack(">II", base64.b64decode(text[:64])[16:24])
+    except (ValueError, struct.error):
+        return PICTURE_PX
+    shown = output.get("metadata", {}).get(PNG, {})
+    width, height = shown.get("width", width), shown.get("height", height)
+    return round(min(PICTURE_PX, height, height * PICTURE_WIDTH_PX / max(width, 1)))
+
+
+def _text_of(value) -> str:
+    return value if isinstance(value, str) else "".join(value)
+
+
+def text_lines(text: str, characters: int) -> int:
+    """How many lines ``text`` takes when its lines wrap at ``characters``."""
+    return sum(1 + len(line) // characters for line in text.splitlines())
+
+
+def markdown_height(text: str) -> int:
+    """The estimated height of a markdown text on a slide, in slide pixels.
+
+    Example
+    -------
+    >>> markdown_height("## Rules")
+    54
+    """
+    height = 0
+    for block in re.split(r"\n\s*\n", text.strip()):
+        heading = re.match(r"(#{1,6}) ", block)
+        if heading:
+            height += HEADING_PX.get(len(heading.group(1)), 40)
+            block = block.split("\n", 1)[1] if "\n" in block else ""
+        if not block.strip():
+            continue
+        if block.lstrip().startswith("$$"):
+            # A row of a formula, taller with a fraction; a long one is broken in rows.
+            rows = 1 + block.count("\\\\") + len(block) // 110
+            height += (80 if "\\frac" in block else 56) * rows + CELL_PX
+        elif block.lstrip().startswith("|"):
+            rows = [line for line in block.splitlines() if not TABLE_RULE.match(line)]
+            height += 36 * len(rows)
+        elif block.lstrip().startswith("```"):
+            height += CODE_LINE_PX * (text_lines(block, CODE_CHARACTERS) - 2) + CELL_PX
+        else:
+            # Math's TeX is longer than what it shows: count a formula as half its source.
+            shown = re.sub(r"\$([^$]+)\$", lambda math: "x" * (len(math.group(1)) // 2), block)
+            shown = re.sub(r"\]\([^)]*\)|[*`]", "", shown)  # links' targets, emphasis
+            fractions = block.count("\\frac") + block.count("\\sqrt")  # taller lines
+            height += TEXT_LINE_PX * text_lines(shown, TEXT_CHARACTERS) + 10 * fractions + CELL_PX
+    return height
+
+
+def output_height(output: dict) -> int:
+    """The estimated height of one output of a code cell, in slide pixels."""
+    data = output.get("data", {})
+    if PNG in data:
+        return picture_height(output) + CELL_PX
+    if output.get("output_type") == "error":
+        return CODE_LINE_PX + CELL_PX
+    if "text/html" in data:
+        html_text = re.sub(r"<[^>]+>", "", _text_of(data["text/html"]))
+        rows = _text_of(data["text/html"]).count("<tr")
+        return max(rows * 36, TEXT_LINE_PX * text_lines(html_text, TEXT_CHARACTERS)) + CELL_PX
+    shown = _text_of(output.get("text", data.get("text/plain", "")))
+    return CODE_LINE_PX * text_lines(shown, CODE_CHARACTERS) + CELL_PX
+
+
+def cell_height(cell: dict) -> int:
+    """The estimated height of a cell on a slide, its outputs included, in slide pixels.
+
+    Example
+    -------
+    >>> cell_height(nbformat.v4.new_code_cell("x = 1\\nprint(x)"))
+    80
+    """
+    source = _text_of(cell.get("source", ""))
+    if cell.get("cell_type") == "markdown":
+        return markdown_height(source)
+    if cell.get("cell_type") != "code":
+        return 0
+    return (
+        CODE_LINE_PX * text_lines(source, CODE_CHARACTERS)
+        + 2 * CELL_PX
+        + sum(output_height(output) for output in cell.get("outputs", []))
+    )
+
+
+def markdown_parts(cell: nbformat.NotebookNode) -> list[nbformat.NotebookNode]:
+    """A markdown cell cut at paragraph breaks (``presenting.split_point``, never inside a
+    formula or a code block) until each part is at most :data:`SLIDE_PX` tall, or cannot
+    be cut; each part after the first starts a sub-slide. Other cells: themselves."""
+    if cell.cell_type != "markdown" or markdown_height(cell.source) <= SLIDE_PX:
+        return [cell]
+    end = split_point(cell.source)
+    if end is None:
+        return [cell]
+    second = nbformat.from_dict(json.loads(json.dumps(cell)))
+    cell.source, second.source = cell.source[:end].rstrip() + "\n", cell.source[end:]
+    set_slide_type(second, "subslide")
+    return markdown_parts(cell) + markdown_parts(second)
+
+
+def split_long_markdown(notebook: nbformat.NotebookNode) -> int:
+    """Cut each markdown cell taller than :data:`SLIDE_PX` at paragraph breaks, into sub-slides.
+
+    Returns how many cuts were made (:func:`markdown_parts`). A part's id is its cell's,
+    with ``-2``, ``-3``... after the first.
+    """
+    cells, cuts = [], 0
+    for cell in notebook.cells:
+        parts = markdown_parts(cell)
+        for number, part in enumerate(parts[1:], start=2):
+            if "id" in cell:
+                part.id = f"{cell.id}-{number}"
+        cells.extend(parts)
+        cuts += len(parts) - 1
+    notebook.cells = cells
+    return cuts
+
+
+def split_tall_code_cells(notebook: nbformat.NotebookNode) -> int:
+    """Move the outputs of a code cell taller than :data:`SLIDE_PX` on to sub-slides of their own.
+
+    The code keeps the outputs that fit below it; the others go, as many as fit each time
+    (one at least),
+    to copies of the cell that show no code (``metadata.transient.remove_source``, read by
+    nbconvert's templates), each starting a sub-slide. Returns how many copies were made.
+
+    Example
+    -------
+    >>> cell = nbformat.v4.new_code_cell("\\n".join(["x = 1"] * 14))
+    >>> cell.outputs = [nbformat.v4.new_output("stream", name="stdout", text="1\\n" * 14)]
+    >>> notebook = nbformat.v4.new_notebook(cells=[cell])
+    >>> split_tall_code_cells(notebook), notebook.cells[1].metadata["transient"]
+    (1, {'remove_source': True})
+    """
+    cells, copies = [], 0
+    for cell in notebook.cells:
+        cells.append(cell)
+        if cell.cell_type != "code" or stored_slide_type(cell) in ("skip", "notes"):
+            continue
+        if cell_height(cell) <= SLIDE_PX or not cell.outputs:
+            continue
+        outputs, cell.outputs = list(cell.outputs), []
+        height, group = cell_height(cell), cell.outputs
+        for output in outputs:
+            tall = output_height(output)
+            if height and height + tall > SLIDE_PX:
+                shown = nbformat.from_dict(json.loads(json.dumps(cell)))
+                shown.source, shown.outputs = "", []
+                shown.metadata["transient"] = {"remove_source": True}
+                if "id" in cell:
+                    shown.id = f"{cell.id}-{copies + 2}"
+                set_slide_type(shown, "subslide")
+                cells.append(shown)
+                group, height = shown.outputs, 0
+                copies += 1
+            group.append(output)
+            height += tall
+    notebook.cells = cells
+    return copies
+
+
+def split_tall_slides(notebook: nbformat.NotebookNode) -> int:
+    """Start a sub-slide at each cell that would make its slide taller than :data:`SLIDE_PX`.
+
+    Every fragment of a slide is shown by its end, so fragments count towards its height;
+    a fragment that would outgrow it starts a sub-slide instead. Returns how many cells
+    were made to start one.
+
+    Example
+    -------
+    >>> cells = [nbformat.v4.new_markdown_cell("# A"), nbformat.v4.new_code_cell("x\\n" * 20)]
+    >>> cells[0].metadata["slideshow"] = {"slide_type": "slide"}
+    >>> cells.append(nbformat.v4.new_code_cell("y\\n" * 20))
+    >>> split_tall_slides(nbformat.v4.new_notebook(cells=cells)), stored_slide_type(cells[2])
+    (1, 'subslide')
+    """
+    started, height = 0, 0
+    for cell in notebook.cells:
+        kind = stored_slide_type(cell)
+        if kind in ("skip", "notes"):
+            continue
+        tall = cell_height(cell)
+        if kind in ("slide", "subslide"):
+            height = tall
+        elif height and height + tall > SLIDE_PX:
+            set_slide_type(cell, "subslide")
+            started, height = started + 1, tall
+        else:
+            height += tall
+    return started
+
+
+def keep_edition_cells(notebook: nbformat.NotebookNode, edition: str) -> int:
+    """Keep only the cells of ``edition`` (their ``edition-*`` tags); return how many went.
+
+    Each edition's text is its own (e.g. what ``solution(id)`` does there): a deck of the
+    teacher's notebooks shows the teacher's cells, not the learner's or the student's.
+
+    Example
+    -------
+    >>> student = nbformat.v4.new_markdown_cell("Your teacher releases them.")
+    >>> student.metadata["tags"] = ["edition-student"]
+    >>> notebook = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# A"), student])
+    >>> keep_edition_cells(notebook, "teacher"), len(notebook.cells)
+    (1, 1)
+    """
+    kept = [cell for cell in notebook.cells if edition in editions_of(cell)]
+    dropped = len(notebook.cells) - len(kept)
+    notebook.cells = kept
+    return dropped
+
+
+def edition_of_folder(folder: Path) -> str:
+    """The edition the notebooks of ``folder`` are: ``notebooks/`` is the teacher's."""
+    return read_edition(folder).kind
+
+
+def edition_in(folder: Path, known: dict[Path, str]) -> str:
+    """:func:`edition_of_folder`, read once per folder (``known`` keeps them)."""
+    if folder not in known:
+        known[folder] = edition_of_folder(folder)
+    return known[folder]
+
+
+def deck_notebook(notebook: Path, edition: str | None = None) -> nbformat.NotebookNode:
+    """The notebook as its deck shows it: the cells of ``edition`` only (by default the
+    edition of its folder, :func:`edition_of_folder`), set-up cells skipped, tall slides
+    split (:func:`split_long_markdown`, :func:`split_tall_code_cells`,
+    :func:`split_tall_slides`), widgets noted, tracebacks cut and install paths hidden."""
+    node = nbformat.read(notebook, as_version=4)
+    for problem in slide_metadata_problems(node):
+        print(f"warning: {notebook}: {problem}", file=sys.stderr)
+    keep_edition_cells(node, edition or edition_of_folder(notebook.parent))
+    skip_set_up_cells(node)  # the imports are no slide (quatlesson/course/slide_layout.py)
+    split_long_markdown(node)
+    split_tall_code_cells(node)
+    split_tall_slides(node)
+    mark_live_widgets(node)
+    shorten_tracebacks(node)
+    hide_install_paths(node)
+    return node
+
+
+def build_deck(
+    notebook: Path,
+    output: Path,
+    exporter: SlidesExporter | None = None,
+    edition: str | None = None,
+) -> Path:
+    """Write the deck of one notebook (:func:`deck_notebook`) into ``output``; return its path.
 
     Example
     -------
@@ -208,13 +494,7 @@ def build_deck(notebook: Path, output: Path, exporter: SlidesExporter | None = N
     """
     exporter = exporter or slides_exporter()
     copy_assets(output)
-    node = nbformat.read(notebook, as_version=4)
-    for problem in slide_metadata_problems(node):
-        print(f"warning: {notebook}: {problem}", file=sys.stderr)
-    skip_set_up_cells(node)  # the imports are no slide (quatlesson/course/slide_layout.py)
-    mark_live_widgets(node)
-    shorten_tracebacks(node)
-    hide_install_paths(node)
+    node = deck_notebook(notebook, edition)
     body, _ = exporter.from_notebook_node(node, resources={"metadata": {"name": notebook.stem}})
     deck = output / f"{notebook.stem}.slides.html"
     deck.write_text(body, encoding="utf-8")
@@ -287,14 +567,22 @@ def build_all(sources: list[Path], output: Path) -> list[Path]:
     """Build the deck of every notebook in ``sources`` into ``output``; return the decks."""
     output.mkdir(parents=True, exist_ok=True)
     exporter = slides_exporter()
-    return [build_deck(notebook, output, exporter) for notebook in notebooks_in(sources)]
+    editions: dict[Path, str] = {}  # each folder's edition, read once
+    return [
+        build_deck(notebook, output, exporter, edition_in(notebook.parent, editions))
+        for notebook in notebooks_in(sources)
+    ]
 
 
 def build_solution_pages(sources: list[Path], output: Path) -> list[Path]:
     """Build the solution page of every notebook in ``sources`` into ``output``."""
     output.mkdir(parents=True, exist_ok=True)
     exporter = page_exporter()
-    return [build_solution_page(notebook, output, exporter) for notebook in notebooks_in(sources)]
+    editions: dict[Path, str] = {}
+    return [
+        build_solution_page(notebook, output, exporter, edition_in(notebook.parent, editions))
+        for notebook in notebooks_in(sources)
+    ]
 
 
 def main(arguments: list[str]) -> int:

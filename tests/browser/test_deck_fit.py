@@ -1,4 +1,5 @@
-"""Every slide of every static deck fits its slide, measured in Chromium at 1280x720.
+"""Every slide of every static deck fits its slide and a hall can read all its text,
+measured in Chromium at 1280x720.
 
 A static deck does not scroll: whatever is below the slide's edge (reveal's
 ``Reveal.getConfig().height``) or right of it is never seen. Each deck of the student's
@@ -9,7 +10,14 @@ measured in slide units (``Reveal.getScale()`` undone). A slide whose content is
 as one measured before, in the other edition's deck, is not measured twice. Code that
 would run off the right edge must wrap; a slide that stays too tall even when the deck's
 own fitting has shrunk it as far as it may (see tools/slides_template/offline_reveal) must
-be split in its notebook: the failure names the slide's title.
+be split (by the deck builder, tools/build_slides.py): the failure names the slide's title.
+
+On the same pass each slide's smallest text is measured as the screen shows it: each
+visible text node's element, its computed font size times every scale above it (reveal's
+fitting of the slide to the window, the deck's shrinking of a tall slide). None may be
+under 18 px, the least a hall can read (speaker notes, MathJax's hidden copy of each
+formula for screen readers and empty or hidden boxes are not seen, so not measured).
+The solution pages (`make solutions`) are web pages, not decks: they are not measured.
 """
 
 from __future__ import annotations
@@ -31,6 +39,8 @@ pytestmark = pytest.mark.browser
 NOTEBOOKS = sorted((REPOSITORY / "notebooks").glob("*.ipynb"))
 EDITIONS = ("student", "teacher")
 SLACK = 2  # px: rounding of the scaled layout
+# The least text size a hall can read, on the screen at 1280x720 (docs/teaching.md).
+HALL_FONT_PX = 18
 
 # Each slide (a stack of sub-slides is measured one by one) with its place and a digest of
 # its content: a slide the same in both editions (most are) is measured once.
@@ -58,6 +68,44 @@ async (where) => {
     }
     await frame();
   };
+  // The smallest text a slide shows, as the screen shows it: each visible text node's
+  // element's computed font size times every scale above it (reveal's fitting of the
+  // slide to the window, the deck's shrinking of a tall slide). Speaker notes, MathJax's
+  // hidden copy for screen readers, hidden fragments and empty boxes show nothing.
+  const scales = new Map();
+  const scaleOf = (element) => {
+    if (!element || element === document.documentElement) return 1;
+    if (scales.has(element)) return scales.get(element);
+    const style = getComputedStyle(element);
+    let scale = scaleOf(element.parentElement);
+    if (style.transform && style.transform !== "none") {
+      const m = new DOMMatrix(style.transform);
+      scale *= Math.hypot(m.a, m.b);
+    }
+    const zoom = parseFloat(style.zoom);
+    if (zoom && zoom !== 1) scale *= zoom;
+    scales.set(element, scale);
+    return scale;
+  };
+  const smallestText = (slide) => {
+    scales.clear();
+    let least = Infinity, text = "";
+    const walker = document.createTreeWalker(slide, NodeFilter.SHOW_TEXT);
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+      if (!node.textContent.trim()) continue;
+      const element = node.parentElement;
+      if (element.closest("aside.notes, script, style, .MJX_Assistive_MathML")) continue;
+      const style = getComputedStyle(element);
+      if (style.visibility !== "visible" || style.display === "none") continue;
+      const range = document.createRange();
+      range.selectNodeContents(node);
+      const boxes = Array.from(range.getClientRects());
+      if (!boxes.some((r) => r.width >= 1 && r.height >= 1)) continue;
+      const size = parseFloat(style.fontSize) * scaleOf(element);
+      if (size < least) { least = size; text = node.textContent.trim().slice(0, 40); }
+    }
+    return {least, text};
+  };
   Reveal.configure({transition: "none", backgroundTransition: "none"});
   const shown = [];
   for (const {h, v} of where) {
@@ -77,8 +125,10 @@ async (where) => {
     const sideways = Array.from(slide.querySelectorAll("pre, table, .jp-OutputArea-output"))
       .filter((e) => e.scrollWidth > e.clientWidth + 2).length;
     const title = slide.querySelector("h1, h2, h3");
+    const {least, text} = smallestText(slide);
     shown.push({
       bottom: Math.round(bottom), right: Math.round(right), sideways,
+      smallest: Math.round(least * 10) / 10, smallestText: text,
       title: (title ? title.textContent : slide.textContent).replace("¶", "").trim().slice(0, 60),
     });
   }
@@ -127,6 +177,11 @@ def slides_that_do_not_fit(page, deck: Path) -> list[str]:
             problems.append(f"{name}: {slide['bottom']} px tall, the slide is {height}")
         if slide["right"] > width + SLACK or slide["sideways"]:
             problems.append(f"{name}: runs off the right edge ({slide['right']} px of {width})")
+        if slide["smallest"] < HALL_FONT_PX:
+            problems.append(
+                f"{name}: text at {slide['smallest']} px, under {HALL_FONT_PX}"
+                f" ({slide['smallestText']!r})"
+            )
     return problems
 
 
