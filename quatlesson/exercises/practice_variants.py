@@ -68,6 +68,30 @@ def current_variant(exercise_id: str) -> Variant:
     return _current.get(exercise_id) or variant_from_seed(exercise_id, 0)
 
 
+def problem(exercise_id: str) -> dict:
+    """The numbers of the problem in front of the student, its task printed with them:
+    the fixed variant in the teacher's edition, the student's own once ``use_student``
+    was called, a new one after ``another``. A notebook with variants computes from these
+    numbers, never from numbers typed into its prose.
+
+    Examples
+    --------
+    >>> numbers = problem("ps-inverse")
+    q = 1 + 2i + 2j + 4k. Give its inverse q⁻¹, the quaternion with q q⁻¹ = 1.
+    >>> numbers
+    {'q': (1, 2, 2, 4)}
+    >>> use_student("alice")
+    >>> alices = problem("ps-inverse")  # doctest: +ELLIPSIS
+    q = ...
+    >>> alices == variant_of("ps-inverse", "alice").numbers
+    True
+    >>> forget()
+    """
+    variant = current_variant(exercise_id)
+    print(variant.text)
+    return dict(variant.numbers)
+
+
 def in_front(exercise_id: object) -> Variant | None:
     """The variant in front of the learner when it is not the notebook's own (``another``
     or :func:`use_student` put it there); ``None`` otherwise, and for an exercise without

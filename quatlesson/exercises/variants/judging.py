@@ -204,11 +204,16 @@ def numbers_text(numbers: Numbers) -> str:
     --------
     >>> numbers_text({"q": (1, 2, 2, 4), "t": 1 / 3})
     'q = (1, 2, 2, 4); t = 1/3'
+    >>> numbers_text({"axes": ((1, 0, 0), (0, 1, 0)), "degrees": (90, -90)})
+    'axes = (1, 0, 0), (0, 1, 0); degrees = (90, -90)'
     """
     parts = []
     for name, value in numbers.items():
-        shown = point_text(value) if isinstance(value, (tuple, list)) else point_text([value])[1:-1]
         if isinstance(value, (tuple, list)) and value and isinstance(value[0], (tuple, list)):
             shown = ", ".join(point_text(item) for item in value)
+        elif isinstance(value, (tuple, list)):
+            shown = point_text(value)
+        else:
+            shown = point_text([value])[1:-1]
         parts.append(f"{name} = {shown}")
     return "; ".join(parts)
