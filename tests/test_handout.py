@@ -21,6 +21,7 @@ from pathlib import Path
 import nbformat
 import pytest
 from fresh_venv import fresh_venv
+from test_make_lab import make_environment
 
 from quatlesson.course.editions import read_course, write_student_edition
 
@@ -151,7 +152,12 @@ def test_its_makefile_has_lab_and_test_only(unpacked):
         "-e '.[test,slides,lecture]'", "-e '.[check]'"
     )  # only the notebooks' packages and the tests': no slide, lecture or browser tools
     dry_run = subprocess.run(
-        ["make", "-n", "test"], cwd=unpacked, capture_output=True, text=True, check=True
+        ["make", "-n", "test"],
+        cwd=unpacked,
+        env=make_environment(),  # a student's make: not make test's own (MAKELEVEL, -w)
+        capture_output=True,
+        text=True,
+        check=True,
     )
     # learn/, the student's own notebooks, made (never overwritten) before the tests run.
     assert dry_run.stdout.splitlines()[-2:] == [
@@ -311,13 +317,20 @@ def graded_solutions() -> dict[str, str]:
 
 
 def right_answers() -> dict[str, object]:
-    """Each graded exercise's right answer, computed by running the teacher's solution."""
+    """Each graded exercise's right answer, computed by running the teacher's solution.
+
+    The solutions compute from ``numbers`` (a cell above each answer cell runs
+    ``numbers = problem(id)``): run alone, each gets the fixed variant's numbers first.
+    """
+    from quatlesson.exercises.variants import variant_of
+
     notebook = nbformat.read(ROOT / "notebooks" / f"{GRADED}.ipynb", as_version=4)
     imports = next(cell.source for cell in notebook.cells if cell.cell_type == "code")
     answers = {}
     for exercise, code in graded_solutions().items():
         scope: dict = {}
         exec(imports.replace("%matplotlib inline", ""), scope)  # noqa: S102 (the teacher's)
+        scope["numbers"] = dict(variant_of(exercise, None).numbers)
         exec(code, scope)  # noqa: S102
         answers[exercise] = scope["answer"]
     return answers
