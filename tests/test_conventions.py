@@ -40,12 +40,34 @@ def test_the_scipy_conversions_the_box_writes_are_right(seed):
 
 def test_the_box_names_jpl_as_ij_equals_minus_k_and_passive_as_the_inverse():
     box = conventions_box()
-    assert "JPL" in box and "$ij = -k$" in box and "$q^*$" in box
+    assert "JPL" in box and "$ij = -k$" in box and "$q^*\\,p\\,q$" in box
     assert "some graphics books" not in box
-    # The box's claim: JPL's product is Hamilton's with the factors swapped, so ij = -k there.
+    # The box as corrected: a JPL quaternion has the same four numbers, never conjugated.
+    flat = " ".join(box.split())
+    assert "same four numbers" in flat and "*do not conjugate* a JPL quaternion" in flat
+    assert "The two flips cancel" in flat
+    # Its claim: JPL's product is Hamilton's with the factors swapped, so ij = -k there.
     i, j, k = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0), Quaternion(0, 0, 0, 1)
-    assert j * i == -k
-    # A passive rotation by q turns the frame; the point's coordinates change by q*.
+
+    def jpl(a: Quaternion, b: Quaternion) -> Quaternion:
+        return b * a
+
+    assert jpl(i, j) == -k
+    # The two flips cancel: JPL's q takes world coordinates to the body's with its own
+    # product, q ⊗ v ⊗ q*; ours takes the body's to the world's, q v q*. Same four numbers.
+    q = Quaternion(*np.random.default_rng(0).normal(size=4)).normalized()
+    body = (0.3, -1.2, 2.0)
+    world = q.rotate(body)
+    v_world = Quaternion(0, *world)
+    back = jpl(jpl(q, v_world), q.conjugate())
+    assert np.allclose((back.x, back.y, back.z), body)
+    # And its kinematics: q̇ = ½ q ω here is ½ ω ⊗ q there, the same product.
+    omega = Quaternion(0, 0.1, -0.4, 0.7)
+    there, here = jpl(omega, q), q * omega
+    assert np.allclose((there.w, there.x, there.y, there.z), (here.w, here.x, here.y, here.z))
+    # A passive rotation by q turns the frame; the point's coordinates change by q* p q.
     q = Quaternion.from_axis_angle((0, 0, 1), 30, degrees=True)
     frame_x = q.rotate((1, 0, 0))
-    assert np.allclose(q.conjugate().rotate(frame_x), (1, 0, 0))
+    p = Quaternion(0, *frame_x)
+    in_turned_axes = q.conjugate() * p * q
+    assert np.allclose((in_turned_axes.x, in_turned_axes.y, in_turned_axes.z), (1, 0, 0))
