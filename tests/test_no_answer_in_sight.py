@@ -349,6 +349,10 @@ NOT_THE_ANSWER: dict[tuple[str, str, str], str] = {
     ("read-third-turn", "((0.577, 0.577, 0.577), 120.0)", "04_composing_rotations.ipynb"): (
         "the composition widget's first frame: q1 q2 read as an axis and an angle"
     ),
+    ("read-minus-q", "((1.0, 0.0, 0.0), 90)", "04_composing_rotations.ipynb"): (
+        "the composition widget's first frame, 'The F turned 90° about (1.00, 0.00, 0.00)', "
+        "04's running example; 05 asks to read the axis and angle of a -q"
+    ),
     **{
         ("alt-euler-to-quaternion", "'0.5 + 0.5i + 0.5j + 0.5k'", notebook): THIRD_TURN
         for notebook in (
