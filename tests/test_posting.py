@@ -136,13 +136,43 @@ def test_the_posted_decks_show_no_solution(student, lines, tmp_path):
     assert scan_folder(tmp_path / "slides", lines) == []
 
 
+def library_lines(student: Path) -> set[str]:
+    """Lines the course's package and tests write themselves, whitespace collapsed.
+
+    The hand-out ships the package and its tests as the teacher's tree has them, but for the
+    checker modules of graded notebooks and their variant judges, which it replaces: a
+    line of the library (``v = q.vector`` in ``to_axis_angle``, ``answer = q`` in a
+    checker) is not a solution's, even when a worked solution writes it too.
+    """
+    from quatlesson.course import handing_out
+
+    by_notebook = handing_out.exercises_of(student)
+    graded = handing_out.graded_notebooks(list(by_notebook))
+    ids = {exercise for name in graded for exercise in by_notebook[name]}
+    replaced = {module.replace(".", "/") + ".py" for module in handing_out.modules_to_replace(ids)}
+    replaced |= {
+        handing_out.VARIANT_JUDGES[module]
+        for module in handing_out.modules_to_replace(ids)
+        if module in handing_out.VARIANT_JUDGES
+    }
+    sources = [*sorted((ROOT / "quatlesson").rglob("*.py")), *sorted((ROOT / "tests").glob("*.py"))]
+    return {
+        squash(line)
+        for path in sources
+        if path.relative_to(ROOT).as_posix() not in replaced
+        for line in path.read_text(encoding="utf-8").splitlines()
+    }
+
+
 def test_the_handout_carries_no_solution(student, lines, tmp_path):
     archive = make_handout.make_handout(student, tmp_path / "handout")
+    solutions_own = lines - library_lines(student)
+    assert len(solutions_own) > len(lines) / 2  # the scan still looks for most of them
     with zipfile.ZipFile(archive) as packed:
         found = [
             problem
             for name in packed.namelist()
-            for problem in scan_file(name, packed.read(name), lines)
+            for problem in scan_file(name, packed.read(name), solutions_own)
         ]
     assert found == []
 
