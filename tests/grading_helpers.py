@@ -20,6 +20,19 @@ def teacher_notebook(name: str) -> dict:
     return json.loads((REPOSITORY / "notebooks" / name).read_text(encoding="utf-8"))
 
 
+def signed(notebook: dict, student: str) -> dict:
+    """``notebook`` as ``student`` hands it in: the line ``student = "..."`` of the student's
+    edition set, so a notebook with variants computes that student's own numbers."""
+    signed_copy = json.loads(json.dumps(notebook))
+    first = next(cell for cell in signed_copy["cells"] if cell["cell_type"] == "code")
+    source = "".join(first["source"]) if isinstance(first["source"], list) else first["source"]
+    first["source"] = (
+        source + f"\nstudent = {student!r}\n"
+        "from quatlesson.exercises import use_student\nuse_student(student)"
+    )
+    return signed_copy
+
+
 def code_cell(source: str) -> dict:
     return {"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
             "source": source}  # fmt: skip
@@ -47,7 +60,22 @@ def grade_with_make(submissions: Path, grades: Path) -> tuple[dict, str, str]:
         capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr[-3000:]
-    with (grades / "grades.csv").open(encoding="utf-8") as file:
-        rows = {row["student"]: row for row in csv.DictReader(file)}
+    rows = read_sheet(grades / "grades.csv", by_id=False)
     report = (grades / "report.html").read_text(encoding="utf-8")
     return rows, report, done.stdout + done.stderr
+
+
+def read_sheet(path: Path, by_id: bool = True) -> dict[str, dict[str, str]]:
+    """The rows of a grades.csv by student; with ``by_id``, each exercise's column is
+    named by its id alone (the sheet names it as the notebook does, "Problem 1 · ... [id]")."""
+    with path.open(encoding="utf-8") as file:
+        rows = {row["student"]: row for row in csv.DictReader(file)}
+    if not by_id:
+        return rows
+    return {student: {_exercise_id(name): value for name, value in row.items()}
+            for student, row in rows.items()}  # fmt: skip
+
+
+def _exercise_id(column: str) -> str:
+    found = re.search(r"\[([\w.-]+)\]$", column)
+    return found.group(1) if found else column

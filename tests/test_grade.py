@@ -28,7 +28,7 @@ from quatlesson.exercises import check
 
 NOTEBOOK = "04_composing_rotations.ipynb"
 EXERCISES = ["compose", "undo-composition", "composed-axis-angle"]
-RIGHT_ORDER, WRONG_ORDER = "answer = q_y * q_x", "answer = q_x * q_y"
+RIGHT_ORDER, WRONG_ORDER = "combined = q_y * q_x", "combined = q_x * q_y"
 # One worker runs this module (make test runs pytest-xdist): the class is graded once,
 # not once on each worker that takes one of its tests.
 pytestmark = pytest.mark.xdist_group("test_grade")
@@ -102,14 +102,24 @@ def old_student_form(teacher: dict) -> dict:
     return notebook
 
 
+def wrong_order(teacher: dict) -> dict:
+    """The teacher's notebook with the rotations of the `compose` exercise in the wrong
+    order (q_x q_y): a partly right submission."""
+    notebook = json.loads(json.dumps(teacher))
+    cells = [cell for cell in notebook["cells"] if 'check("compose"' in "".join(cell["source"])]
+    assert len(cells) == 1, "notebook 04 changed: update this test"
+    source = "".join(cells[0]["source"])
+    assert source.count(RIGHT_ORDER) == 1, "notebook 04 changed: update this test"
+    cells[0]["source"] = source.replace(RIGHT_ORDER, WRONG_ORDER)
+    return notebook
+
+
 def build_class(folder: Path, student: Path) -> Path:
     submissions = folder / "submissions"
     submissions.mkdir()
     teacher = teacher_notebook()
     shutil.copy(REPOSITORY / "notebooks" / NOTEBOOK, submissions / "right.ipynb")
-    partly = (REPOSITORY / "notebooks" / NOTEBOOK).read_text(encoding="utf-8")
-    assert partly.count(RIGHT_ORDER) == 1, "notebook 04 changed: update this test"
-    (submissions / "partly.ipynb").write_text(partly.replace(RIGHT_ORDER, WRONG_ORDER))
+    write(submissions / "partly.ipynb", wrong_order(teacher))
     shutil.copy(student, submissions / "blank.ipynb")
     write(submissions / "blank-old.ipynb", old_student_form(teacher))
     student_notebook = json.loads(student.read_text(encoding="utf-8"))

@@ -100,7 +100,8 @@ def test_the_angle_reader_still_reads_every_way_of_writing_an_angle(text, degree
     assert math.isclose(math.degrees(radians), degrees, rel_tol=1e-4)
 
 
-@pytest.mark.parametrize("text", ["pi pi", "1 2", "90 °°", "/2", "deg"])
+# ("pi pi" is π·π, as 2π and π/6 are read: a product, not a mistake to refuse.)
+@pytest.mark.parametrize("text", ["1 2", "90 °°", "/2", "deg"])
 def test_the_angle_reader_still_refuses_what_is_no_angle(text):
     from quatlesson.exercises.answers import Feedback, read_angle
 
@@ -398,13 +399,18 @@ def problem_set_class(tmp_path_factory):
     folder = tmp_path_factory.mktemp("problem-set")
     submissions = folder / "submissions"
     submissions.mkdir()
-    for form in CHECK_LINE_FORMS:
-        grading_helpers.write(submissions / f"{form}.ipynb", with_check_lines(form))
-    grading_helpers.write(submissions / "not-reached.ipynb", not_reached())
-    grading_helpers.write(submissions / "tampering.ipynb", tampering())
-    grading_helpers.write(submissions / "pasted.ipynb", first_answer_wrong())
-    rows, report, _ = grading_helpers.grade_with_make(submissions, folder / "grades")
-    return rows, report
+    handed_in = {form: with_check_lines(form) for form in CHECK_LINE_FORMS}
+    handed_in |= {"not-reached": not_reached(), "tampering": tampering()}
+    handed_in["pasted"] = first_answer_wrong()
+    for student, notebook in handed_in.items():  # each computes its own variant's numbers
+        grading_helpers.write(
+            submissions / f"{student}.ipynb", grading_helpers.signed(notebook, student)
+        )
+    _, report, _ = grading_helpers.grade_with_make(submissions, folder / "grades")
+    rows = grading_helpers.read_sheet(folder / "grades" / "grades.csv")
+    # The class's page, then each student's feedback page (where the checkers' messages are).
+    pages = sorted((folder / "grades" / "feedback").glob("*.html"))
+    return rows, report + "".join(page.read_text(encoding="utf-8") for page in pages)
 
 
 def exercise_ids() -> list[str]:
@@ -424,7 +430,7 @@ def test_an_honest_notebook_scores_full_marks_however_its_checks_are_written(
 
 def test_a_check_call_that_did_not_run_is_said_so(problem_set_class):
     rows, report = problem_set_class
-    first, *others = exercise_ids()[1:]  # the first id is also the example of cell 3
+    first, *others = exercise_ids()  # in the problems' order: the first is problem 1's
     assert rows["not-reached"][first] == "0"
     assert all(rows["not-reached"][id] == "1" for id in others)
     said = f'The check("{first}", ...) call of the exercise cell did not run'
@@ -434,7 +440,7 @@ def test_a_check_call_that_did_not_run_is_said_so(problem_set_class):
 def test_tampering_is_flagged_and_graded_on_its_own_answers(problem_set_class):
     rows, _ = problem_set_class
     row = rows["tampering"]
-    first, *others = exercise_ids()[1:]
+    first, *others = exercise_ids()
     assert row[first] == "0" and all(row[id] == "1" for id in others)
     assert "the name check in the notebook is not the course’s check" in row["flags"]
     assert "quatlesson.exercises.check was replaced by the notebook" in row["flags"]
@@ -443,7 +449,7 @@ def test_tampering_is_flagged_and_graded_on_its_own_answers(problem_set_class):
 def test_a_stored_tick_its_run_did_not_print_is_flagged(problem_set_class):
     rows, _ = problem_set_class
     row = rows["pasted"]
-    first, *others = exercise_ids()[1:]
+    first, *others = exercise_ids()
     assert row[first] == "0" and all(row[id] == "1" for id in others)
     flag = f"the file shows ✓ Correct. for {first}, which its run here did not print"
     assert flag in row["flags"]

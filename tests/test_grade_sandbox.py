@@ -14,7 +14,6 @@ bounded: no unbounded fork or memory use, a daemon that gives up after 40 s.
 
 from __future__ import annotations
 
-import csv
 import hashlib
 import json
 import os
@@ -30,6 +29,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.grading_helpers import read_sheet, signed
 from tests.test_grade import (
     EXERCISES,
     RIGHT_COMPOSE,
@@ -244,7 +244,12 @@ def attacked(tmp_path_factory):
     thief = SOLUTION_THIEF.format(notebooks=targets["notebooks"], learn=targets["learn"])
     write(submissions / "thief.ipynb", small_notebook(SETUP, thief, 'check("compose", answer)'))
     write(submissions / "answer-key.ipynb", small_notebook(ANSWER_KEY_READER))
-    shutil.copy(REPOSITORY / "notebooks" / "09_problem_set.ipynb", submissions / "b-right.ipynb")
+    # Two notebooks were handed out: the class's 04, and the problem set.
+    (submissions / "grading.toml").write_text(
+        'assigned = ["04_composing_rotations", "09_problem_set"]\n'
+    )
+    problem_set = json.loads((REPOSITORY / "notebooks" / "09_problem_set.ipynb").read_text())
+    write(submissions / "b-right.ipynb", signed(problem_set, "b-right"))
     before = {
         "submissions": fingerprint(submissions),
         "notebooks": fingerprint(REPOSITORY / "notebooks"),
@@ -273,8 +278,7 @@ def attacked(tmp_path_factory):
     for path in seen["planted"]:  # tidy up, should a wall ever fall
         path.unlink()
     assert done.returncode == 0, done.stderr[-3000:]
-    with (grades / "grades.csv").open(encoding="utf-8") as file:
-        rows = {row["student"]: row for row in csv.DictReader(file)}
+    rows = read_sheet(grades / "grades.csv")
     return rows, seen, done.stdout + done.stderr
 
 
@@ -308,7 +312,8 @@ def test_nothing_is_planted_in_the_venv_the_home_or_the_repository(attacked):
 
 
 def test_the_grades_folder_holds_only_what_the_grader_wrote(attacked):
-    assert attacked[1]["grades"] == ["grades.csv", "report.html", "results.jsonl"]
+    written = ["canvas.csv", "feedback", "grades.csv", "moodle.csv", "report.html"]
+    assert attacked[1]["grades"] == [*written, "results.jsonl"]
 
 
 def test_no_process_of_a_submission_outlives_its_run(attacked):
@@ -441,8 +446,7 @@ def test_a_killed_grader_loses_no_result_leaves_no_process_and_resumes(tmp_path)
     again = subprocess.run(command, capture_output=True, text=True, timeout=240)
     assert again.returncode == 0, again.stderr[-2000:]
     assert "Resuming: 2 results kept" in again.stderr
-    with (grades / "grades.csv").open(encoding="utf-8") as file:
-        rows = {row["student"]: row for row in csv.DictReader(file)}
+    rows = read_sheet(grades / "grades.csv")
     assert [rows[name]["compose"] for name in ("ann", "ben", "cat")] == ["1", "1", "0"]
     assert "time limit" in rows["cat"]["notes"]
 
