@@ -281,8 +281,7 @@ VARIANT_JUDGES = {
 
 #: What the students get instead of a module of variant judges of graded exercises.
 VARIANT_JUDGES_LEFT_OUT = (
-    '"""Left out of this copy: its exercises are graded homework here, judged by your '
-    'teacher."""\n'
+    '"""Left out of this copy: its exercises are graded homework here, judged by your teacher."""\n'
 )
 
 
