@@ -18,6 +18,7 @@ import argparse
 import json
 import random
 import re
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -27,6 +28,11 @@ from quatlesson.course.grade_kernel import Limits
 from quatlesson.course.grade_report import by_student, total
 from quatlesson.course.grade_submissions import REPOSITORY_NOTEBOOKS, find_submissions
 from quatlesson.course.grade_submissions import teacher_exercises as expected_exercises
+
+# The tests' helper that signs a notebook with its student's name (the repository's root
+# is not on the path of a script run from benchmarks/).
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from tests.grading_helpers import signed  # noqa: E402
 
 SOLUTION = re.compile(r"### BEGIN SOLUTION\n.*?### END SOLUTION\n", re.DOTALL)
 
@@ -60,7 +66,9 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as folder:
         for number in range(options.students):
             path = Path(folder) / f"student{number:02d}.ipynb"
-            path.write_text(json.dumps(varied_copy(teacher, chance)), encoding="utf-8")
+            # Signed by its student: a notebook with variants computes their own numbers.
+            copy = signed(varied_copy(teacher, chance), path.stem)
+            path.write_text(json.dumps(copy), encoding="utf-8")
         expected = expected_exercises(REPOSITORY_NOTEBOOKS)
         started = time.perf_counter()
         sandboxed = not options.unsafe_no_sandbox
