@@ -227,8 +227,18 @@ def use_student(student: object) -> None:
     >>> forget()
     """
     student = student_of(student)
+    if student is None:
+        print(NO_STUDENT_YET)
     for exercise_id in generators():
         _current[exercise_id] = variant_of(exercise_id, student)
+
+
+#: What the first cell says while its ``student = None`` line is not filled in.
+NO_STUDENT_YET = (
+    "student = None: these are the course's example numbers, not yours. Write your name or "
+    "id there as your teacher knows it (the name of the notebook you hand in), e.g. "
+    'student = "alice", and run the notebook again: you are graded on your own numbers.'
+)
 
 
 def forget() -> None:
