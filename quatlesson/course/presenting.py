@@ -24,7 +24,8 @@ nothing in ``notebooks/`` is touched):
   the screen (:data:`CODE_STYLES`);
 - a step (a fragment) is a sub-slide of its own, and a code cell that would make its slide
   taller than the screen (:func:`estimated_lines`) starts one;
-- a markdown cell taller than the screen is cut in two at a paragraph break;
+- a markdown cell taller than the screen is cut at paragraph breaks, or between a list's
+  items, until each part fits;
 - an error shows its last line only (``%xmode Minimal`` in the set-up cell), as the
   stored notebooks do: a lecture's slide has no room for a traceback.
 
@@ -296,26 +297,64 @@ def split_point(text: str) -> int | None:
     return min(breaks, key=lambda end: abs(len(text) / 2 - end)) if breaks else None
 
 
-def split_long_markdown(notebook: dict) -> int:
-    """Cut each markdown cell taller than a slide in two, the second half a sub-slide.
+def item_split_point(text: str) -> int | None:
+    """Where to cut a long markdown list with no paragraph break: before the top-level item
+    nearest its middle (never inside a ``$$`` formula or a code block); None if none.
 
-    Returns how many cells were cut. The second half's id is the first's, with ``-2``.
+    Example
+    -------
+    >>> item_split_point("## Summary\\n\\n- One.\\n- Two.\\n- Three.")
+    19
+    """
+    starts = [
+        end
+        for end in range(1, len(text))
+        if text.startswith("\n- ", end - 1)
+        and text[:end].strip()
+        and not text[:end].rstrip().splitlines()[-1].startswith("#")
+        and text[:end].count("$$") % 2 == 0
+        and text[:end].count("```") % 2 == 0
+    ]
+    return min(starts, key=lambda end: abs(len(text) / 2 - end)) if starts else None
+
+
+def markdown_parts(cell: dict) -> list[dict]:
+    """A markdown cell cut until each part fits a slide (:func:`estimated_lines`), or cannot
+    be cut: at a paragraph break (:func:`split_point`), else between a list's items
+    (:func:`item_split_point`), never after a heading alone. Each part after the first starts
+    a sub-slide. Other cells: themselves."""
+    if cell.get("cell_type") != "markdown" or estimated_lines(cell) <= LINES_ON_A_SLIDE:
+        return [cell]
+    source = cell.get("source", "")
+    text = source if isinstance(source, str) else "".join(source)
+    end = split_point(text)
+    if end is not None and text[:end].strip().startswith("#") and "\n" not in text[:end].strip():
+        end = None  # a heading alone on a slide: cut the rest instead
+    if end is None:
+        end = item_split_point(text)
+    if end is None:
+        return [cell]
+    second = json.loads(json.dumps(cell))
+    cell["source"], second["source"] = text[:end].rstrip() + "\n", text[end:].lstrip("\n")
+    set_slide_type(second, "subslide")
+    return markdown_parts(cell) + markdown_parts(second)
+
+
+def split_long_markdown(notebook: dict) -> int:
+    """Cut each markdown cell taller than a slide (:func:`markdown_parts`), each part after
+    the first a sub-slide.
+
+    Returns how many cuts were made. A part's id is its cell's, with ``-2``, ``-3``... after
+    the first.
     """
     cells, cut = [], 0
     for cell in notebook.get("cells", []):
-        cells.append(cell)
-        source = cell.get("source", "")
-        text = source if isinstance(source, str) else "".join(source)
-        end = split_point(text) if cell.get("cell_type") == "markdown" else None
-        if end is None or estimated_lines(cell) <= LINES_ON_A_SLIDE:
-            continue
-        second = json.loads(json.dumps(cell))
-        cell["source"], second["source"] = text[:end].rstrip() + "\n", text[end:]
-        if "id" in cell:
-            second["id"] = f"{cell['id']}-2"
-        set_slide_type(second, "subslide")
-        cells.append(second)
-        cut += 1
+        parts = markdown_parts(cell)
+        for number, part in enumerate(parts[1:], start=2):
+            if "id" in cell:
+                part["id"] = f"{cell['id']}-{number}"
+        cells.extend(parts)
+        cut += len(parts) - 1
     notebook["cells"] = cells
     return cut
 
