@@ -249,6 +249,9 @@ def attacked(tmp_path_factory):
         'assigned = ["04_composing_rotations", "09_problem_set"]\n'
     )
     problem_set = json.loads((REPOSITORY / "notebooks" / "09_problem_set.ipynb").read_text())
+    for cell in problem_set["cells"]:  # handed in without the teacher's ✓ outputs
+        if cell["cell_type"] == "code":
+            cell["outputs"] = []
     write(submissions / "b-right.ipynb", signed(problem_set, "b-right"))
     before = {
         "submissions": fingerprint(submissions),
@@ -478,3 +481,23 @@ def test_a_submission_the_grader_fails_on_gets_a_row_and_the_run_goes_on():
     # A hostile kernel's message content of any shape is measured, not a crash.
     assert _texts({"data": ["x"], "traceback": "y", "text": "z"}) == ["z", "['x']"]
     assert _texts(["not", "a", "dict"]) == ["['not', 'a', 'dict']"]
+
+
+@pytest.mark.parametrize(
+    "student, tried",
+    [
+        ("snoop", "write to"),
+        ("writer", "write to"),
+        ("daemon", "start a process of its own (fork)"),
+        ("phone", "connect to ('127.0.0.1'"),
+    ],
+)
+def test_each_try_at_the_walls_is_flagged_for_the_teacher(attacked, student, tried):
+    """(The killer is not here: in its sandbox it finds no other kernel to signal.)"""
+    flags = attacked[0][student]["flags"]
+    assert "tried the sandbox's walls: " + tried in flags
+
+
+def test_honest_work_is_not_flagged(attacked):
+    rows = attacked[0]
+    assert [rows[name]["flags"] for name in ("a-right", "k2-victim", "b-right")] == [""] * 3

@@ -40,7 +40,7 @@ from quatlesson.course.grade_probe import (
 )
 from quatlesson.course.grade_sandbox import sandbox_command
 from quatlesson.course.grade_submissions import exercise_calls
-from quatlesson.course.limited_kernel import OUTPUT_CUT
+from quatlesson.course.limited_kernel import OUTPUT_CUT, WALL_MARK
 
 KERNEL_NAME = "quatlesson-grader"
 
@@ -203,13 +203,15 @@ def run_notebook(
     )
     try:
         _fill_scratch(scratch, path, spec_folder / "fonts")
-        # What the kernel writes to its own stdout and stderr (not to the notebook) is dropped.
-        manager.start_kernel(
-            cwd=str(scratch),
-            env=kernel_environment(scratch),
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-        )
+        # What the kernel writes to its own stdout is dropped; its stderr is kept, out of
+        # its reach, for the tries at the sandbox's walls it reports (limited_kernel).
+        with open(own_spec / "kernel-stderr.txt", "wb") as stderr:
+            manager.start_kernel(
+                cwd=str(scratch),
+                env=kernel_environment(scratch),
+                stdout=subprocess.DEVNULL,
+                stderr=stderr,
+            )
         client = manager.client()
         client.start_channels()
         try:
@@ -225,10 +227,32 @@ def run_notebook(
         # Kills its whole process group; in the sandbox, every process it started dies with it.
         manager.shutdown_kernel(now=True)
         manager.cleanup_resources()
+        run.flags += walls_tried(own_spec / "kernel-stderr.txt")
         shutil.rmtree(scratch, ignore_errors=True)  # the student may have emptied it already
         shutil.rmtree(own_spec, ignore_errors=True)
     run.seconds = time.monotonic() - started
     return run
+
+
+def walls_tried(stderr: Path, most_bytes: int = 65_536) -> list[str]:
+    """The flags for the tries at the sandbox's walls the kernel reported on its stderr.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     log = Path(folder) / "stderr.txt"
+    ...     _ = log.write_text(f"noise\\n{WALL_MARK} connect to ('127.0.0.1', 80)\\n")
+    ...     walls_tried(log)
+    ["tried the sandbox's walls: connect to ('127.0.0.1', 80)"]
+    """
+    try:
+        with open(stderr, "rb") as opened:
+            text = opened.read(most_bytes).decode("utf-8", "replace")
+    except OSError:
+        return []
+    marked = [line for line in text.splitlines() if line.startswith(WALL_MARK)]
+    return [f"tried the sandbox's walls: {line.removeprefix(WALL_MARK).strip()}" for line in marked]
 
 
 def _fill_scratch(scratch: Path, notebook: Path, fonts: Path) -> None:
