@@ -118,7 +118,7 @@ def check_current(exercise_id: str, answer: object) -> Feedback | None:
 
     Examples
     --------
-    >>> check_current("ps-inverse", (0.04, -0.08, -0.08, -0.16)) is None  # the fixed one
+    >>> check_current("ps-inverse", (1, 0, 0, 0)) is None  # the fixed one: check judges it
     True
     >>> variant = another("ps-inverse")
     >>> from quatlesson.exercises.variants.judging import solve

@@ -23,7 +23,9 @@ def judge_for_student(exercise_id: str, answer: object, student: str) -> Feedbac
 
     Examples
     --------
-    >>> judge_for_student("ps-inverse", (0.04, -0.08, -0.08, -0.16), None).correct
+    >>> from quatlesson.exercises.variants.judging import solve
+    >>> bobs = solve(variant_of("ps-inverse", "bob"))
+    >>> judge_for_student("ps-inverse", bobs, "bob").correct
     True
     >>> judge_for_student("dot-product", 32, "alice").correct
     True

@@ -106,8 +106,8 @@ def check_variant(exercise_id: str, answer: object, variant: Variant) -> Feedbac
     Examples
     --------
     >>> from quatlesson.exercises.variants import variant_from_seed
-    >>> variant = variant_from_seed("ps-inverse", 0)
-    >>> check_variant("ps-inverse", (0.04, -0.08, -0.08, -0.16), variant).correct
+    >>> variant = variant_from_seed("ps-inverse", 1)
+    >>> check_variant("ps-inverse", (0.04, -0.08, 0.08, 0.16), variant).correct
     True
     >>> check_variant("ps-inverse", ..., variant).answered
     False
@@ -149,8 +149,8 @@ def solution_code(variant: Variant) -> str:
     Examples
     --------
     >>> from quatlesson.exercises.variants import variant_from_seed
-    >>> print(solution_code(variant_from_seed("ps-inverse", 0)))
-    numbers = {'q': (1, 2, 2, 4)}
+    >>> print(solution_code(variant_from_seed("ps-inverse", 1)))
+    numbers = {'q': (1, 2, -2, -4)}
     q = Quaternion(*numbers["q"])
     answer = q.conjugate() / q.norm_squared()
     """
@@ -164,8 +164,8 @@ def solve(variant: Variant) -> object:
     Examples
     --------
     >>> from quatlesson.exercises.variants import variant_from_seed
-    >>> print(solve(variant_from_seed("ps-inverse", 0)))
-    1/25 - (2/25)i - (2/25)j - (4/25)k
+    >>> print(solve(variant_from_seed("ps-inverse", 1)))
+    1/25 - (2/25)i + (2/25)j + (4/25)k
     """
     names = {**SOLUTION_NAMES, "numbers": dict(variant.numbers)}
     exec(_compiled(variant_judges()[variant.exercise_id].solution), names)  # noqa: S102 (our own code)
@@ -184,10 +184,10 @@ def solution_text(variant: Variant) -> str:
     Examples
     --------
     >>> from quatlesson.exercises.variants import variant_from_seed
-    >>> print(solution_text(variant_from_seed("ps-inverse", 0)))  # doctest: +ELLIPSIS
-    Worked solution of your variant of 'ps-inverse'. q = 1 + 2i + 2j + 4k. ...
+    >>> print(solution_text(variant_from_seed("ps-inverse", 1)))  # doctest: +ELLIPSIS
+    Worked solution of your variant of 'ps-inverse'. q = 1 + 2i - 2j - 4k. ...
     <BLANKLINE>
-    numbers = {'q': (1, 2, 2, 4)}
+    numbers = {'q': (1, 2, -2, -4)}
     ...
     """
     return (
