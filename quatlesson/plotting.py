@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import PathCollection
 from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrow, Polygon
@@ -87,15 +88,34 @@ def new_figure(figsize: tuple[float, float] = (5.0, 5.0)) -> Figure:
     it gets ipympl's canvas (a widget you can display where you want) and under
     ``%matplotlib inline`` it is not printed a second time at the end of the cell.
 
+    With an Agg canvas (``%matplotlib inline``, scripts, tests) pyplot then forgets the
+    figure at once: it stays drawable and displayable, but a later cell's ``plt.subplots``
+    (whose end-of-cell flush shows every figure pyplot holds) no longer shows it again,
+    and it is freed with the view that holds it. An ipympl figure stays with pyplot, which
+    keeps its canvas widget alive.
+
     Examples
     --------
     >>> fig = new_figure((4, 3))
     >>> fig.get_size_inches().tolist()
     [4.0, 3.0]
+    >>> fig.canvas.manager is None  # pyplot does not hold it
+    True
     >>> plt.close(fig)
     """
-    with plt.ioff():
-        return plt.figure(figsize=figsize)
+    if plt.isinteractive():
+        with plt.ioff():
+            figure = plt.figure(figsize=figsize)
+    else:
+        # Already off: plt.ioff() would only unhook pyplot from IPython, and fails once
+        # the IPython shell pyplot hooked into is gone (a test's shell, a closed kernel's).
+        figure = plt.figure(figsize=figsize)
+    if type(figure.canvas) is FigureCanvasAgg:
+        # Closing a pyplot figure takes its canvas away: make one pyplot never held.
+        plt.close(figure)
+        figure = Figure(figsize=figsize)
+        FigureCanvasAgg(figure)
+    return figure
 
 
 def figure_png(figure: Figure, dpi: float = 80) -> bytes:

@@ -5,6 +5,7 @@ The frames are checked on their artists' data; the wrappers by moving their slid
 
 import cmath
 import math
+import os
 import subprocess
 import sys
 
@@ -259,3 +260,21 @@ def test_the_base_view_must_be_given_its_update_and_readout():
         FrameView().update(n=1)
     with pytest.raises(NotImplementedError):
         FrameView().readout()
+
+
+def test_frames_are_not_held_by_pyplot_and_outlive_a_gone_ipython_shell():
+    # pyplot hooks into the IPython shell that exists when it picks its backend; once that
+    # shell is cleared (a test's shell), plt.ioff() fails. new_figure must not need it,
+    # and (Agg/inline) leaves no figure in pyplot for a later plt.subplots cell to re-show.
+    code = (
+        "from IPython.core.interactiveshell import InteractiveShell\n"
+        "import matplotlib.pyplot as plt\n"
+        "InteractiveShell.instance(); plt.close(plt.figure()); InteractiveShell.clear_instance()\n"
+        "from quatlesson.widgets import plane_frame\n"
+        "from quatlesson.widgets.vectors import dot_cross_frame\n"
+        "views = [plane_frame(0), dot_cross_frame(30)]\n"
+        "print(len(plt.get_fignums()), round(float(views[1].v_arrow.end[1]), 6))\n"
+    )
+    env = {key: value for key, value in os.environ.items() if key != "MPLBACKEND"}
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert result.stdout.split() == ["0", "0.5"], result.stderr
