@@ -6,12 +6,17 @@ from __future__ import annotations
 import csv
 import json
 import re
+import shutil
 import subprocess
 from pathlib import Path
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 # Short, so an endless loop does not hold the tests up.
 GRADE_ARGS = "--cell-seconds=10 --notebook-seconds=60 --output-mb=5"
+# Where bubblewrap is missing, make grade refuses (tests/test_grade_sandbox.py checks that,
+# and its sandbox tests are skipped): the grading itself is then tested without the sandbox.
+if shutil.which("bwrap") is None:
+    GRADE_ARGS += " --unsafe-no-sandbox"
 #: A solution of the teacher's edition, between its markers.
 SOLUTION = re.compile(r"### BEGIN SOLUTION\n.*?### END SOLUTION\n", re.DOTALL)
 
