@@ -10,7 +10,9 @@ In a notebook, importing :mod:`quatlesson.plotting` calls :func:`show_with_alt_t
 from then on a figure is displayed with, besides its PNG, an HTML ``<img>`` whose ``alt``
 is its description (what JupyterLab and the exported slides show; a screen reader reads
 it), and, for a figure the course described, the description as its plain text (what
-nbval compares, so the description is tested against the numbers).
+nbval compares, so the description is tested against the numbers). A widget view is
+stored the same way, beside the widget (:func:`picture_bundle`, used by
+:class:`quatlesson.widgets.ViewBox`), so its frame shows where no kernel runs it.
 """
 
 from __future__ import annotations
@@ -106,6 +108,26 @@ def img_html(png: bytes, alt: str) -> str:
     """
     data = base64.b64encode(png).decode("ascii")
     return f'<img src="data:image/png;base64,{data}" alt="{html.escape(alt)}">'
+
+
+def picture_bundle(png: bytes, alt: str, text: str) -> dict[str, str]:
+    """A picture as a notebook output shows it: its PNG, an ``<img>`` with alt text, words.
+
+    The keys are mime types, as in a stored output's ``data``: ``image/png`` (base64),
+    ``text/html`` (:func:`img_html`, what JupyterLab shows in an untrusted notebook and a
+    static page shows) and ``text/plain`` (``text``: what the picture shows, in words).
+
+    Examples
+    --------
+    >>> bundle = picture_bundle(b"\\x89PNG", "The F.", "The F.\\nq = 1")
+    >>> sorted(bundle), bundle["image/png"], bundle["text/plain"]
+    (['image/png', 'text/html', 'text/plain'], 'iVBORw==', 'The F.\\nq = 1')
+    """
+    return {
+        "image/png": base64.b64encode(png).decode("ascii"),
+        "text/html": img_html(png, alt),
+        "text/plain": text,
+    }
 
 
 def _png_of(figure: Figure, formatter: object) -> bytes | None:

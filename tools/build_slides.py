@@ -188,10 +188,14 @@ def build_solution_page(
 
 
 def mark_live_widgets(notebook: nbformat.NotebookNode) -> int:
-    """Replace each widget view among the outputs by :data:`WIDGET_NOTE`; return how many.
+    """Replace each widget view among the outputs by its picture and :data:`WIDGET_NOTE`;
+    return how many.
 
     A static deck has no kernel, so a slider would show as nothing at all (or as its
-    ``interactive(children=...)`` text); the note says where to use it.
+    ``VBox(children=...)`` text). The course's views are stored with their first frame
+    beside the widget (:class:`quatlesson.widgets.ViewBox`: a PNG, an ``<img>`` whose alt
+    is the view's description, and the same in words): the page keeps that picture, and
+    the note under it says where to move it. An output with no picture gets the note alone.
 
     Example
     -------
@@ -199,13 +203,28 @@ def mark_live_widgets(notebook: nbformat.NotebookNode) -> int:
     >>> cell.outputs = [nbformat.v4.new_output("display_data", data={WIDGET_VIEW: {}})]
     >>> mark_live_widgets(nbformat.v4.new_notebook(cells=[cell]))
     1
+    >>> cell.outputs[0].data == {"text/html": WIDGET_NOTE}
+    True
+    >>> picture = '<img src="data:image/png;base64,iVBORw==" alt="The F.">'
+    >>> cell.outputs[0].data = {WIDGET_VIEW: {}, "text/html": picture, "text/plain": "The F."}
+    >>> mark_live_widgets(nbformat.v4.new_notebook(cells=[cell]))
+    1
+    >>> cell.outputs[0].data["text/html"] == picture + WIDGET_NOTE
+    True
     """
     marked = 0
     for cell in notebook.cells:
         for output in cell.get("outputs", []):
-            if WIDGET_VIEW in output.get("data", {}):
+            data = output.get("data", {})
+            if WIDGET_VIEW not in data:
+                continue
+            picture = _text_of(data.get("text/html", ""))
+            if "<img" not in picture:
                 output["data"] = {"text/html": WIDGET_NOTE}
-                marked += 1
+            else:
+                kept = {key: data[key] for key in (PNG, "text/plain") if key in data}
+                output["data"] = {**kept, "text/html": picture + WIDGET_NOTE}
+            marked += 1
     return marked
 
 

@@ -43,6 +43,11 @@ How to add a view (e.g. for notebook 03, in ``quatlesson/widgets/rotation.py``):
     def axis_angle_widget(angle=30):
         return interactive_view(AxisAngleView(angle), {"angle": angle_slider("θ (°)", angle)})
 
+The box :func:`interactive_view` returns is a :class:`ViewBox`: its stored output carries,
+beside the widget, the frame as a picture (PNG, ``<img>`` with the description as alt
+text, the description and readout as text), what a notebook not yet run, a static deck
+and GitHub show.
+
 In the notebook: the widget cell ``axis_angle_widget()`` gets the tag
 ``nbval-ignore-output``; next to it a plain cell prints
 ``axis_angle_frame(90).readout()`` (and may show the figure with :func:`show_figure`).
@@ -54,7 +59,9 @@ Importing this package imports matplotlib and ipywidgets (``import quatlesson`` 
 from quatlesson.widgets._frame import (
     PICTURE_DPI,
     FrameView,
+    ViewBox,
     angle_slider,
+    frame_bundle,
     integer_slider,
     interactive_view,
     number_slider,
@@ -72,8 +79,10 @@ __all__ = [
     "FrameView",
     "PlaneRotationView",
     "ProductsView",
+    "ViewBox",
     "angle_slider",
     "format_complex",
+    "frame_bundle",
     "integer_slider",
     "interactive_view",
     "number_slider",

@@ -17,6 +17,12 @@ and the readout. The picture is
 
 Either way a change redraws only what moves, on a kept background, and an Image is then
 sent as JPEG (see :mod:`quatlesson.widgets.live`): the same picture, several times faster.
+
+The box :func:`interactive_view` returns (a :class:`ViewBox`) is stored in the notebook
+with its frame as a still picture beside the widget: a PNG, an ``<img>`` whose alt text is
+the view's description, and the description and readout as plain text. A running
+notebook shows the live widget; one not yet run (untrusted), a static deck or page, or
+GitHub shows the picture instead of ``VBox(children=...)``.
 """
 
 from __future__ import annotations
@@ -29,6 +35,7 @@ import matplotlib.pyplot as plt
 from IPython.display import display
 from matplotlib.figure import Figure
 
+from quatlesson.described_figures import picture_bundle
 from quatlesson.plotting import figure_description, figure_png
 from quatlesson.widgets.live import LivePicture
 
@@ -162,6 +169,71 @@ def readout_html(text: str, description: str = "", colour: str | None = None) ->
     )
 
 
+def view_in_words(view: FrameView) -> str:
+    """What the view's frame shows, in words: its description, then its readout.
+
+    Examples
+    --------
+    >>> from quatlesson.widgets.plane import plane_frame
+    >>> view = plane_frame(90)
+    >>> view_in_words(view).splitlines() == [view.description(), *view.readout().splitlines()]
+    True
+    >>> view.close()
+    """
+    return "\n".join(part for part in (view.description(), view.readout()) if part)
+
+
+def frame_bundle(view: FrameView) -> dict[str, str]:
+    """The view's frame, as it is now, as a still output: PNG, ``<img>`` with alt, words.
+
+    The PNG is drawn with Agg under any backend (ipympl too), at :data:`PICTURE_DPI`. A
+    view without a figure gets only its words, as ``text/plain``.
+
+    Examples
+    --------
+    >>> from quatlesson.widgets.plane import plane_frame
+    >>> view = plane_frame(90)
+    >>> bundle = frame_bundle(view)
+    >>> sorted(bundle)
+    ['image/png', 'text/html', 'text/plain']
+    >>> bundle["text/plain"] == view_in_words(view)
+    True
+    >>> view.close()
+    """
+    words = view_in_words(view)
+    if view.figure is None:
+        return {"text/plain": words}
+    png = figure_png(view.figure, dpi=PICTURE_DPI)
+    return picture_bundle(png, view.description(), words)
+
+
+class ViewBox(widgets.VBox):
+    """The box of a widget view (made by :func:`interactive_view`): a VBox whose output
+    also carries the view's frame as a still picture (:func:`frame_bundle`).
+
+    Its children and ``box.view`` are those of a plain VBox. Where the widget can be
+    drawn (a running notebook) JupyterLab shows the widget, which it prefers; elsewhere
+    (an untrusted notebook, a static page, GitHub) the picture and its alt text.
+
+    Examples
+    --------
+    >>> from quatlesson.widgets.plane import plane_widget
+    >>> box = plane_widget(90)
+    >>> bundle = box._repr_mimebundle_()
+    >>> sorted(bundle)  # doctest: +NORMALIZE_WHITESPACE
+    ['application/vnd.jupyter.widget-view+json', 'image/png', 'text/html', 'text/plain']
+    >>> bundle["text/plain"] == view_in_words(box.view)
+    True
+    >>> box.view.close()
+    """
+
+    view: FrameView
+
+    def _repr_mimebundle_(self, **kwargs: object) -> dict:
+        bundle = super()._repr_mimebundle_(**kwargs)
+        return {**bundle, **frame_bundle(self.view)}
+
+
 def interactive_view(
     view: FrameView,
     controls: Mapping[str, widgets.ValueWidget],
@@ -185,8 +257,9 @@ def interactive_view(
 
     Returns
     -------
-    ipywidgets.VBox
-        Display it (as a cell's last expression). ``box.view`` is the view.
+    ViewBox
+        A VBox: display it (as a cell's last expression). ``box.view`` is the view. Its
+        output carries the frame shown when it is displayed as a still picture too.
 
     Notes
     -----
@@ -225,7 +298,7 @@ def interactive_view(
 
     for control in controls.values():
         control.observe(refresh, names="value")
-    box = widgets.VBox(children)
+    box = ViewBox(children)
     box.view = view
     return box
 

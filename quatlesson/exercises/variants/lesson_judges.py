@@ -1,0 +1,823 @@
+"""The judges of the lesson notebooks' variants (01, 02, 03 and 05): each computes, from a
+variant's numbers, the right answer and the answers of the same named mistakes as the
+notebook's own checker (which judges the fixed variant, seed 0), each slip computed the
+way a student makes it. An answer key: it stays with the teacher and the grader.
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from quatlesson.exercises.answers import (
+    close,
+    close_point,
+    looks_like_quaternion,
+    mistake,
+    pure_quaternion_note,
+    read_point2d,
+    read_quaternion,
+    read_vector3,
+    rotation_verdict,
+    same_up_to_sign,
+    verdict,
+)
+from quatlesson.exercises.basics import DEGREES_AS_RADIANS
+from quatlesson.exercises.feedback import Feedback
+from quatlesson.exercises.reading import _reading_mistakes, judge_read_identity, judge_reading
+from quatlesson.exercises.rotating import Mistake, named_mistakes
+from quatlesson.exercises.variants.judging import VariantJudge, per_variant, register_judge
+from quatlesson.exercises.variants.lessons import PART_NAMES, turn_text
+from quatlesson.exercises.variants.seeds import Numbers, axis_name, number_text, point_text
+from quatlesson.quaternion import Quaternion, i, j, k
+
+
+def _slips_of(mistakes: list[Mistake]) -> list[tuple[object, str]]:
+    return [(value, looks_like) for value, looks_like, _ in mistakes]
+
+
+def _register(
+    exercise_id: str,
+    judge: Callable[[object, Numbers], Feedback],
+    right: Callable[[Numbers], object],
+    slips: Callable[[Numbers], list[tuple[object, str]]],
+    solution: str,
+) -> None:
+    register_judge(VariantJudge(exercise_id, judge, right, slips, solution))
+
+
+def _turn(axis: object, degrees: float) -> Quaternion:
+    return Quaternion.from_axis_angle(axis, degrees, degrees=True)
+
+
+def _raw_turn(axis: object, half_angle: float) -> Quaternion:
+    """``cos(h) + sin(h)(axis)`` with the axis used exactly as given (a slip may leave it
+    unnormalised, or pass degrees, or the full angle, as ``h``)."""
+    return Quaternion(math.cos(half_angle), *(math.sin(half_angle) * np.asarray(axis, float)))
+
+
+# ----- rotate-2d ------------------------------------------------------------------------------
+
+
+@per_variant
+def rotate_2d_mistakes(numbers: Numbers) -> list[Mistake]:
+    z, degrees = complex(*numbers["point"]), numbers["degrees"]
+    theta = math.radians(degrees)
+    return [
+        (z * cmath.exp(-1j * theta), "a rotation the wrong way (clockwise)",
+         "A positive angle turns counterclockwise, from the x axis towards the y axis. "
+         "Check the sign of the angle in e^(iθ)."),
+        (z * cmath.exp(1j * degrees), f"{degrees} used as radians", DEGREES_AS_RADIANS),
+        (z, "the point not rotated at all", "Multiply it by e^(iθ) to turn it."),
+        (-z, "a half turn (180°)", "Multiplying by i once is a quarter turn; by i² = -1 is two."),
+        (complex(z.imag, z.real), "x and y swapped",
+         "Swapping the coordinates is a reflection in the line y = x, not a rotation. "
+         "Multiply the complex number by e^(iθ) instead."),
+    ]  # fmt: skip
+
+
+def right_rotate_2d(numbers: Numbers) -> complex:
+    return complex(*numbers["point"]) * cmath.exp(1j * math.radians(numbers["degrees"]))
+
+
+def judge_rotate_2d(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the point of the plane turned by ``z e^{iθ}``.
+
+    Examples
+    --------
+    >>> judge_rotate_2d((-2, 1), {"point": (1, 2), "degrees": 90}).correct
+    True
+    """
+    z = read_point2d(answer)
+    if isinstance(z, Feedback):
+        return z
+    right = right_rotate_2d(numbers)
+    return verdict(
+        z,
+        right,
+        f"{point_text(numbers['point'])} as a complex number times e^(i·{numbers['degrees']}°) "
+        f"is the point ({number_text(right.real)}, {number_text(right.imag)}).",
+        named_mistakes(rotate_2d_mistakes(numbers)),
+        "Not the rotated point. Write the point as x + yi, multiply by e^(iθ) with θ in "
+        "radians, and read the point off as (real part, imaginary part).",
+    )
+
+
+_register(
+    "rotate-2d",
+    judge_rotate_2d,
+    right_rotate_2d,
+    lambda numbers: _slips_of(rotate_2d_mistakes(numbers)),
+    'point = complex(*numbers["point"])\n'
+    'answer = point * cmath.exp(1j * math.radians(numbers["degrees"]))\n',
+)
+
+
+# ----- turn-by-45 -----------------------------------------------------------------------------
+
+
+def _unnormalised_turn(degrees: int) -> tuple[complex, str, str]:
+    """The turn's direction written with whole numbers and √3 (1 + i for 45°), its text and
+    its length."""
+    cos, sin = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    if degrees % 45 == 0:
+        z, length = complex(round(cos * 2**0.5), round(sin * 2**0.5)), "√2"
+        parts = (number_text(z.real), number_text(z.imag))
+    else:
+        z, length = 2 * complex(cos, sin), "2"
+        parts = tuple("√3" * (abs(abs(c) - 3**0.5) < 1e-9) or "1" for c in (z.real, z.imag))
+        parts = tuple(("-" if c < 0 else "") + p for c, p in zip((z.real, z.imag), parts))
+    imaginary = parts[1].lstrip("-")
+    sign = "-" if z.imag < 0 else "+"
+    text = f"{parts[0]} {sign} {'' if imaginary == '1' else imaginary}i"
+    return z, text, length
+
+
+@per_variant
+def turn_mistakes(numbers: Numbers) -> list[Mistake]:
+    degrees = numbers["degrees"]
+    theta = math.radians(degrees)
+    direction, text, length = _unnormalised_turn(degrees)
+    return [
+        (direction, f"{text}: the right direction, but its length is {length}",
+         "Multiplying by a complex number of length r turns by its angle and also "
+         f"stretches every point by r. A pure turn needs length 1: divide by |{text}|."),
+        (cmath.exp(1j * degrees), f"{degrees} used as radians",
+         f"cmath.exp(1j * θ) takes θ in radians. Convert first with math.radians({degrees})."),
+        (cmath.exp(-1j * theta), "the turn clockwise",
+         "A positive angle turns counterclockwise: e^(+iθ)."),
+        (cmath.exp(1j * theta / 2), f"half the angle ({number_text(degrees / 2)}°)",
+         "In the plane, multiplying by e^(iθ) once turns by the whole θ. (Quaternions "
+         "use half angles, because q appears twice in q p q*: that comes in notebook 03.)"),
+        (1j, "a quarter turn (90°)", f"i turns by 90°; this asks for {degrees}°."),
+    ]  # fmt: skip
+
+
+def right_turn(numbers: Numbers) -> complex:
+    return cmath.exp(1j * math.radians(numbers["degrees"]))
+
+
+def judge_turn(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the complex number of a turn by ``degrees``: ``e^{iθ}``.
+
+    Examples
+    --------
+    >>> judge_turn(0.5 + 0.866j, {"degrees": 60}).correct
+    True
+    """
+    z = read_point2d(answer)
+    if isinstance(z, Feedback):
+        return z
+    degrees = numbers["degrees"]
+    return verdict(
+        z,
+        right_turn(numbers),
+        f"e^(i·{degrees}°) = cos {degrees}° + i sin {degrees}°: length 1, angle {degrees}°.",
+        named_mistakes(turn_mistakes(numbers)),
+        "Not this turn. The number that turns by θ is e^(iθ) = cos θ + i sin θ, with θ in radians.",
+    )
+
+
+_register(
+    "turn-by-45",
+    judge_turn,
+    right_turn,
+    lambda numbers: _slips_of(turn_mistakes(numbers)),
+    'theta = math.radians(numbers["degrees"])\nanswer = math.cos(theta) + 1j * math.sin(theta)\n',
+)
+
+
+# ----- undo-quarter-turn ----------------------------------------------------------------------
+
+
+@per_variant
+def undo_mistakes(numbers: Numbers) -> list[Mistake]:
+    degrees = numbers["degrees"]
+    turn = 1j if degrees == 90 else cmath.exp(1j * math.radians(degrees))
+    again = "the same quarter turn again" if degrees == 90 else "the same turn again"
+    return [
+        (turn, again, f"Multiplying by {turn_text(degrees)} twice turns by {2 * degrees}°. To "
+         "come back, turn the other way."),
+        (-1 + 0j, "a half turn", "-1 = e^(iπ) turns every point by 180°, not back."),
+        (1 + 0j, "no turn at all", "1 leaves every point where it is, the turned one too."),
+    ]  # fmt: skip
+
+
+def right_undo(numbers: Numbers) -> complex:
+    return cmath.exp(-1j * math.radians(numbers["degrees"]))
+
+
+def judge_undo(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the number that undoes a turn: ``e^{-iθ}``, the conjugate.
+
+    Examples
+    --------
+    >>> judge_undo(-1j, {"degrees": 90}).correct
+    True
+    """
+    z = read_point2d(answer)
+    if isinstance(z, Feedback):
+        return z
+    degrees = numbers["degrees"]
+    return verdict(
+        z,
+        right_undo(numbers),
+        f"e^(-i·{degrees}°) turns by -{degrees}°, back: it is the conjugate of "
+        f"{turn_text(degrees)}, and for a number of length 1 the conjugate is the inverse.",
+        named_mistakes(undo_mistakes(numbers)),
+        "Not the undoing turn. Look for the number w with (the turn)·w = 1, or the turn by -θ.",
+    )
+
+
+_register(
+    "undo-quarter-turn",
+    judge_undo,
+    right_undo,
+    lambda numbers: _slips_of(undo_mistakes(numbers)),
+    'turn = cmath.exp(1j * math.radians(numbers["degrees"]))\nanswer = 1 / turn\n',
+)
+
+
+# ----- ijk-product ----------------------------------------------------------------------------
+
+UNITS = {"i": i, "j": j, "k": k}
+
+
+def _product(names: object) -> Quaternion:
+    result = Quaternion(1)
+    for name in names:
+        result = result * UNITS[name]
+    return result
+
+
+@per_variant
+def ijk_mistakes(numbers: Numbers) -> list[Mistake]:
+    a, b, _ = numbers["units"]
+    right = _product(numbers["units"])
+    return [
+        (-right, f"{'+1' if right.w < 0 else '-1'}, from ij = -k (the JPL convention)",
+         "Check the first step: with Hamilton's rules (this course's) i j = k, "
+         "not -k."),
+        (_product((a, b)), f"{a} {b} alone",
+         f"{a} {b} is the first step; the product still needs the third unit."),
+        (-_product((a, b)), f"{b} {a}, or {a} {b} with the sign flipped",
+         "i j = k: the cycle i → j → k is positive, the other way round negative."),
+        (Quaternion(0), "zero", "No product of units is zero: each of i, j, k has length 1."),
+    ]  # fmt: skip
+
+
+def judge_ijk(answer: object, numbers: Numbers) -> Feedback:
+    """Judge a product of the three units in some order.
+
+    Examples
+    --------
+    >>> judge_ijk(1, {"units": ("k", "j", "i")}).correct
+    True
+    """
+    q = read_quaternion(answer, "the product")
+    if isinstance(q, Feedback):
+        return q
+    a, b, c = numbers["units"]
+    first = _product((a, b))
+    return verdict(
+        q,
+        _product(numbers["units"]),
+        f"({a} {b}) {c} = ({first}) {c} = {_product(numbers['units'])}, two factors at a time.",
+        named_mistakes(ijk_mistakes(numbers)),
+        "Not this product. Multiply two at a time: first the first two (a unit, with a "
+        "sign), then that times the third.",
+    )
+
+
+_register(
+    "ijk-product",
+    judge_ijk,
+    lambda numbers: _product(numbers["units"]),
+    lambda numbers: _slips_of(ijk_mistakes(numbers)),
+    'units = {"i": Quaternion(0, 1, 0, 0), "j": Quaternion(0, 0, 1, 0), '
+    '"k": Quaternion(0, 0, 0, 1)}\n'
+    "answer = Quaternion(1)\n"
+    'for name in numbers["units"]:\n'
+    "    answer = answer * units[name]\n",
+)
+
+
+# ----- q1-plus-q2 -----------------------------------------------------------------------------
+
+_A_PRODUCT = (
+    "a product, not a sum",
+    "Adding quaternions is done part by part: w with w, i with i, j with j, k with k.",
+)
+_A_DIFFERENCE = ("a difference", "The sum adds each part of q2 to the same part of q1.")
+
+
+@per_variant
+def sum_mistakes(numbers: Numbers) -> list[Mistake]:
+    q1, q2 = Quaternion(*numbers["q1"]), Quaternion(*numbers["q2"])
+    own = next(n for n in range(4) if numbers["q1"][n] and not numbers["q2"][n])
+    dropped = list(q1 + q2)
+    dropped[own] = 0
+    page = " (the lecture page prints this, a slip)" if numbers["q1"] == (1, 2, 0, 0) else ""
+    return [
+        (Quaternion(*dropped), f"the {PART_NAMES[own]}-component dropped{page}",
+         f"Add part by part, and keep every part: q1 has a {PART_NAMES[own]} part, so the "
+         "sum has one too."),
+        (q1 * q2, *_A_PRODUCT),
+        (q2 * q1, *_A_PRODUCT),
+        (q1 - q2, *_A_DIFFERENCE),
+        (q2 - q1, *_A_DIFFERENCE),
+    ]  # fmt: skip
+
+
+def right_sum(numbers: Numbers) -> Quaternion:
+    return Quaternion(*numbers["q1"]) + Quaternion(*numbers["q2"])
+
+
+def judge_sum(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the sum q1 + q2, part by part.
+
+    Examples
+    --------
+    >>> judge_sum((4, 2, 4, 0), {"q1": (1, 2, 0, 0), "q2": (3, 0, 4, 0)}).correct
+    True
+    """
+    q = read_quaternion(answer)
+    if isinstance(q, Feedback):
+        return q
+    return verdict(
+        q,
+        right_sum(numbers),
+        f"Part by part: {point_text(numbers['q1'])} + {point_text(numbers['q2'])} = "
+        f"{point_text(right_sum(numbers))}.",
+        named_mistakes(sum_mistakes(numbers)),
+        "Not the sum. Add the four parts separately: w to w, x to x, y to y, z to z.",
+    )
+
+
+_register(
+    "q1-plus-q2",
+    judge_sum,
+    right_sum,
+    lambda numbers: _slips_of(sum_mistakes(numbers)),
+    'q1, q2 = Quaternion(*numbers["q1"]), Quaternion(*numbers["q2"])\nanswer = q1 + q2\n',
+)
+
+
+# ----- inverse-q1 -----------------------------------------------------------------------------
+
+
+@per_variant
+def inverse_mistakes(numbers: Numbers) -> list[Mistake]:
+    q = Quaternion(*numbers["q"])
+    square = q.norm_squared()
+    return [
+        (q.conjugate(), "the conjugate q1*",
+         f"q1 q1* = |q1|² = {square}, not 1: divide the conjugate by |q1|²."),
+        (q.conjugate() / q.norm(), "the conjugate divided by |q1|",
+         f"q1 q1* = |q1|², so divide by |q1|² = {square}, the norm squared, not by |q1|."),
+        (q / square, "q1 divided by |q1|²",
+         "The inverse uses the conjugate: q1⁻¹ = q1* / |q1|², with the sign of the vector "
+         "part flipped."),
+        (Quaternion(*(1 / c if c else 0 for c in numbers["q"])), "one over each component",
+         "Quaternions are not divided component by component. Use q1⁻¹ = q1* / |q1|², "
+         "so that q1 q1⁻¹ = q1 q1* / |q1|² = 1."),
+        (-q, "-q1", "The negative undoes an addition, not a product: q1 (-q1) = -q1²."),
+    ]  # fmt: skip
+
+
+def right_inverse(numbers: Numbers) -> Quaternion:
+    q = Quaternion(*numbers["q"])
+    return q.conjugate() / q.norm_squared()
+
+
+def judge_inverse(answer: object, numbers: Numbers) -> Feedback:
+    """Judge ``q1⁻¹ = q1* / |q1|²`` (the sign matters: it is a number, not a rotation).
+
+    Examples
+    --------
+    >>> judge_inverse((0.2, -0.4, 0, 0), {"q": (1, 2, 0, 0)}).correct
+    True
+    """
+    q = read_quaternion(answer, "the inverse of q1")
+    if isinstance(q, Feedback):
+        return q
+    square = Quaternion(*numbers["q"]).norm_squared()
+    return verdict(
+        q,
+        right_inverse(numbers),
+        f"q1⁻¹ = q1* / |q1|² = q1*/{square} = {right_inverse(numbers)}, and q1 q1⁻¹ = 1.",
+        named_mistakes(inverse_mistakes(numbers)),
+        "Not the inverse. Check your answer: q1 times it should give 1. Start from the "
+        "conjugate q1* and think about what q1 q1* is.",
+    )
+
+
+_register(
+    "inverse-q1",
+    judge_inverse,
+    right_inverse,
+    lambda numbers: _slips_of(inverse_mistakes(numbers)),
+    'q1 = Quaternion(*numbers["q"])\nanswer = q1.conjugate() / q1.norm_squared()\n',
+)
+
+
+# ----- axis-angle-quaternion ------------------------------------------------------------------
+
+_NOT_NORMALISED = (
+    "an axis not normalised",
+    "The formula needs a unit axis (a_x² + a_y² + a_z² = 1): divide the axis by its length "
+    "before multiplying by sin(θ/2). Normalising q afterwards gives a different rotation.",
+)
+
+
+def _unit_of(axis: object) -> tuple[float, ...]:
+    length = math.sqrt(sum(c * c for c in axis))
+    return tuple(c / length for c in axis)
+
+
+@per_variant
+def axis_angle_mistakes(numbers: Numbers) -> list[Mistake]:
+    given, degrees = numbers["axis"], numbers["degrees"]
+    unit = _unit_of(given)
+    right = _turn(unit, degrees)
+    theta = math.radians(degrees)
+    others = [axis for axis in ((1, 0, 0), (0, 1, 0), (0, 0, 1)) if abs(np.dot(axis, unit)) < 0.5]
+    return [
+        (_raw_turn(unit, theta), "the full angle",
+         "q uses half the angle: q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k), because q "
+         "acts twice in q p q*."),
+        (_raw_turn(given, theta / 2), *_NOT_NORMALISED),
+        (_raw_turn(given, theta / 2).normalized(), *_NOT_NORMALISED),
+        (_raw_turn(unit, degrees / 2), "degrees used as radians", DEGREES_AS_RADIANS),
+        (_raw_turn(unit, degrees), "degrees used as radians", DEGREES_AS_RADIANS),
+        (Quaternion(*right.vector, right.w), "the scalar written last (x, y, z, w)",
+         "In this course a quaternion is (w, x, y, z): the scalar part comes first."),
+        (right.conjugate(), "q*, the rotation the other way",
+         "With a positive angle, sin(θ/2) multiplies the axis with a plus sign."),
+        *[(_turn(axis, degrees), f"a rotation about {axis_name(axis)}",
+           f"The axis part goes with the unit of that axis: {_unit_letter(unit)} for "
+           f"{axis_name(_rounded(unit))}.") for axis in others],
+    ]  # fmt: skip
+
+
+def _rounded(axis: object) -> tuple[int, ...]:
+    return tuple(int(round(c)) for c in axis)
+
+
+def _unit_letter(axis: object) -> str:
+    return "ijk"[int(np.argmax(np.abs(axis)))]
+
+
+def right_axis_angle(numbers: Numbers) -> Quaternion:
+    return _turn(_unit_of(numbers["axis"]), numbers["degrees"])
+
+
+def judge_axis_angle_quaternion(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the unit quaternion of ``degrees`` about an axis given unnormalised.
+
+    Examples
+    --------
+    >>> judge_axis_angle_quaternion((0.7071, 0, 0, 0.7071),
+    ...                             {"axis": (0, 0, 2), "degrees": 90}).correct
+    True
+    """
+    q = read_quaternion(answer)
+    if isinstance(q, Feedback):
+        return q
+    half = number_text(numbers["degrees"] / 2)
+    return rotation_verdict(
+        q,
+        right_axis_angle(numbers),
+        f"cos {half}° + sin {half}° times the unit axis: the half angle, about the axis "
+        f"{point_text(numbers['axis'])} divided by its length.",
+        named_mistakes(axis_angle_mistakes(numbers)),
+        "Not this rotation. Normalise the axis, halve the angle, and use "
+        "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k).",
+    )
+
+
+_register(
+    "axis-angle-quaternion",
+    judge_axis_angle_quaternion,
+    right_axis_angle,
+    lambda numbers: _slips_of(axis_angle_mistakes(numbers)),
+    'axis = np.array(numbers["axis"], dtype=float)\n'
+    "a_x, a_y, a_z = axis / np.linalg.norm(axis)\n"
+    'half = math.radians(numbers["degrees"]) / 2\n'
+    "answer = Quaternion(math.cos(half), *(math.sin(half) * np.array([a_x, a_y, a_z])))\n",
+)
+
+
+# ----- rotate-point ---------------------------------------------------------------------------
+
+_ONE_SIDED = (
+    "q p without q* (one side only)",
+    "q p alone is not even a point (its scalar part is not 0). The rotation is the "
+    "sandwich q p q*: q on the left and its conjugate on the right.",
+)
+
+
+def _point_parts(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
+    return _turn(numbers["axis"], numbers["degrees"]), Quaternion.from_point(numbers["point"])
+
+
+def _one_sided(numbers: Numbers) -> list[Quaternion]:
+    q, p = _point_parts(numbers)
+    return [q * p, p * q.conjugate()]
+
+
+@per_variant
+def rotate_point_mistakes(numbers: Numbers) -> list[Mistake]:
+    q, p = _point_parts(numbers)
+    axis, degrees = numbers["axis"], numbers["degrees"]
+    full, raw_degrees = _raw_turn(axis, math.radians(degrees)), _raw_turn(axis, degrees / 2)
+    return [
+        ((q.conjugate() * p * q).vector, "the inverse rotation q* p q",
+         "q* p q turns the other way (a passive rotation: it turns the axes, not the point). "
+         "The conjugate goes on the right: p' = q p q*."),
+        *[(one.vector, *_ONE_SIDED) for one in _one_sided(numbers)],
+        (p.vector, "the point not rotated at all", "Compute q p q* and take its vector."),
+        ((full * p * full.conjugate()).vector, "a half turn: q built with the full angle",
+         "q uses half the angle, θ/2."),
+        ((raw_degrees * p * raw_degrees.conjugate()).vector, "degrees used as radians",
+         DEGREES_AS_RADIANS),
+    ]  # fmt: skip
+
+
+def right_rotate_point(numbers: Numbers) -> np.ndarray:
+    q, p = _point_parts(numbers)
+    return (q * p * q.conjugate()).vector
+
+
+def judge_rotate_point(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the 3D point turned by ``q p q*``.
+
+    Examples
+    --------
+    >>> judge_rotate_point((0, 1, 2), {"point": (1, 0, 2), "axis": (0, 0, 1),
+    ...                                "degrees": 90}).correct
+    True
+    """
+    as_point = read_vector3(answer) if isinstance(answer, str) else None
+    if looks_like_quaternion(answer) or isinstance(as_point, Feedback):
+        q = read_quaternion(answer, "the rotated point, as (x, y, z) or a pure quaternion")
+        if isinstance(q, Feedback):
+            return q
+        if any(close(q, wrong) for wrong in _one_sided(numbers)):
+            return mistake(*_ONE_SIDED)
+        answer = q
+    point = read_vector3(answer, "the rotated point (x, y, z)", "(1, 0, 2) or i + 2k")
+    if isinstance(point, Feedback):
+        return point
+    return verdict(
+        point,
+        right_rotate_point(numbers),
+        f"q p q* turns {point_text(numbers['point'])} by {numbers['degrees']}° about "
+        f"{axis_name(numbers['axis'])}: the coordinate along the axis stays."
+        + pure_quaternion_note(answer),
+        named_mistakes(rotate_point_mistakes(numbers)),
+        "Not the rotated point. Build q (half angle, unit axis), write the point as the "
+        "pure quaternion p = p_x i + p_y j + p_z k, and compute q p q*.",
+        close_point,
+    )
+
+
+_register(
+    "rotate-point",
+    judge_rotate_point,
+    right_rotate_point,
+    lambda numbers: _slips_of(rotate_point_mistakes(numbers)),
+    'q = Quaternion.from_axis_angle(numbers["axis"], numbers["degrees"], degrees=True)\n'
+    'point = Quaternion.from_point(numbers["point"])\n'
+    "answer = (q * point * q.conjugate()).vector\n",
+)
+
+
+# ----- half-turn-x ----------------------------------------------------------------------------
+
+
+@per_variant
+def half_turn_mistakes(numbers: Numbers) -> list[Mistake]:
+    axis = numbers["axis"]
+    halving = f"Use half the angle: cos(90°) + sin(90°) {_unit_letter(axis)}."
+    others = [a for a in ((1, 0, 0), (0, 1, 0), (0, 0, 1)) if a != tuple(axis)]
+    return [
+        (Quaternion(-1, 0, 0, 0), "the full angle",
+         f"cos 180° + sin 180° {_unit_letter(axis)} = -1, which does not rotate at all (-1 is "
+         "-(1), the identity). " + halving),
+        (_raw_turn(axis, 90), "degrees given to cos and sin",
+         "math.cos and math.sin take radians: use math.radians(90) or math.pi / 2."),
+        (_raw_turn(axis, 180), "degrees given to cos and sin, and the full angle",
+         "math.cos and math.sin take radians, and q needs half the angle."),
+        *[(Quaternion(0, *other), f"a half turn about {axis_name(other)}",
+           f"The axis is {axis_name(axis)}: the {_unit_letter(axis)} part.") for other in others],
+    ]  # fmt: skip
+
+
+def judge_half_turn(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the quaternion of a half turn about a coordinate axis.
+
+    Examples
+    --------
+    >>> judge_half_turn((0, 0, -1, 0), {"axis": (0, 1, 0)}).correct
+    True
+    """
+    q = read_quaternion(answer)
+    if isinstance(q, Feedback):
+        return q
+    letter = _unit_letter(numbers["axis"])
+    return rotation_verdict(
+        q,
+        Quaternion(0, *numbers["axis"]),
+        f"cos 90° + sin 90° {letter} = {letter}: a half turn is a pure quaternion, its scalar "
+        f"part cos(θ/2) is 0. (-{letter} is the same rotation.)",
+        named_mistakes(half_turn_mistakes(numbers)),
+        "Not this rotation. Build it as cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k).",
+    )
+
+
+_register(
+    "half-turn-x",
+    judge_half_turn,
+    lambda numbers: Quaternion(0, *numbers["axis"]),
+    lambda numbers: _slips_of(half_turn_mistakes(numbers)),
+    "half = math.radians(180) / 2\n"
+    'answer = Quaternion(math.cos(half), *(math.sin(half) * np.array(numbers["axis"])))\n',
+)
+
+
+# ----- rotate-diagonal ------------------------------------------------------------------------
+
+
+def _turned(axis: object, half_angle: float, point: object) -> np.ndarray:
+    q = _raw_turn(axis, half_angle)
+    return (q * Quaternion.from_point(point) * q.conjugate()).vector
+
+
+@per_variant
+def diagonal_mistakes(numbers: Numbers) -> list[Mistake]:
+    axis, point, degrees = numbers["axis"], numbers["point"], numbers["degrees"]
+    unit, half = _unit_of(axis), degrees / 2
+    return [
+        (_turned(unit, math.radians(-half), point),
+         f"the rotation the other way round (-{degrees}°)",
+         f"Either q* p q was computed instead of q p q*, or q was built with the full angle, "
+         f"{2 * degrees}°, which is the same as -{degrees}°. q = cos {number_text(half)}° + "
+         f"sin {number_text(half)}° (axis), then q p q*."),
+        (_turned(axis, math.radians(half), point), "the axis not normalised",
+         f"With {point_text(axis)} as it is, |q| is not 1 and the point is scaled as well as "
+         "turned. Divide the axis by its length, √3, first."),
+        (_turned(unit, half, point), "degrees given to cos and sin",
+         f"math.cos and math.sin take radians: use math.radians({number_text(half)})."),
+        (point, "the point not rotated", "Compute q p q* and read its vector part."),
+    ]  # fmt: skip
+
+
+def right_diagonal(numbers: Numbers) -> np.ndarray:
+    return _turn(numbers["axis"], numbers["degrees"]).rotate(numbers["point"])
+
+
+def judge_rotate_diagonal(answer: object, numbers: Numbers) -> Feedback:
+    """Judge a point turned about a diagonal axis.
+
+    Examples
+    --------
+    >>> judge_rotate_diagonal((3, 1, 2), {"point": (1, 2, 3), "axis": (1, 1, 1),
+    ...                                   "degrees": 120}).correct
+    True
+    """
+    from quatlesson.exercises.rotating import judge_point
+
+    return judge_point(
+        answer,
+        right_diagonal(numbers),
+        f"A turn by {numbers['degrees']}° about the diagonal {point_text(numbers['axis'])} "
+        "moves the coordinates round, signs and all.",
+        diagonal_mistakes(numbers),
+    )
+
+
+_register(
+    "rotate-diagonal",
+    judge_rotate_diagonal,
+    right_diagonal,
+    lambda numbers: _slips_of(diagonal_mistakes(numbers)),
+    'axis = np.array(numbers["axis"], dtype=float)\n'
+    "a_x, a_y, a_z = axis / np.linalg.norm(axis)\n"
+    'half = math.radians(numbers["degrees"]) / 2\n'
+    "q = Quaternion(math.cos(half), *(math.sin(half) * np.array([a_x, a_y, a_z])))\n"
+    'answer = (q * Quaternion.from_point(numbers["point"]) * q.conjugate()).vector\n',
+)
+
+
+# ----- other-quaternion -----------------------------------------------------------------------
+
+
+def judge_other(answer: object, numbers: Numbers) -> Feedback:
+    """Judge a second quaternion for the rotation of q: only ``-q`` is right.
+
+    Examples
+    --------
+    >>> judge_other((-0.5, -0.5, -0.5, -0.5), {"q": (0.5, 0.5, 0.5, 0.5)}).correct
+    True
+    """
+    given = Quaternion(*numbers["q"])
+    q = read_quaternion(answer)
+    if isinstance(q, Feedback):
+        return q
+    if close(q, -given):
+        return Feedback(
+            True,
+            "-q rotates exactly like q: q appears twice in q p q*, so the two minus signs "
+            "cancel, (-q) p (-q)* = q p q*.",
+        )
+    if close(q, given):
+        return mistake("q itself", "It does rotate like q, but it is q: find a different one.")
+    if same_up_to_sign(q, given.conjugate()):
+        return mistake("q* (the conjugate)", "q* turns the other way: it undoes q.")
+    if abs(q.norm() - 1) > 1e-3 and q.norm() > 0 and same_up_to_sign(q.normalized(), given):
+        return mistake(
+            "a multiple of q",
+            f"Your quaternion has norm {q.norm():.4g}, so q p q* would also scale every "
+            "point by its norm squared. Keep the norm 1: which other multiple of q is that?",
+        )
+    return Feedback(False, f"{q} is a different rotation. Which multiples of q have norm 1?")
+
+
+_register(
+    "other-quaternion",
+    judge_other,
+    lambda numbers: -Quaternion(*numbers["q"]),
+    lambda numbers: [
+        (Quaternion(*numbers["q"]), "q itself"),
+        (Quaternion(*numbers["q"]).conjugate(), "q* (the conjugate)"),
+        (2 * Quaternion(*numbers["q"]), "a multiple of q"),
+    ],
+    'answer = -Quaternion(*numbers["q"])\n',
+)
+
+
+# ----- the reading quiz of 05 -----------------------------------------------------------------
+
+
+def _reading(q: Quaternion) -> tuple[tuple[float, ...], float]:
+    """The (axis, degrees) of a quaternion, as an answer gives it."""
+    axis, angle = q.normalized().to_axis_angle()
+    return tuple(float(c) for c in axis), math.degrees(angle)
+
+
+def reading_slips(numbers: Numbers) -> list[tuple[object, str]]:
+    """The (axis, degrees) answers of the reading's slips that are another rotation."""
+    q = Quaternion(*numbers["q"])
+    return [
+        (_reading(value), looks_like)
+        for value, looks_like, _ in _reading_mistakes(q)
+        if not same_up_to_sign(value, q.normalized())
+    ]
+
+
+def judge_quiz(answer: object, numbers: Numbers) -> Feedback:
+    """Judge an (axis, angle) reading of the variant's q.
+
+    Examples
+    --------
+    >>> judge_quiz(((1, 0, 0), 180), {"q": (0, 1, 0, 0)}).correct
+    True
+    """
+    q = Quaternion(*numbers["q"])
+    axis, degrees = _reading(q)
+    return judge_reading(
+        answer,
+        q,
+        f"|q| = {q.norm():.4g}; θ = 2·atan2(|v|, w) = {degrees:.4g}° about v/|v| = "
+        f"{point_text([round(c, 3) for c in axis])}.",
+    )
+
+
+_QUIZ_SOLUTION = (
+    'q = Quaternion(*numbers["q"]).normalized()\n'
+    "w, v = q.scalar, q.vector\n"
+    "theta = 2 * math.atan2(np.linalg.norm(v), w)\n"
+    "answer = (v / np.linalg.norm(v), math.degrees(theta))\n"
+)
+
+for _id in ("read-half-turn", "read-minus-q", "read-third-turn", "read-not-unit"):
+    _register(
+        _id,
+        judge_quiz,
+        lambda numbers: _reading(Quaternion(*numbers["q"])),
+        reading_slips,
+        _QUIZ_SOLUTION,
+    )
+
+_register(
+    "read-identity",
+    lambda answer, numbers: judge_read_identity(answer),
+    lambda numbers: (None, 0),
+    lambda numbers: [(((0, 0, 1), 180), "a turn by something")],
+    'q = Quaternion(numbers["q"])\n'
+    "answer = (None, 2 * math.degrees(math.atan2(np.linalg.norm(q.vector), abs(q.w))))\n",
+)

@@ -1,0 +1,392 @@
+"""The generators of the lesson notebooks' exercises (01, 02, 03 and 05): each exercise's
+numbers, drawn so the work can be done by hand (small whole numbers, angles in steps of 15°
+or 30°, axes such as z or (1, 1, 1)/√3), and its task text built from them. Seed 0 gives
+the numbers each notebook has always had, and its text is the exercise's registered task.
+
+Nothing here judges an answer: the judges are in ``lesson_judges``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+
+from quatlesson.exercises.answers import ROUNDED_NOTE
+from quatlesson.exercises.variants.seeds import (
+    Generator,
+    Numbers,
+    axis_name,
+    number_text,
+    point_text,
+    quaternion_text,
+    register,
+)
+
+X, Y, Z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
+COORDINATE_AXES = [X, Y, Z]
+#: The eight diagonals (±1, ±1, ±1), as written (not normalised).
+DIAGONALS = list(itertools.product((1, -1), repeat=3))
+#: √2/2 rounded as the lecture page rounds it.
+ROUNDED_HALF_ROOT_2 = 0.707
+#: Angles of the plane, multiples of 30° or 45° that are no multiple of 90°.
+PLANE_ANGLES = [30, 45, 60, 120, 135, 150, 210, 225, 240, 300, 315, 330]
+
+
+def _lesson(exercise_id: str, fixed: Numbers, draw, task) -> None:
+    register(Generator(exercise_id, fixed, draw, task))
+
+
+# ----- 01: rotate-2d, turn-by-45, undo-quarter-turn -------------------------------------------
+
+#: Both coordinates non-zero and of different sizes: swapping x and y must not give the
+#: point itself, its half turn, or the turned point.
+ROTATE_2D_POINTS = [
+    (a, b) for a in range(-3, 4) for b in range(-3, 4) if a and b and abs(a) != abs(b)
+]
+
+
+def _draw_rotate_2d(rng: random.Random) -> dict:
+    return {"point": rng.choice(ROTATE_2D_POINTS), "degrees": rng.choice((90, 270))}
+
+
+def _task_rotate_2d(numbers: Numbers) -> str:
+    return (
+        f"Rotate the point {point_text(numbers['point'])} by {numbers['degrees']}° "
+        "counterclockwise, using complex numbers."
+    )
+
+
+_lesson("rotate-2d", {"point": (1, 2), "degrees": 90}, _draw_rotate_2d, _task_rotate_2d)
+
+
+def _draw_turn_by(rng: random.Random) -> dict:
+    """Not 240°: half of it, 120°, is also the turn clockwise."""
+    return {"degrees": rng.choice([d for d in PLANE_ANGLES if d not in (45, 240)])}
+
+
+def _task_turn_by(numbers: Numbers) -> str:
+    return (
+        f"Give the complex number that turns every point of the plane by {numbers['degrees']}° "
+        "counterclockwise when you multiply by it."
+    )
+
+
+_lesson("turn-by-45", {"degrees": 45}, _draw_turn_by, _task_turn_by)
+
+
+def turn_text(degrees: int) -> str:
+    """The complex number that turns by ``degrees``, as a task writes it.
+
+    Examples
+    --------
+    >>> turn_text(90), turn_text(60)
+    ('i', 'e^(i·60°)')
+    """
+    return "i" if degrees == 90 else f"e^(i·{degrees}°)"
+
+
+def _draw_undo_turn(rng: random.Random) -> dict:
+    return {"degrees": rng.choice([30, 45, 60, 120, 135, 150])}
+
+
+def _task_undo_turn(numbers: Numbers) -> str:
+    degrees = numbers["degrees"]
+    return (
+        f"Multiplying by {turn_text(degrees)} turns the plane by {degrees}°. Give the complex "
+        "number that undoes that turn (multiplying by it brings every turned point back)."
+    )
+
+
+_lesson("undo-quarter-turn", {"degrees": 90}, _draw_undo_turn, _task_undo_turn)
+
+
+# ----- 02: ijk-product, q1-plus-q2, inverse-q1 ------------------------------------------------
+
+
+def _draw_ijk(rng: random.Random) -> dict:
+    return {"units": tuple(rng.sample(("i", "j", "k"), 3))}
+
+
+def _task_ijk(numbers: Numbers) -> str:
+    units = numbers["units"]
+    stone = " (the rule Hamilton carved in the stone of Brougham Bridge)"
+    return f"Compute the product {' '.join(units)}{stone if units == ('i', 'j', 'k') else ''}."
+
+
+_lesson("ijk-product", {"units": ("i", "j", "k")}, _draw_ijk, _task_ijk)
+
+#: The parts of a quaternion, by position (w, x, y, z).
+PART_NAMES = ("w", "i", "j", "k")
+_SUM_VALUES = [1, 2, 3, 4, 5, -1, -2, -3]
+
+
+def _draw_sum(rng: random.Random) -> dict:
+    """q1 with parts at positions {shared, own1}, q2 at {shared, own2}, as on the lecture
+    page (1 + 2i and 3 + 4j share w): one part of the sum comes from q1 alone."""
+    shared, own1, own2 = rng.sample(range(4), 3)
+    q1, q2 = [0] * 4, [0] * 4
+    q1[shared], q1[own1] = rng.choice(_SUM_VALUES), rng.choice(_SUM_VALUES)
+    q2[shared], q2[own2] = rng.choice(_SUM_VALUES), rng.choice(_SUM_VALUES)
+    return {"q1": tuple(q1), "q2": tuple(q2)}
+
+
+def _task_sum(numbers: Numbers) -> str:
+    return f"Add q1 = {point_text(numbers['q1'])} and q2 = {point_text(numbers['q2'])}."
+
+
+_lesson("q1-plus-q2", {"q1": (1, 2, 0, 0), "q2": (3, 0, 4, 0)}, _draw_sum, _task_sum)
+
+
+def _draw_inverse(rng: random.Random) -> dict:
+    """q1 = a + b u, with u one of i, j, k: |q1|² = a² + b², worked by hand."""
+    a, b = rng.choice(range(1, 4)), rng.choice((1, 2, 3, -1, -2, -3))
+    q = [a, 0, 0, 0]
+    q[rng.choice((1, 2, 3))] = b
+    return {"q": tuple(q)}
+
+
+def _task_inverse(numbers: Numbers) -> str:
+    return (
+        f"Compute the inverse of q1 = {quaternion_text(numbers['q'])}: the quaternion q1⁻¹ "
+        "with q1 q1⁻¹ = 1."
+    )
+
+
+_lesson("inverse-q1", {"q": (1, 2, 0, 0)}, _draw_inverse, _task_inverse)
+
+
+# ----- 03: axis-angle-quaternion, rotate-point, half-turn-x, rotate-diagonal, other-quaternion
+
+
+#: A coordinate axis given 2, 3 or 4 long (normalising matters), and an angle that is
+#: neither 120° (its full angle is q* turned round) nor 180° (q* is -q). Left out: 90°
+#: about x (the scalar written last is then 90° about z) and 60° about an axis 3 long
+#: (normalising q afterwards gives the full angle's q).
+AXIS_ANGLE_TASKS = [
+    (tuple(scale * c for c in axis), degrees)
+    for axis in COORDINATE_AXES
+    for scale in (2, 3, 4)
+    for degrees in (30, 45, 60, 90, 135, 150)
+    if (axis, degrees) != (X, 90) and (scale, degrees) != (3, 60)
+]
+
+
+def _draw_axis_angle(rng: random.Random) -> dict:
+    axis, degrees = rng.choice(AXIS_ANGLE_TASKS)
+    return {"axis": axis, "degrees": degrees}
+
+
+def _task_axis_angle(numbers: Numbers) -> str:
+    axis = numbers["axis"]
+    unit = tuple(c // max(axis) for c in axis)
+    return (
+        f"Give the quaternion for a rotation by {numbers['degrees']}° about the "
+        f"{axis_name(unit)} axis, the axis given as {point_text(axis)}."
+    )
+
+
+_lesson(
+    "axis-angle-quaternion",
+    {"axis": (0, 0, 2), "degrees": 90},
+    _draw_axis_angle,
+    _task_axis_angle,
+)
+
+#: Small points with no coordinate 0 (so no point lies on a coordinate axis).
+SMALL_POINTS = [p for p in itertools.product((-2, -1, 1, 2, 3), repeat=3) if len(set(p)) > 1]
+
+
+def _draw_rotate_point(rng: random.Random) -> dict:
+    return {
+        "point": rng.choice(SMALL_POINTS),
+        "axis": rng.choice(COORDINATE_AXES),
+        "degrees": rng.choice((90, 270)),
+    }
+
+
+def _task_rotate_point(numbers: Numbers) -> str:
+    return (
+        f"Rotate the point {point_text(numbers['point'])} by {numbers['degrees']}° about the "
+        f"{axis_name(numbers['axis'])} axis with p' = q p q*."
+    )
+
+
+_lesson(
+    "rotate-point",
+    {"point": (1, 0, 2), "axis": (0, 0, 1), "degrees": 90},
+    _draw_rotate_point,
+    _task_rotate_point,
+)
+
+
+def _draw_half_turn(rng: random.Random) -> dict:
+    return {"axis": rng.choice([Y, Z])}
+
+
+def _task_half_turn(numbers: Numbers) -> str:
+    axis = axis_name(numbers["axis"])
+    return f"Give the unit quaternion of a 180° rotation about the {axis} axis."
+
+
+_lesson("half-turn-x", {"axis": X}, _draw_half_turn, _task_half_turn)
+
+#: (1, 2, 3) in any order with any signs: no such point lies on a diagonal.
+SCRAMBLED_POINTS = [
+    tuple(sign * c for sign, c in zip(signs, order))
+    for order in itertools.permutations((1, 2, 3))
+    for signs in itertools.product((1, -1), repeat=3)
+]
+
+
+def _draw_rotate_diagonal(rng: random.Random) -> dict:
+    return {
+        "point": rng.choice(SCRAMBLED_POINTS),
+        "axis": rng.choice(DIAGONALS),
+        "degrees": rng.choice((120, 240)),
+    }
+
+
+def _task_rotate_diagonal(numbers: Numbers) -> str:
+    return (
+        f"Rotate the point {point_text(numbers['point'])} by {numbers['degrees']}° about the "
+        f"axis {point_text(numbers['axis'])}."
+    )
+
+
+_lesson(
+    "rotate-diagonal",
+    {"point": (1, 2, 3), "axis": (1, 1, 1), "degrees": 120},
+    _draw_rotate_diagonal,
+    _task_rotate_diagonal,
+)
+
+_HALF = 0.5
+#: Unit quaternions with w > 0 and a vector part: every part ±0.5 (120° about a
+#: diagonal), or √2/2 on w and one unit (90° about an axis).
+OTHER_QS = [(_HALF, *(_HALF * s for s in signs)) for signs in DIAGONALS] + [
+    tuple(2**-0.5 * c for c in (1, *(sign * a for a in axis)))
+    for axis in COORDINATE_AXES
+    for sign in (1, -1)
+]
+
+
+def _draw_other(rng: random.Random) -> dict:
+    return {"q": rng.choice(OTHER_QS)}
+
+
+def _task_other(numbers: Numbers) -> str:
+    return (
+        f"q = {quaternion_text(numbers['q'])}. Give a different quaternion that rotates every "
+        "point exactly as q does."
+    )
+
+
+_lesson("other-quaternion", {"q": (0.5, 0.5, 0.5, 0.5)}, _draw_other, _task_other)
+
+
+# ----- 05: the reading quiz -----------------------------------------------------------------
+
+
+def is_rounded(q: object) -> bool:
+    """True when a part of q is √2/2 rounded to 0.707 (so |q| is not exactly 1).
+
+    Examples
+    --------
+    >>> is_rounded((0.707, 0, 0.707, 0)), is_rounded((0.5, 0.5, 0.5, 0.5))
+    (True, False)
+    """
+    return any(abs(abs(float(c)) - ROUNDED_HALF_ROOT_2) < 1e-12 for c in q)
+
+
+def _task_reading(numbers: Numbers) -> str:
+    text = (
+        f"What rotation does q = {quaternion_text(numbers['q'])} represent? Answer (axis, "
+        "angle in degrees)."
+    )
+    return text + (f" {ROUNDED_NOTE}" if is_rounded(numbers["q"]) else "")
+
+
+def _signed_axes() -> list[tuple[int, int, int]]:
+    return [tuple(sign * c for c in axis) for axis in COORDINATE_AXES for sign in (1, -1)]
+
+
+def _face_diagonals() -> list[tuple[float, ...]]:
+    """(±1, ±1, 0)/√2 and the like, rounded to 0.707 as the lecture page rounds."""
+    return [
+        tuple(ROUNDED_HALF_ROOT_2 * c for c in v)
+        for v in itertools.product((-1, 0, 1), repeat=3)
+        if sum(map(abs, v)) == 2
+    ]
+
+
+#: Half turns: w = 0, about a signed coordinate axis or a face diagonal.
+HALF_TURN_QS = [(0, *axis) for axis in _signed_axes() if axis != Z] + [
+    (0, *axis) for axis in _face_diagonals()
+]
+#: -q of a quarter turn about a coordinate axis (rounded), or of a third of a turn about a
+#: diagonal: w < 0.
+MINUS_QS = [
+    (-ROUNDED_HALF_ROOT_2, *(-ROUNDED_HALF_ROOT_2 * c for c in axis)) for axis in _signed_axes()
+] + [(-_HALF, *(-_HALF * s for s in signs)) for signs in DIAGONALS]
+#: 0.5 + 0.5(±i ± j ± k): a third of a turn about a diagonal.
+THIRD_TURN_QS = [(_HALF, *(_HALF * s for s in signs)) for signs in DIAGONALS]
+#: Not of norm 1: 1 + (a unit), 1 ± i ± j ± k, 2 + 2(a unit), and 3 + 3(a unit).
+NOT_UNIT_QS = (
+    [(1, *axis) for axis in _signed_axes()]
+    + [(1, *signs) for signs in DIAGONALS]
+    + [(scale, *(scale * c for c in axis)) for scale in (2, 3) for axis in _signed_axes()]
+)
+NOT_UNIT_QS.remove((1, 0, 0, 1))
+
+
+def _draw_from(choices: list) -> object:
+    return lambda rng: {"q": rng.choice(choices)}
+
+
+_lesson("read-half-turn", {"q": (0, 0, 0, 1)}, _draw_from(HALF_TURN_QS), _task_reading)
+_lesson(
+    "read-minus-q",
+    {"q": (-ROUNDED_HALF_ROOT_2, -ROUNDED_HALF_ROOT_2, 0, 0)},
+    _draw_from([q for q in MINUS_QS if q[1] != -ROUNDED_HALF_ROOT_2]),
+    _task_reading,
+)
+_lesson(
+    "read-third-turn",
+    {"q": (_HALF, _HALF, _HALF, _HALF)},
+    _draw_from(THIRD_TURN_QS[1:]),
+    _task_reading,
+)
+_lesson("read-not-unit", {"q": (1, 0, 0, 1)}, _draw_from(NOT_UNIT_QS), _task_reading)
+
+#: Real quaternions: each is the identity (-1 and 2 once divided by their norm, and -1 = -(1)).
+IDENTITY_QS = [-1, 2, -2, 3, 0.5]
+
+
+def _task_identity(numbers: Numbers) -> str:
+    return (
+        f"What rotation does q = {number_text(numbers['q'])} represent? Answer (axis, angle in "
+        "degrees); if any axis will do, give None as the axis."
+    )
+
+
+_lesson("read-identity", {"q": 1}, lambda rng: {"q": rng.choice(IDENTITY_QS)}, _task_identity)
+
+#: The exercises of the lesson notebooks that have generators, in the course's order.
+LESSON_IDS = [
+    "rotate-2d",
+    "turn-by-45",
+    "undo-quarter-turn",
+    "ijk-product",
+    "q1-plus-q2",
+    "inverse-q1",
+    "axis-angle-quaternion",
+    "rotate-point",
+    "half-turn-x",
+    "rotate-diagonal",
+    "other-quaternion",
+    "read-identity",
+    "read-half-turn",
+    "read-minus-q",
+    "read-third-turn",
+    "read-not-unit",
+]
