@@ -134,8 +134,9 @@ DEGENERATE = {
 
 
 def test_every_problem_of_the_set_has_a_generator_and_a_judge():
-    assert list(generators()) == PROBLEM_SET_IDS
-    assert sorted(variant_judges()) == sorted(PROBLEM_SET_IDS)
+    problem_set_generators = [id for id in generators() if id.startswith("ps-")]
+    assert problem_set_generators == PROBLEM_SET_IDS  # the lessons': test_lesson_variants
+    assert sorted(id for id in variant_judges() if id.startswith("ps-")) == sorted(PROBLEM_SET_IDS)
     assert sorted(DEGENERATE) == sorted(PROBLEM_SET_IDS)
 
 

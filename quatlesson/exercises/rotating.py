@@ -187,22 +187,35 @@ def judge_other_quaternion(answer: object) -> Feedback:
     >>> judge_other_quaternion(CYCLIC).correct
     False
     """
+    return judge_second_quaternion(answer, CYCLIC)
+
+
+def judge_second_quaternion(answer: object, given: Quaternion) -> Feedback:
+    """Judge a quaternion other than the unit quaternion ``given`` that rotates every point
+    as it does: only ``-given`` is right (its variants' judge uses this too).
+
+    Examples
+    --------
+    >>> from quatlesson import i
+    >>> judge_second_quaternion(-i, i).correct, judge_second_quaternion(2 * i, i).mistake
+    (True, 'a multiple of q')
+    """
     q = read_quaternion(answer)
     if isinstance(q, Feedback):
         return q
-    if close(q, -CYCLIC):
+    if close(q, -given):
         return Feedback(
             True,
             "-q rotates exactly like q: q appears twice in q p q*, so the two minus signs "
             "cancel, (-q) p (-q)* = q p q*.",
         )
-    if close(q, CYCLIC):
+    if close(q, given):
         return mistake("q itself", "It does rotate like q, but it is q: find a different one.")
-    if same_up_to_sign(q, CYCLIC.conjugate()):
+    if same_up_to_sign(q, given.conjugate()):
         return mistake("q* (the conjugate)", "q* turns the other way: it undoes q.")
-    if q.norm() > 0 and close(q / q.norm(), -CYCLIC):
-        return not_of_norm_one(q, right=-CYCLIC)
-    if abs(q.norm() - 1) > 1e-3 and same_up_to_sign(q.normalized(), CYCLIC):
+    if q.norm() > 0 and close(q / q.norm(), -given):
+        return not_of_norm_one(q, right=-given)
+    if abs(q.norm() - 1) > 1e-3 and same_up_to_sign(q.normalized(), given):
         return mistake(
             "a multiple of q",
             f"Your quaternion has norm {q.norm():.4g}, so q p q* would also scale every "

@@ -97,6 +97,7 @@ def variant_judges() -> dict[str, VariantJudge]:
 def _load_judges() -> None:
     """Import the modules of judges (they register themselves); not at import time, since
     they import this module."""
+    import quatlesson.exercises.variants.lesson_judges  # noqa: F401
     import quatlesson.exercises.variants.problem_set_judges  # noqa: F401
 
 

@@ -28,7 +28,12 @@ from quatlesson.exercises.answers import (
 from quatlesson.exercises.basics import DEGREES_AS_RADIANS
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.reading import _reading_mistakes, judge_read_identity, judge_reading
-from quatlesson.exercises.rotating import Mistake, named_mistakes
+from quatlesson.exercises.rotating import (
+    Mistake,
+    judge_point,
+    judge_second_quaternion,
+    named_mistakes,
+)
 from quatlesson.exercises.variants.judging import VariantJudge, per_variant, register_judge
 from quatlesson.exercises.variants.lessons import PART_NAMES, turn_text
 from quatlesson.exercises.variants.seeds import Numbers, axis_name, number_text, point_text
@@ -689,8 +694,6 @@ def judge_rotate_diagonal(answer: object, numbers: Numbers) -> Feedback:
     ...                                   "degrees": 120}).correct
     True
     """
-    from quatlesson.exercises.rotating import judge_point
-
     return judge_point(
         answer,
         right_diagonal(numbers),
@@ -724,27 +727,7 @@ def judge_other(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_other((-0.5, -0.5, -0.5, -0.5), {"q": (0.5, 0.5, 0.5, 0.5)}).correct
     True
     """
-    given = Quaternion(*numbers["q"])
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
-    if close(q, -given):
-        return Feedback(
-            True,
-            "-q rotates exactly like q: q appears twice in q p q*, so the two minus signs "
-            "cancel, (-q) p (-q)* = q p q*.",
-        )
-    if close(q, given):
-        return mistake("q itself", "It does rotate like q, but it is q: find a different one.")
-    if same_up_to_sign(q, given.conjugate()):
-        return mistake("q* (the conjugate)", "q* turns the other way: it undoes q.")
-    if abs(q.norm() - 1) > 1e-3 and q.norm() > 0 and same_up_to_sign(q.normalized(), given):
-        return mistake(
-            "a multiple of q",
-            f"Your quaternion has norm {q.norm():.4g}, so q p q* would also scale every "
-            "point by its norm squared. Keep the norm 1: which other multiple of q is that?",
-        )
-    return Feedback(False, f"{q} is a different rotation. Which multiples of q have norm 1?")
+    return judge_second_quaternion(answer, Quaternion(*numbers["q"]))
 
 
 _register(
