@@ -28,7 +28,7 @@ import urllib.error
 import urllib.request
 import warnings
 from collections import Counter
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -618,6 +618,8 @@ class NotebookInLab:
     #: Errors the page logged in the browser's console since Run All (e.g. a widget view
     #: that could not be made); shown with a failing test's problems.
     console_errors: list[str]
+    #: What :meth:`LabSession.run`'s ``before_running`` saw before Run All (None without it).
+    seen_before_running: object = None
 
     def __init__(self, page, lab: JupyterLab, path: str):
         self.page = page
@@ -974,14 +976,23 @@ class LabSession:
         self.notebook.open()
         return self.notebook
 
-    def run(self, path: str) -> NotebookInLab:
-        """``path`` run top to bottom in a fresh kernel: the last run if still the one open."""
+    def run(
+        self, path: str, before_running: Callable[[NotebookInLab], object] | None = None
+    ) -> NotebookInLab:
+        """``path`` run top to bottom in a fresh kernel: the last run if still the one open.
+
+        ``before_running(notebook)``, if given, looks at the notebook just opened, before
+        Run All (it shows its stored outputs, untrusted); what it returns is kept as
+        ``notebook.seen_before_running``. The notebook is then always opened afresh.
+        """
         notebook = self.notebook
-        if self.ran and notebook and notebook.path == path and notebook.is_running():
+        shared = self.ran and notebook and notebook.path == path and before_running is None
+        if shared and notebook.is_running():
             self.page.bring_to_front()
             self.page.set_viewport_size(self.viewport)
             return notebook
         notebook = self.open(path)
+        seen = before_running(notebook) if before_running else None
         try:
             notebook.run_all()  # its kernel has just started: as good as restarted
         except AssertionError as stopped:
@@ -991,6 +1002,7 @@ class LabSession:
             warnings.warn(f"Run All again, after: {stopped}", stacklevel=2)
             notebook = self.open(path)
             notebook.run_all()
+        notebook.seen_before_running = seen
         self.ran = True
         return notebook
 

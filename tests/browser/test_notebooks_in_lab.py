@@ -1,8 +1,10 @@
 """Every notebook of the course, run in JupyterLab in headless Chromium, as a student sees it.
 
 For each notebook in notebooks/ (or in ``$QUATLESSON_NOTEBOOKS``), found by glob so that new
-notebooks are covered at once: restart the kernel and run all cells from the menus (the
-run test_live_slides.py then presents), then check that
+notebooks are covered at once: before running it, check that every stored widget output
+shows its picture (an <img> with alt text), not its ``VBox(children=...)`` text; then
+restart the kernel and run all cells from the menus (the run test_live_slides.py then
+presents), and check that
 
 - no cell shows an error or warning, inside widgets too, except the cells tagged
   ``raises-exception`` (read from the .ipynb), where an error is the point;
@@ -188,6 +190,52 @@ def check_widgets_render(notebook: NotebookInLab, stored_views: list[int]) -> li
     return problems
 
 
+# Issue 23: before the kernel has run a widget cell, its stored picture shows.
+STORED_OUTPUTS_SHOWN = """async (args) => {
+  const panel = Array.from(window.jupyterapp.shell.widgets('main'))
+    .find(widget => widget.id === args.panelId);
+  const pause = (ms) => new Promise((done) => setTimeout(done, ms));
+  const seen = [];
+  for (const index of args.cells) {
+    await panel.content.scrollToItem(index, 'start');  // cells render when seen
+    const node = panel.content.widgets[index].node;
+    let outputs = [];
+    for (let wait = 0; wait < 100 && !outputs.length; wait++) {
+      outputs = Array.from(node.querySelectorAll('.jp-OutputArea-output'));
+      if (!outputs.length) { await pause(100); }
+    }
+    const images = outputs.flatMap((output) => Array.from(output.querySelectorAll('img')));
+    for (let wait = 0; wait < 50 && images.some((img) => !img.complete); wait++) {
+      await pause(100);
+    }
+    seen.push({
+      cell: index,
+      alts: images.filter((img) => img.naturalWidth > 0)
+        .map((img) => (img.getAttribute('alt') || '').trim()),
+      texts: outputs.map((output) => output.innerText.trim()).filter((text) => text),
+    });
+  }
+  return seen;
+}"""
+
+
+def check_pictures_before_running(notebook: NotebookInLab) -> list[str]:
+    """Before Run All, each stored widget view shows its picture, an <img> with alt text,
+    not its ``VBox(children=...)`` text (the notebook is untrusted: no widget renderer)."""
+    stored = stored_widget_views(notebook.lab.root_dir / notebook.path)
+    cells = [index for index, views in enumerate(stored) if views]
+    problems = []
+    for shown in notebook._in_page(STORED_OUTPUTS_SHOWN, cells=cells):
+        pictures = [alt for alt in shown["alts"] if alt]
+        texts = [text[:80] for text in shown["texts"]]
+        if len(pictures) < stored[shown["cell"]] or any("Box(children" in t for t in texts):
+            problems.append(
+                f"cell {shown['cell']} before Run All: {stored[shown['cell']]} widget view(s) "
+                f"stored, pictures with alt text shown: {pictures}; texts shown: {texts}"
+            )
+    return problems
+
+
 # Issue 26: figures carry alt text, and a widget can be driven by keyboard alone.
 FIGURES_WITHOUT_ALT = """(panelId) => Array.from(document.getElementById(panelId)
   .querySelectorAll('.jp-OutputArea-output img')).filter(img => !img.closest('.jupyter-widgets')
@@ -233,8 +281,8 @@ def test_notebook_runs_and_its_widgets_work(name, ran_notebook, lab_root, artifa
     tags = cell_tags(lab_root / name)
     expected_errors = {index for index, cell in enumerate(tags) if "raises-exception" in cell}
     timings = {"open and run all": time.monotonic()}
-    notebook = ran_notebook(name)
-    problems = []
+    notebook = ran_notebook(name, before_running=check_pictures_before_running)
+    problems = list(notebook.seen_before_running)
     moved = "no widget moved"
     shots = []
     passed = False
