@@ -391,3 +391,37 @@ def test_the_teachers_deck_says_only_what_the_teachers_edition_says(course_decks
                     found += 1
     if not found:
         pytest.skip("no notebook has a cell for the student's or learner's edition only")
+
+
+STORED_ALT = re.compile(r'<img src="data:image/png;base64,[^"]*" alt="([^"]*)"')
+
+
+def widget_pictures(path: Path) -> list[list[str]]:
+    """The alt texts of the picture stored with each widget view on a slide of ``path``."""
+    cells = nbformat.read(path, as_version=4).cells
+    return [
+        STORED_ALT.findall(output.data.get("text/html", ""))
+        for cell in cells
+        if build_slides.slide_type_of(cell) != "skip"
+        for output in cell.get("outputs", [])
+        if build_slides.WIDGET_VIEW in output.get("data", {})
+    ]
+
+
+def test_each_widget_view_keeps_its_picture_and_alt_text_above_the_note(course_decks):
+    """A static deck shows each widget view's stored first frame, an <img> whose alt is the
+    view's description, then the Live widget note (issue 23). Needs the notebooks stored
+    with their pictures (re-executed with quatlesson.widgets.ViewBox)."""
+    kept, missing = 0, []
+    for deck, path in zip(course_decks, NOTEBOOKS):
+        page = html.unescape(deck.read_text(encoding="utf-8"))  # nbconvert writes ' for &#x27;
+        for alts in widget_pictures(path):
+            places = [page.find(f'alt="{html.unescape(alt)}"') for alt in alts]
+            if not alts or -1 in places:
+                missing.append(f"{deck.name}: {alts or 'a widget view without its picture'}")
+            elif page.find(build_slides.WIDGET_NOTE, max(places)) == -1:
+                missing.append(f"{deck.name}: no Live widget note after {alts}")
+            else:
+                kept += 1
+    assert missing == [], "widget views not kept as pictures on the slides:\n" + "\n".join(missing)
+    assert kept >= 10
