@@ -34,6 +34,7 @@ from quatlesson.plotting import figure_png
 from quatlesson.widgets import (
     PICTURE_DPI,
     FrameView,
+    ViewBox,
     interactive_view,
     number_slider,
     plane_widget,
@@ -141,6 +142,12 @@ def test_a_view_without_a_figure_is_stored_with_its_words_only():
     data = stored_output(box)["data"]
     assert sorted(data) == [WIDGET_VIEW, "text/plain"]
     assert data["text/plain"] == "value = 0.50"
+
+
+def test_a_box_made_without_a_view_is_displayed_as_a_plain_vbox():
+    data = stored_output(ViewBox([number_slider("value", 0.5)]))["data"]
+    assert sorted(data) == [WIDGET_VIEW, "text/plain"]
+    assert data["text/plain"].startswith("ViewBox(children=(FloatSlider(")
 
 
 def test_under_ipympl_the_picture_is_still_a_png_drawn_with_agg():

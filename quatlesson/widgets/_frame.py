@@ -220,17 +220,19 @@ class ViewBox(widgets.VBox):
     >>> from quatlesson.widgets.plane import plane_widget
     >>> box = plane_widget(90)
     >>> bundle = box._repr_mimebundle_()
-    >>> sorted(bundle)  # doctest: +NORMALIZE_WHITESPACE
+    >>> sorted(bundle)
     ['application/vnd.jupyter.widget-view+json', 'image/png', 'text/html', 'text/plain']
     >>> bundle["text/plain"] == view_in_words(box.view)
     True
     >>> box.view.close()
     """
 
-    view: FrameView
+    view: FrameView | None = None
 
     def _repr_mimebundle_(self, **kwargs: object) -> dict:
         bundle = super()._repr_mimebundle_(**kwargs)
+        if self.view is None:  # a box made by hand, without a view: a plain VBox
+            return bundle
         return {**bundle, **frame_bundle(self.view)}
 
 
