@@ -28,6 +28,19 @@ $(LAB_DEFAULTS): jupyter/overrides.json $(STAMP)
 	mkdir -p $(dir $@)
 	cp jupyter/overrides.json $@
 
+# The course's JupyterLab extension, prebuilt (no node at install time), copied where the
+# venv's JupyterLab finds extensions: it names the widgets' slider handles, Play buttons and
+# live pictures for screen readers (jupyter/labextensions/quatlesson-access).
+LAB_EXTENSION_SOURCE := jupyter/labextensions/quatlesson-access
+# It is copied under a hidden name (JupyterLab reads none) and then renamed: a server
+# already running never sees half of it.
+LAB_EXTENSION := $(VENV)/share/jupyter/labextensions/quatlesson-access
+LAB_EXTENSION_COPY := $(VENV)/share/jupyter/labextensions/.quatlesson-access.copy
+$(LAB_EXTENSION): $(wildcard $(LAB_EXTENSION_SOURCE)/package.json $(LAB_EXTENSION_SOURCE)/static/*) $(STAMP)
+	mkdir -p $(dir $@)
+	rm -rf $(LAB_EXTENSION_COPY) && cp -R $(LAB_EXTENSION_SOURCE) $(LAB_EXTENSION_COPY)
+	rm -rf $@ && mv $(LAB_EXTENSION_COPY) $@
+
 # The learner's edition, built (or updated, never over the learner's changes) in learn/.
 # LAB_ARGS adds JupyterLab options, e.g. make lab LAB_ARGS=--port=9999
 # jupyter/learner/ switches the live slides off here: a deck a teacher left running is
@@ -35,21 +48,21 @@ $(LAB_DEFAULTS): jupyter/overrides.json $(STAMP)
 # The address printed (and opened) is 00_start_here.ipynb's own, with the token; the page's
 # layout is the course's own, kept in learn/.quatlesson/workspaces, not another project's.
 LEARNER_CONFIG := JUPYTER_CONFIG_PATH=$(CURDIR)/jupyter/learner$(if $(JUPYTER_CONFIG_PATH),:$(JUPYTER_CONFIG_PATH))
-lab: $(STAMP) $(LAB_DEFAULTS)
+lab: $(STAMP) $(LAB_DEFAULTS) $(LAB_EXTENSION)
 	$(BIN)/python -m quatlesson.course.editions learner notebooks learn
 	$(RUN) $(LEARNER_CONFIG) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) \
 	  --ServerApp.root_dir=learn --LabApp.default_url=/lab/tree/00_start_here.ipynb \
 	  --LabApp.workspaces_dir=learn/.quatlesson/workspaces $(LAB_ARGS)
 
 # The teacher's edition: notebooks/ itself, with the solutions.
-teach: $(STAMP) $(LAB_DEFAULTS)
+teach: $(STAMP) $(LAB_DEFAULTS) $(LAB_EXTENSION)
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) $(LAB_ARGS) notebooks/00_start_here.ipynb
 
 # The lecture: live slides (jupyterlab-slideshow) of a presenter's copy of the learner's
 # edition, in present/: each exercise is posed with `answer = ...` and its worked solution
 # shows only when asked for, with solution("id"). Slide metadata is set there for a
 # 1280x720 projector (quatlesson/course/presenting.py); notebooks/ is not touched.
-present: $(STAMP) $(LAB_DEFAULTS)
+present: $(STAMP) $(LAB_DEFAULTS) $(LAB_EXTENSION)
 	$(BIN)/python -m quatlesson.course.presenting notebooks present
 	$(RUN) $(BIN)/jupyter lab --ServerApp.ip=127.0.0.1 $(ROOT_FLAG) --ServerApp.root_dir=present \
 	  --LabApp.default_url=/lab/tree/00_start_here.ipynb \
@@ -59,13 +72,13 @@ present: $(STAMP) $(LAB_DEFAULTS)
 # tests mostly wait for a page or a kernel, so 4 keep 2 cores busy. TEST_WORKERS=auto is
 # one per core; TEST_WORKERS=0 runs them one after the other, in this one process.
 TEST_WORKERS ?= 4
-test: $(STAMP) $(LAB_DEFAULTS)
+test: $(STAMP) $(LAB_DEFAULTS) $(LAB_EXTENSION)
 	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks
 
 # Only the tests about one notebook, e.g. after editing it (a minute or two; make test
 # runs the rest too): make test-notebook NOTEBOOK=03_rotating_a_point
 NOTEBOOK_NAME = $(basename $(notdir $(NOTEBOOK)))
-test-notebook: $(STAMP) $(LAB_DEFAULTS)
+test-notebook: $(STAMP) $(LAB_DEFAULTS) $(LAB_EXTENSION)
 	@test -n "$(NOTEBOOK)" || { echo "Say which notebook, e.g. make test-notebook NOTEBOOK=03_rotating_a_point"; exit 2; }
 	@test -f "notebooks/$(NOTEBOOK_NAME).ipynb" || { echo "No notebook notebooks/$(NOTEBOOK_NAME).ipynb; the notebooks are:"; ls notebooks/*.ipynb; exit 2; }
 	$(RUN) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadgroup --no-loadscope-reorder --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg tests notebooks -k "$(NOTEBOOK_NAME)"

@@ -3,7 +3,8 @@
 A hint points the way and never gives the answer: a test reads every hint with its
 exercise's own checker and fails if any of them would pass. The hints of exercises that
 can be handed out graded (the problem set's) give the method only, no value of the answer:
-they are shipped in graded hand-outs too.
+they are shipped in graded hand-outs too. Each student of the problem set has their own
+numbers (a variant), so its hints name no number of one variant: they hold for every one.
 """
 
 from __future__ import annotations
@@ -26,8 +27,9 @@ HINTS: dict[str, tuple[str, ...]] = {
     "rotate-2d": (
         "Write the point as a complex number: x + iy.",
         "A turn by θ counterclockwise is a multiplication by e^(iθ). What number is e^(iθ) "
-        "for a quarter turn?",
-        "In code: cmath.exp(1j * math.radians(90)) is that number; multiply the point by it.",
+        "for the angle printed (for a quarter turn it is i)?",
+        'In code: cmath.exp(1j * math.radians(numbers["degrees"])) is that number; multiply '
+        "the point by it.",
     ),
     "turn-by-45": (
         "Multiplying by e^(iθ) turns every point of the plane by θ.",
@@ -35,15 +37,16 @@ HINTS: dict[str, tuple[str, ...]] = {
         "cmath.exp(1j * angle) gives e^(i·angle) as a Python complex number.",
     ),
     "undo-quarter-turn": (
-        "Undoing a turn by 90° is a turn by -90°, the other way round.",
-        "Or: you want the number z with i·z = 1, that is z = 1 / i.",
-        "In Python, i is written 1j.",
+        "Undoing a turn by θ is a turn by -θ, the other way round.",
+        "Or: you want the number z with (the turn)·z = 1, that is z = 1 / (the turn).",
+        "In Python, i is written 1j, and e^(iθ) is cmath.exp(1j * θ), θ in radians.",
     ),
     # ----- 02 the i, j, k rules
     "q1-plus-q2": (
         "Quaternions add part by part, like vectors: w with w, i with i, j with j, k with k.",
         "Write both as four numbers (w, x, y, z) and add the four pairs.",
-        "Do not copy the sum printed on the lecture page: check each part yourself.",
+        "Check each part yourself: a part that only one of them has stays in the sum (the "
+        "lecture page's own sum drops one).",
     ),
     "ij-products": (
         "Hamilton's rules: i² = j² = k² = ijk = -1.",
@@ -53,8 +56,9 @@ HINTS: dict[str, tuple[str, ...]] = {
         "with all six products.",
     ),
     "ijk-product": (
-        "Multiply from the left: first i times j, then that result times k.",
-        "Use the rule for i times j, then the rule for a unit times itself.",
+        "Multiply from the left: first the first two units, then that result times the third.",
+        "Use the rule for two different units (ij = k, ji = -k, and round the cycle), then "
+        "the rule for a unit times itself.",
     ),
     "inverse-q1": (
         "The inverse satisfies q q⁻¹ = 1; for a quaternion, q⁻¹ = q* / |q|².",
@@ -70,24 +74,26 @@ HINTS: dict[str, tuple[str, ...]] = {
     "axis-angle-quaternion": (
         "First make the axis a unit vector: divide it by its length.",
         "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k): mind the half angle.",
-        "math.cos and math.sin take radians: use math.radians(90) / 2.",
+        "math.cos and math.sin take radians: use math.radians(θ) / 2.",
     ),
     "rotate-point": (
         "Write the point as a pure quaternion, p = x i + y j + z k (Quaternion.from_point).",
-        "Make q for 90° about z: Quaternion.from_axis_angle with degrees=True.",
+        "Make q for the turn printed: Quaternion.from_axis_angle with degrees=True.",
         "Compute q p q* (q first, its conjugate last); the vector part of the result is the "
         "turned point.",
     ),
     "half-turn-x": (
         "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k): use the half angle.",
         "For θ = 180°, θ/2 = 90°. What are cos 90° and sin 90°?",
-        "The axis is x, so only the i part is there beside the w part.",
+        "The axis is a coordinate axis, so only its unit (i for x, j for y, k for z) is there "
+        "beside the w part.",
     ),
     "rotate-diagonal": (
-        "Make the axis (1, 1, 1) a unit vector first.",
+        "Make the diagonal axis a unit vector first: its length is √3.",
         "Build q from that axis and the angle (mind the half angle), then compute q p q* "
-        "with p = 1i + 2j + 3k.",
-        "Or in one line: Quaternion.from_axis_angle(axis, 120, degrees=True).rotate(point).",
+        "with p the point as a pure quaternion.",
+        'Or in one line: Quaternion.from_axis_angle(axis, numbers["degrees"], '
+        "degrees=True).rotate(point).",
     ),
     # ----- 04 composing rotations
     "compose": (
@@ -107,6 +113,14 @@ HINTS: dict[str, tuple[str, ...]] = {
         "Read the rotation off q: θ = 2·atan2(|v|, w) and the axis is v / |v|.",
         "Or ask q itself: q.to_axis_angle(degrees=True).",
     ),
+    "body-axes": (
+        "After the yaw q1, the drone's own y axis no longer points along the world's y: "
+        "it points along q1 y q1* (rotate (0, 1, 0) by q1).",
+        "The pitch is 60° about that direction, done after q1, so it stands on the left: "
+        "(60° about q1 y q1*) q1.",
+        "That product simplifies to q1 and q2 in the order the turns are made: about the "
+        "object's own axes, 'first q1, then q2' is q1 q2, not q2 q1.",
+    ),
     # ----- 05 the sample question
     "sample-question": (
         "0.707 is √2/2 rounded, so |q| is not exactly 1: normalise q first.",
@@ -114,8 +128,9 @@ HINTS: dict[str, tuple[str, ...]] = {
         "The axis is v / |v|. Give (axis, angle).",
     ),
     "read-identity": (
-        "q = 1 has no vector part: v is the zero vector.",
-        "θ = 2·atan2(|v|, w): what angle is that, and does the axis matter then?",
+        "A real q has no vector part: v is the zero vector.",
+        "θ = 2·atan2(|v|, w): what angle is that (for w < 0, read -q, the same rotation), and "
+        "does the axis matter then?",
         "If any axis will do, give None as the axis.",
     ),
     "read-half-turn": (
@@ -125,10 +140,11 @@ HINTS: dict[str, tuple[str, ...]] = {
     ),
     "read-minus-q": (
         "-q is the same rotation as q: you may read it with every sign flipped.",
-        "Normalise first (0.707 is rounded), then θ = 2·atan2(|v|, w) and axis = v / |v|.",
+        "Normalise first (a printed 0.707 is rounded), then θ = 2·atan2(|v|, w) and "
+        "axis = v / |v|.",
     ),
     "read-third-turn": (
-        "Here |q| = 1 already, and the vector part has three equal parts.",
+        "Here |q| = 1 already, and the three parts of the vector part have one size.",
         "θ = 2·atan2(|v|, w), with |v| the length of the vector part.",
         "The axis is v / |v|: a unit vector along the diagonal.",
     ),
@@ -214,13 +230,14 @@ HINTS: dict[str, tuple[str, ...]] = {
         "axis for you).",
     ),
     "ps-composition-order": (
-        "First about x, then about y: one quaternion, q_y q_x (the first on the right).",
+        "First q1 about the first axis, then q2 about the second: one quaternion, q2 q1 "
+        "(the first on the right).",
         "Turn the point with it: q p q*, or q.rotate(point).",
         "Check by hand: turn the point one step at a time and compare.",
     ),
     "ps-sequence-of-turns": (
         "About fixed axes, each new turn multiplies on the left.",
-        "So three turns, first x, then y, then z, make q_z q_y q_x.",
+        "So three turns, first q1, then q2, then q3, make q3 q2 q1.",
     ),
     "ps-read-rotation": (
         "Its w is negative: you may read -q instead, which is the same rotation.",
@@ -233,12 +250,12 @@ HINTS: dict[str, tuple[str, ...]] = {
         "q is a unit quaternion, so its inverse is its conjugate: q.conjugate().rotate(...).",
     ),
     "ps-slerp-halfway": (
-        "Normalise both quaternions first: 0.707 is rounded.",
+        "Normalise both quaternions first: their parts are printed rounded.",
         "Shortest path: when q0·q1 < 0, use -q1 instead (the same orientation).",
         "Halfway along the arc is slerp(q0, q1, 0.5).",
     ),
     "ps-gimbal-lock": (
-        "At pitch = 90°, yaw and roll turn about the same line: only a combination of "
+        "At pitch = ±90°, yaw and roll turn about the same line: only a combination of "
         "the two matters.",
         "Try it: compare from_euler for the given angles with from_euler for yaw = 0 and "
         "a few rolls (up to the sign of the quaternion).",
@@ -246,12 +263,12 @@ HINTS: dict[str, tuple[str, ...]] = {
         "quaternion matches.",
     ),
     "ps-small-step": (
-        "Doing s sixty times is s to the power 60, which must be q.",
-        "So s = q ** (1 / 60); or build s from the same axis and a sixtieth of the angle.",
+        "Doing s n times (n, the number of steps) is s to the power n, which must be q.",
+        "So s = q ** (1 / n); or build s from the same axis and an n-th of the angle.",
     ),
     "ps-slerp-closed-form": (
-        "cos Ω = q0 · q1, the dot product of the two 4-vectors: here cos Ω = cos 45°.",
-        "The weights are sin((1 − t)Ω)/sin Ω for q0 and sin(tΩ)/sin Ω for q1, with t = 1/3.",
+        "cos Ω = q0 · q1, the dot product of the two 4-vectors: with q0 = 1, that is q1's w.",
+        "The weights are sin((1 − t)Ω)/sin Ω for q0 and sin(tΩ)/sin Ω for q1, at the t given.",
         "Check: the result has norm 1 and lies between q0 and q1 (positive dot products "
         "with both).",
     ),
@@ -262,7 +279,7 @@ HINTS: dict[str, tuple[str, ...]] = {
     "ps-keyframe-sign": (
         "q and −q are the same orientation; an animation needs neighbours with a dot ≥ 0.",
         "Compare k2 with the key just before it, k1, not with the first key.",
-        "If k1 · k2 < 0, use −k2 (normalise first: 0.866 is rounded).",
+        "If k1 · k2 < 0, use −k2 (normalise first: the parts are printed rounded).",
     ),
     "ps-gimbal-axes-angle": (
         "The outer (yaw) ring's axis is z; the inner (roll) ring's axis is the object's x.",

@@ -65,16 +65,31 @@ def check(exercise_id: str, answer: object) -> Feedback:
     if found is None:
         known = ", ".join(sorted(_EXERCISES))
         return Feedback(False, f"There is no exercise {exercise_id!r}. Known ids: {known}.")
+    return judged(exercise_id, found.judge, answer, found.task)
+
+
+def judged(exercise_id: str, judge: Judge, answer: object, task: str) -> Feedback:
+    """``judge(answer)``, as every checker gives it (``check`` and the variants' judges):
+    ``answer = ...`` is not answered yet, and a judge that raises or gives no verdict
+    gets a message naming the ``task``. Never raises.
+
+    Examples
+    --------
+    >>> print(judged("demo", lambda answer: 1 / answer, 0, "type 2"))  # doctest: +ELLIPSIS
+    ✗ Not yet. The checker could not read this answer (ZeroDivisionError: ...). The exercise: type 2
+    >>> judged("demo", lambda answer: None, 2, "type 2").message
+    "The checker of 'demo' gave no verdict (a bug in it)."
+    """
     if answer is Ellipsis:
         return not_answered_yet()
     try:
-        feedback = found.judge(answer)
+        feedback = judge(answer)
     except Exception as error:  # noqa: BLE001 (a checker must never crash on an answer)
         # Not the `accepts` text here: it may show the answer.
         return Feedback(
             False,
             f"The checker could not read this answer ({type(error).__name__}: {error}). "
-            f"The exercise: {found.task}",
+            f"The exercise: {task}",
         )
     if not isinstance(feedback, Feedback):
         return Feedback(False, f"The checker of {exercise_id!r} gave no verdict (a bug in it).")

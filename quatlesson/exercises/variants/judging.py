@@ -17,7 +17,7 @@ import numpy as np
 
 from quatlesson.alternatives import from_euler
 from quatlesson.exercises.feedback import Feedback
-from quatlesson.exercises.registry import not_answered_yet
+from quatlesson.exercises.registry import judged
 from quatlesson.exercises.variants.seeds import Numbers, Variant, point_text
 from quatlesson.quaternion import Quaternion, slerp
 
@@ -117,19 +117,9 @@ def check_variant(exercise_id: str, answer: object, variant: Variant) -> Feedbac
     found = _JUDGES.get(exercise_id) if isinstance(exercise_id, str) else None
     if found is None or getattr(variant, "exercise_id", None) != exercise_id:
         return Feedback(False, f"There is no variant of {exercise_id!r} to judge this against.")
-    if answer is Ellipsis:
-        return not_answered_yet()
-    try:
-        feedback = found.judge(answer, variant.numbers)
-    except Exception as error:  # noqa: BLE001 (a checker must never crash on an answer)
-        return Feedback(
-            False,
-            f"The checker could not read this answer ({type(error).__name__}: {error}). "
-            f"The exercise: {variant.text}",
-        )
-    if not isinstance(feedback, Feedback):
-        return Feedback(False, f"The checker of {exercise_id!r} gave no verdict (a bug in it).")
-    return feedback
+    return judged(
+        exercise_id, lambda given: found.judge(given, variant.numbers), answer, variant.text
+    )
 
 
 #: What a worked solution's code may use, as notebook 09's first cell imports it.

@@ -50,6 +50,39 @@ def _slip_quaternion(axis: object, half_angle: float) -> Quaternion:
     return Quaternion(math.cos(half_angle), *(math.sin(half_angle) * a))
 
 
+def root_text(square: float) -> str:
+    """The square root of a whole number as a task writes it: ``2``, or ``√3``.
+
+    Examples
+    --------
+    >>> root_text(4.0), root_text(3.0)
+    ('2', '√3')
+    """
+    root = math.sqrt(square)
+    return number_text(root) if abs(root - round(root)) < 1e-9 else f"√{number_text(square)}"
+
+
+def direction_text(axis: object) -> str:
+    """A unit axis as a hand would write it: ``x``, ``(1, 1, 1)/√3``, else its numbers.
+
+    Examples
+    --------
+    >>> direction_text((0, 0, -1)), direction_text(np.ones(3) / math.sqrt(3))
+    ('-z', '(1, 1, 1)/√3')
+    >>> direction_text((0.6, 0.8, 0))
+    '(3, 4, 0)/5'
+    """
+    axis = np.asarray(axis, dtype=float)
+    axis = axis / np.linalg.norm(axis)
+    for scale in range(1, 6):
+        whole = axis / np.abs(axis[np.abs(axis) > 1e-9]).min() * scale
+        if np.allclose(whole, np.round(whole), atol=1e-9) and np.abs(whole).max() <= 5:
+            whole = np.round(whole) + 0.0
+            square = float(whole @ whole)
+            return axis_name(whole) if square == 1 else f"{point_text(whole)}/{root_text(square)}"
+    return point_text(axis)
+
+
 def _slips_of(mistakes: list[Mistake]) -> list[tuple[object, str]]:
     return [(value, looks_like) for value, looks_like, _ in mistakes]
 
@@ -91,6 +124,18 @@ def complex_mistakes(numbers: Numbers) -> list[Mistake]:
     ]
 
 
+def _turn_text(degrees: float) -> str:
+    """``e^{iθ}`` as ``cos θ + i sin θ``, each part to 3 decimals.
+
+    Examples
+    --------
+    >>> _turn_text(120)
+    '-0.5 + 0.866i'
+    """
+    angle = math.radians(degrees)
+    return quaternion_text((math.cos(angle), math.sin(angle)))
+
+
 @per_variant
 def right_complex_2d(numbers: Numbers) -> complex:
     point, angle, _ = _complex_parts(numbers)
@@ -110,11 +155,12 @@ def judge_complex_2d(answer: object, numbers: Numbers) -> Feedback:
     if isinstance(z, Feedback):
         return z
     right = right_complex_2d(numbers)
-    length = f"√{int(abs(point) ** 2 + 0.5)} ≈ {abs(point):.4g}"
+    length = f"{root_text(abs(point) ** 2)} ≈ {abs(point):.4g}"
     if close(z, right):
         return Feedback(
             True,
-            f"z' = ({quaternion_text((point.real, point.imag))}) e^{{i·{degrees}°}} ≈ "
+            f"z' = ({quaternion_text((point.real, point.imag))}) e^{{i·{degrees}°}} = "
+            f"({quaternion_text((point.real, point.imag))})({_turn_text(degrees)}) ≈ "
             f"{right.real:.4g} + {right.imag:.4g}i: the point ({right.real:.4g}, "
             f"{right.imag:.4g}). Its length is still {length}.",
         )
@@ -180,7 +226,8 @@ def judge_inverse(answer: object, numbers: Numbers) -> Feedback:
         return Feedback(
             True,
             f"|q|² = {squares} = {q.norm_squared()}, so q⁻¹ = q*/{q.norm_squared()} = "
-            f"{quaternion_text(q.inverse())}; check: q q⁻¹ = q q*/|q|² = 1.",
+            f"{quaternion_text(q.inverse())}; check: q q⁻¹ = q q*/{q.norm_squared()} = "
+            f"{q.norm_squared()}/{q.norm_squared()} = 1.",
         )
     otherwise = Feedback(False, f"q times your answer is {q * given}, not 1. Try q* / |q|².")
     return find_mistake(
@@ -228,7 +275,7 @@ def vector_mistakes(numbers: Numbers) -> list[Mistake]:
          f"q = cos(θ/2) + sin(θ/2)(axis): half of {number_text(math.degrees(angle))}° goes "
          "into cos and sin."),
         (_slip_quaternion(cross, angle / 2), "the axis not normalised",
-         f"u × v = {point_text(cross)} has length √{number_text(length ** 2)}: divide it by "
+         f"u × v = {point_text(cross)} has length {root_text(length ** 2)}: divide it by "
          "its length before using it in q."),
         (_slip_quaternion(cross / length, math.degrees(angle) / 2),
          "degrees given to cos and sin",
@@ -264,11 +311,14 @@ def judge_vector_to_vector(answer: object, numbers: Numbers) -> Feedback:
                 f"Your q does take u to v, but it turns by {degrees:.4g}°: the smallest turn "
                 "is about the axis perpendicular to both, u × v, by the angle between them.",
             )
+    cosine, degrees = number_text(math.cos(angle)), number_text(math.degrees(angle))
+    half = number_text(math.degrees(angle) / 2)
     return judge_quaternion(
         answer,
         right,
-        f"The axis is u × v = {point_text(cross)}, normalised; the angle is "
-        f"acos(u·v / (|u||v|)) = {number_text(math.degrees(angle))}°, so q = "
+        f"The axis is u × v = {point_text(cross)}, normalised to {point_text(cross)}/"
+        f"{root_text(float(cross @ cross))}; the angle is acos(u·v / (|u||v|)) = "
+        f"acos({cosine}) = {degrees}°, so q = cos {half}° + sin {half}° (axis) = "
         f"{quaternion_text(right)}.",
         vector_mistakes(numbers),
     )
@@ -378,8 +428,24 @@ def sequence_mistakes(numbers: Numbers) -> list[Mistake]:
         ((q1 + q2 + q3).normalized(), "adding the quaternions",
          "Rotations combine by multiplying, not adding."),
         (f3 * f2 * f1, "the full angle in each quaternion",
-         "Each turn's quaternion is cos(θ/2) + sin(θ/2)(axis), half of its angle."),
+         "Each turn's quaternion is cos(θ/2) + sin(θ/2)(axis), half of its angle: "
+         + ", ".join(f"cos {number_text(d / 2)}° + sin {number_text(d / 2)}° (axis) for "
+                     f"{d}°" for d in dict.fromkeys(numbers["degrees"])) + "."),
     ]  # fmt: skip
+
+
+def _turn_words(q: Quaternion) -> str:
+    """How far q turns, and about which axis, as a sentence says it.
+
+    Examples
+    --------
+    >>> _turn_words(Quaternion(1, 1, 0, 0).normalized())
+    '90° about x'
+    >>> _turn_words(Quaternion(0, 1, 0, 1).normalized())
+    '180° about (1, 0, 1)/√2'
+    """
+    axis, angle = q.to_axis_angle(degrees=True)
+    return f"{angle:.4g}° about {direction_text(axis)}"
 
 
 @per_variant
@@ -398,13 +464,14 @@ def judge_sequence_of_turns(answer: object, numbers: Numbers) -> Feedback:
     True
     """
     right = right_sequence_of_turns(numbers)
-    axis, angle = right.to_axis_angle(degrees=True)
+    q1, q2, q3 = _three_turns(numbers)
     names = [axis_name(a) for a in numbers["axes"]]
     return judge_quaternion(
         answer,
         right,
         f"q = q_{names[2]} q_{names[1]} q_{names[0]} = {quaternion_text(right)}: "
-        f"{angle:.4g}° about {point_text(axis)}.",
+        f"{_turn_words(right)}. The reverse order, q_{names[0]} q_{names[1]} q_{names[2]}, "
+        f"is {_turn_words(q1 * q2 * q3)}, which is why order matters.",
         sequence_mistakes(numbers),
     )
 
@@ -477,8 +544,8 @@ def judge_read_rotation(answer: object, numbers: Numbers) -> Feedback:
         answer,
         q.normalized(),
         f"θ = 2·atan2(|v|, w) = 2·atan2({length:.3g}, {q.w:.3g}) = {degrees:.4g}° about "
-        f"{point_text(axis)}: the same rotation as {360 - degrees:.4g}° about "
-        f"{point_text(-axis)}, which you read off -q = {quaternion_text(-q)}.",
+        f"{direction_text(axis)}: the same rotation as {360 - degrees:.4g}° about "
+        f"{direction_text(-axis)}, which you read off -q = {quaternion_text(-q)}.",
         read_mistakes(numbers),
     )
 
@@ -527,7 +594,8 @@ def judge_undo_rotation(answer: object, numbers: Numbers) -> Feedback:
     return judge_point(
         answer,
         right,
-        f"q* undoes q: p = q* p' q = {point_text(right)}. Check: q {point_text(right)} q* = "
+        f"q is {_turn_words(Quaternion(*numbers['q']))}; q* undoes it: p = q* p' q = "
+        f"{point_text(right)}. Check: q {point_text(right)} q* = "
         f"{point_text(numbers['seen'])}.",
         undo_mistakes(numbers),
     )
@@ -547,13 +615,13 @@ register_judge(
 # ----- 8. ps-slerp-halfway -------------------------------------------------------------------
 
 
-def _orientations(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
+def orientations(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
     return Quaternion(*numbers["q0"]).normalized(), Quaternion(*numbers["q1"]).normalized()
 
 
 @per_variant
 def slerp_mistakes(numbers: Numbers) -> list[Mistake]:
-    q0, q1 = _orientations(numbers)
+    q0, q1 = orientations(numbers)
     return [
         (q0 * (q0.conjugate() * q1) ** 0.5, "halfway the long way round",
          "q0 · q1 < 0 here, so going straight from q0 towards q1 as written turns the long "
@@ -575,14 +643,15 @@ def judge_slerp_halfway(answer: object, numbers: Numbers) -> Feedback:
     ...                     numbers).correct
     True
     """
-    q0, q1 = _orientations(numbers)
+    q0, q1 = orientations(numbers)
     right = slerp(q0, q1, 0.5)
     angle = math.degrees(2 * math.acos(min(1.0, abs(q0.to_array() @ q1.to_array()))))
     return judge_quaternion(
         answer,
         right,
         f"The two orientations are {angle:.4g}° apart. q0 · q1 < 0, so slerp heads for "
-        f"-q1 = {quaternion_text(-q1)}, and halfway is {quaternion_text(right)}, "
+        f"-q1 = {quaternion_text(-q1)}, and halfway is (q0 - q1)/|q0 - q1| = "
+        f"{quaternion_text(right)}, "
         f"{angle / 2:.4g}° from each.",
         slerp_mistakes(numbers),
     )
@@ -592,7 +661,7 @@ register_judge(
     VariantJudge(
         "ps-slerp-halfway",
         judge_slerp_halfway,
-        lambda numbers: slerp(*_orientations(numbers), 0.5),
+        lambda numbers: slerp(*orientations(numbers), 0.5),
         lambda numbers: _slips_of(slerp_mistakes(numbers)),
         'q0 = Quaternion(*numbers["q0"]).normalized()\n'
         'q1 = Quaternion(*numbers["q1"]).normalized()\n'
@@ -641,7 +710,7 @@ def judge_gimbal_lock(answer: object, numbers: Numbers) -> Feedback:
         way = "the other way round z from" if pitch > 0 else "the same way round z as"
         return mistake(
             "the right size with the wrong sign",
-            f"At pitch {pitch}° the roll axis (the object's x) points along "
+            f"At pitch {pitch:+}° the roll axis (the object's x) points along "
             f"{'-' if pitch > 0 else '+'}z, so a roll turns it {way} a yaw." + note,
         )
     if angle.match(lambda roll: abs(math.remainder(roll, 2 * math.pi)) < 1e-3) is not None:
@@ -707,11 +776,13 @@ def judge_small_step(answer: object, numbers: Numbers) -> Feedback:
     True
     """
     steps, right = numbers["steps"], right_small_step(numbers)
-    turn = number_text(numbers["degrees"] / steps)
+    step = numbers["degrees"] / steps
+    turn, half = number_text(step), number_text(step / 2)
     return judge_quaternion(
         answer,
         right,
-        f"s = q^(1/{steps}) ≈ {right}, a {turn}° turn: {steps} of them make "
+        f"s = q^(1/{steps}) = cos {half}° + sin {half}° (axis) ≈ {right}, a {turn}° turn: "
+        f"{steps} of them make "
         f"{numbers['degrees']}°. For a matrix this needs an eigen-decomposition; for q it is "
         f"q ** (1/{steps}).",
         small_step_mistakes(numbers),
@@ -771,14 +842,14 @@ def judge_slerp_closed_form(answer: object, numbers: Numbers) -> Feedback:
     """
     degrees, t = numbers["degrees"], numbers["t"]
     right = right_slerp_closed_form(numbers)
-    omega = number_text(degrees / 2)
+    omega, half = number_text(degrees / 2), number_text(t * degrees / 2)
     return judge_quaternion(
         answer,
         right,
         f"Ω = {omega}°, so q = (sin {number_text((1 - t) * degrees / 2)}° · 1 + "
-        f"sin {number_text(t * degrees / 2)}° q1) / sin {omega}° ≈ {right}: "
-        f"{number_text(t * degrees)}° about {axis_name(numbers['axis'])}, "
-        f"{fraction_text(t)} of the {degrees}°.",
+        f"sin {number_text(t * degrees / 2)}° q1) / sin {omega}° = cos {half}° + sin {half}° "
+        f"(axis) ≈ {right}: {number_text(t * degrees)}° about {axis_name(numbers['axis'])}, "
+        f"{_FRACTION_WORDS.get(fraction_text(t), fraction_text(t))} of the {degrees}°.",
         closed_form_mistakes(numbers),
     )
 
@@ -818,6 +889,18 @@ def right_sphere_opposite(numbers: Numbers) -> np.ndarray:
     return -p / (p @ p)
 
 
+def _divisor_text(value: float) -> str:
+    """A number to divide by, in parentheses when it is a fraction.
+
+    Examples
+    --------
+    >>> _divisor_text(0.4), _divisor_text(1 / 3)
+    ('0.4', '(1/3)')
+    """
+    shown = number_text(value)
+    return f"({shown})" if "/" in shown else shown
+
+
 def judge_sphere_opposite(answer: object, numbers: Numbers) -> Feedback:
     """Judge where −q lands: ``−p / |p|²``.
 
@@ -830,12 +913,13 @@ def judge_sphere_opposite(answer: object, numbers: Numbers) -> Feedback:
     square = p @ p
     q = Quaternion((1 - square) / (1 + square), *(2 * p / (1 + square)))
     right = right_sphere_opposite(numbers)
+    where = "outside the unit sphere, as −q has w < 0" if q.w > 0 else "inside the unit sphere"
     return judge_projected_point(
         answer,
         right,
         f"q = {quaternion_text(q)}, so −q = {quaternion_text(-q)} lands at "
-        f"{point_text(right)}: the opposite direction, at distance 1/|p| = "
-        f"{1 / math.sqrt(square):.4g}.",
+        f"{point_text(-np.asarray(q.vector))} / {_divisor_text(1 - q.w)} = {point_text(right)}: "
+        f"the opposite direction, at distance 1/|p| = {1 / math.sqrt(square):.4g} ({where}).",
         sphere_mistakes(numbers),
         "Not that. Recover q from p, negate it, and project −q.",
     )
@@ -859,7 +943,7 @@ register_judge(
 
 
 @per_variant
-def _keys(numbers: Numbers) -> tuple[Quaternion, Quaternion, Quaternion]:
+def keys_of(numbers: Numbers) -> tuple[Quaternion, Quaternion, Quaternion]:
     """k1 and k2 normalised, and k2 with the sign the animation uses."""
     k1 = Quaternion(*numbers["k1"]).normalized()
     k2 = Quaternion(*numbers["k2"]).normalized()
@@ -875,17 +959,20 @@ def judge_keyframe_sign(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_keyframe_sign((-0.5, 0, 0, 0.866), numbers).correct
     True
     """
-    k1, k2, right = _keys(numbers)
+    k1, k2, right = keys_of(numbers)
     q = read_quaternion(answer)
     if isinstance(q, Feedback):
         return q
     if close(q.to_array(), right.to_array()):
+        dot = k1.to_array() @ k2.to_array()
+        terms = " + ".join(f"{a * b:.3g}" for a, b in zip(numbers["k1"], numbers["k2"]) if a * b)
+        long_way = math.degrees(2 * math.acos(max(-1.0, dot)))
         return Feedback(
             True,
-            f"k1 · k2 = {k1.to_array() @ k2.to_array():.3g} < 0, so the animation uses "
+            f"k1 · k2 = {terms.replace('+ -', '− ')} = {dot:.3g} < 0, so the animation uses "
             f"−k2 = {quaternion_text(right)}: each key against the previous key. Against k0 "
-            f"(dot {k2.w:.3g}) it would stay, and the step from k1 would go the long way."
-            + rounded_note(q),
+            f"(dot {k2.w:.3g}) it would stay, and the step from k1 would go the long way, "
+            f"{long_way:.4g}° instead of {360 - long_way:.4g}°." + rounded_note(q),
         )
     rounded = rounded_too_far(q, right)
     if rounded is not None:
@@ -898,19 +985,33 @@ def judge_keyframe_sign(answer: object, numbers: Numbers) -> Feedback:
     if same_up_to_sign(q.normalized() if q.norm() > 0 else q, right):
         return mistake(
             "the right key, but not of norm 1",
-            "The numbers are rounded: normalise first (q.normalized()).",
+            f"{_rounded_parts(numbers['k2'])} rounded: normalise first (q.normalized()).",
         )
     return Feedback(False, "Not that key. It is k2 or −k2: which one has k1 · k2 ≥ 0?")
+
+
+def _rounded_parts(parts: tuple) -> str:
+    """Which of a stored key's parts are rounded, as the advice to normalise says it.
+
+    Examples
+    --------
+    >>> _rounded_parts((0.5, 0, 0, -0.866)), _rounded_parts((0.707, 0.707, 0, 0))
+    ('0.866 is', '0.707 is')
+    """
+    rounded = dict.fromkeys(number_text(abs(c)) for c in parts if 0 < abs(c) < 1 and c * c != 0.25)
+    if not rounded:
+        return "The numbers are"
+    return " and ".join(rounded) + (" are" if len(rounded) > 1 else " is")
 
 
 register_judge(
     VariantJudge(
         "ps-keyframe-sign",
         judge_keyframe_sign,
-        lambda numbers: _keys(numbers)[2],
+        lambda numbers: keys_of(numbers)[2],
         lambda numbers: [
-            (_keys(numbers)[1], "k2 as stored, or chosen against the first key"),
-            (2 * _keys(numbers)[2], "the right key, but not of norm 1"),
+            (keys_of(numbers)[1], "k2 as stored, or chosen against the first key"),
+            (2 * keys_of(numbers)[2], "the right key, but not of norm 1"),
         ],
         'k1 = Quaternion(*numbers["k1"]).normalized()\n'
         'k2 = Quaternion(*numbers["k2"]).normalized()\n'
