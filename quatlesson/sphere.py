@@ -102,3 +102,64 @@ def from_stereographic(point: Sequence[float]) -> Quaternion:
     p = np.array(_vector3(point, "point"))
     squared = float(p @ p)
     return Quaternion((1.0 - squared) / (1.0 + squared), *(2.0 * p / (1.0 + squared)))
+
+
+def great_circle(q0: Quaternion, q1: Quaternion, steps: int = 181) -> list[Quaternion]:
+    """``steps`` points of the whole great circle of S³ through the unit quaternions ``q0``
+    and ``q1``: the circle slerp from ``q0`` to ``q1`` travels a part of.
+
+    It is ``cos(s) q0 + sin(s) u`` for s from 0 to 360°, with ``u`` the unit quaternion at
+    right angles to ``q0`` in the plane of ``q0`` and ``q1``.
+
+    Examples
+    --------
+    >>> i, j = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0)
+    >>> circle = great_circle(i, j, steps=5)
+    >>> [str(q) for q in circle[:3]]
+    ['i', 'j', '-i']
+    """
+    for name, q in (("q0", q0), ("q1", q1)):
+        if not isinstance(q, Quaternion):
+            raise TypeError(f"great_circle needs two Quaternions, got {type(q).__name__} as {name}")
+        q._require_unit("great_circle")
+    a, b = q0.to_array(), q1.to_array()
+    across = b - (a @ b) * a
+    if np.linalg.norm(across) < NEAR_MINUS_ONE:
+        raise ValueError(f"{q0} and {q1} are equal or opposite: many great circles go through them")
+    across /= np.linalg.norm(across)
+    s = np.linspace(0.0, 2 * np.pi, steps)[:, None]
+    return [Quaternion(*row) for row in np.cos(s) * a + np.sin(s) * across]
+
+
+def inside_box(points: object, limit: float) -> np.ndarray:
+    """A projected path cut at the box ``|x|, |y|, |z| ≤ limit`` that a picture shows: the
+    points outside become NaN (a drawn line breaks there), and where the path crosses the
+    box's wall the crossing point is added, so the line runs up to the edge and no further.
+
+    Examples
+    --------
+    >>> inside_box([(0, 0, 0), (4, 0, 0), (0, 0, 0)], 2).tolist()
+    [[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [nan, nan, nan], [2.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    """
+    path = np.asarray(points, dtype=float).reshape(-1, 3)
+    inside = np.abs(path).max(axis=1) <= limit
+    kept = []
+    for index, point in enumerate(path):
+        if (
+            index
+            and inside[index] != inside[index - 1]
+            and not np.isnan(path[index - 1 : index + 1]).any()
+        ):
+            kept.append(_crossing(path[index - 1], point, limit))
+        kept.append(point if inside[index] else np.full(3, np.nan))
+    return np.array(kept).reshape(-1, 3)
+
+
+def _crossing(a: np.ndarray, b: np.ndarray, limit: float) -> np.ndarray:
+    """The point of the segment from ``a`` to ``b`` (one inside the box, one outside) on
+    the box's wall."""
+    inner, outer = (a, b) if np.abs(a).max() <= limit else (b, a)
+    step = outer - inner
+    with np.errstate(divide="ignore", invalid="ignore"):
+        reach = np.where(step != 0, (np.sign(step) * limit - inner) / step, np.inf)
+    return inner + min(1.0, float(reach.min())) * step

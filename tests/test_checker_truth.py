@@ -386,6 +386,11 @@ WRONG_ANSWERS = {
         (QX * QY, "q1 q2"),
         ((1, 0, 0, 0), "identity"),
     ],
+    "body-axes": [
+        (_q((0, 1, 0), 60) * _q((0, 0, 1), 90), "the world's y"),
+        (_q((0, 0, 1), 180) * _q((0, 1, 0), 120), "full angles"),
+        (_q((0, 0, 1), 90) * _q((-1, 0, 0), 60), "wrong side"),
+    ],
     "read-half-turn": [
         (((0, 0, 1), 90), "half the angle"),
         (((0, 0, 2), 180), "not normalised"),

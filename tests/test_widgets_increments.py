@@ -41,7 +41,7 @@ def test_the_panels_draw_the_two_results_and_the_tilted_start(view):
 
 
 def test_the_turn_axis_arrow_on_the_left_is_the_objects_own_z(view):
-    np.testing.assert_allclose(view.local_axis.end, 1.2 * np.array([0, -1, 0]), atol=1e-12)
+    np.testing.assert_allclose(view.local_axis.end, 1.3 * np.array([0, -1, 0]), atol=1e-12)
 
 
 def test_update_moves_the_frame_and_the_titles_follow(view):

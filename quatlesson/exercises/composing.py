@@ -145,3 +145,63 @@ def judge_undo_composition(answer: object) -> Feedback:
             ),
         ],
     )
+
+
+# ----- turns about the object's own axes --------------------------------------------------
+
+#: The drone's yaw (90° about the world's z) and its pitch (60° about y).
+DRONE_YAW = QUARTER_Z
+DRONE_PITCH = Quaternion.from_axis_angle((0, 1, 0), 60, degrees=True)
+#: The pitch about its own y axis, as it points after the yaw, done after the yaw.
+YAW_THEN_OWN_PITCH = DRONE_YAW * DRONE_PITCH
+
+
+@exercise(
+    "body-axes",
+    task="A drone first yaws 90° about the world's z axis (q1), then pitches 60° about "
+    "its own y axis, as that axis points after the yaw (q2 = 60° about y). Give the single "
+    "quaternion of both turns.",
+    accepts="a Quaternion, 4 numbers (w, x, y, z), or text such as '1 + 2i'",
+    mistakes="q2 q1 (the pitch about the world's y, not its own); the full angles; "
+    "the turn about its own y multiplied on the wrong side",
+)
+def judge_body_axes(answer: object) -> Feedback:
+    """Judge "yaw 90° about z, then pitch 60° about its own y": ``q1 q2``.
+
+    Examples
+    --------
+    >>> judge_body_axes(DRONE_YAW * DRONE_PITCH).correct
+    True
+    >>> print(judge_body_axes(DRONE_PITCH * DRONE_YAW).mistake)
+    q2 q1, the world's y
+    """
+    own_y = DRONE_YAW.rotate((0, 1, 0))
+    about_own_y = Quaternion.from_axis_angle(own_y, 60, degrees=True)
+    full = Quaternion.from_axis_angle((0, 0, 1), 180, degrees=True) * (
+        Quaternion.from_axis_angle((0, 1, 0), 120, degrees=True)
+    )
+    return judge_quaternion(
+        answer,
+        YAW_THEN_OWN_PITCH,
+        "About the drone's own axes the product keeps the order of the turns: q1 q2. (The "
+        "same as 60° about its own y, which points along -x after the yaw, times q1.)",
+        [
+            (
+                DRONE_PITCH * DRONE_YAW,
+                "q2 q1, the world's y",
+                "q2 q1 pitches about the world's y axis, which the yaw has not moved. About "
+                "the drone's own y, the turns compose in the order they are made: q1 q2.",
+            ),
+            (
+                full,
+                "the full angles",
+                "Each quaternion uses half its angle: cos(θ/2) + sin(θ/2) a.",
+            ),
+            (
+                DRONE_YAW * about_own_y,
+                "the turn about its own y on the wrong side",
+                "60° about its own y (along q1 y q1*) is a turn about a world direction, done "
+                "after q1: it goes on the left, (turn about own y) q1, which is q1 q2.",
+            ),
+        ],
+    )

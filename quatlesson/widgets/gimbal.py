@@ -19,7 +19,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from quatlesson.alternatives import from_euler
-from quatlesson.plotting import AXIS_COLOURS, RotationScene, draw_vector_3d
+from quatlesson.plotting import AXIS_COLOURS, RotationScene, draw_vector_3d, set_description
 from quatlesson.quaternion import Quaternion
 from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view
 from quatlesson.widgets.rotation import format_point
@@ -132,6 +132,15 @@ class GimbalView(FrameView):
         locked = " (gimbal lock)" if self.is_locked else ""
         self.ax.set_title(
             f"yaw {self.yaw:.0f}°, pitch {self.pitch:.0f}°, roll {self.roll:.0f}°{locked}"
+        )
+        set_description(self.ax, self._words())
+
+    def _words(self) -> str:
+        """The picture in words: the angles, where the pitch axis points, and the F."""
+        return (
+            f"Yaw {self.yaw:.0f}°, pitch {self.pitch:.0f}°, roll {self.roll:.0f}°: the pitch "
+            f"axis points along {format_point(self.axes['pitch'], 2)}, the yaw and roll axes "
+            f"are {self.yaw_roll_degrees:.0f}° apart. {self.scene.description()}"
         )
 
     @property

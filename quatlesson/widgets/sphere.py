@@ -30,7 +30,7 @@ from quatlesson.plotting import (
     space_axes,
 )
 from quatlesson.quaternion import Quaternion
-from quatlesson.sphere import stereographic, stereographic_path
+from quatlesson.sphere import great_circle, inside_box, stereographic, stereographic_path
 from quatlesson.widgets._frame import FrameView, angle_slider, interactive_view
 from quatlesson.widgets.rotation import axis_from_angles, format_point
 
@@ -116,7 +116,7 @@ class SphereView(FrameView):
         self.q = Quaternion.from_axis_angle(self.axis, self.angle_degrees, degrees=True)
         steps = max(2, int(abs(self.angle_degrees) / 360 * PATH_STEPS_PER_TURN) + 1)
         turn = angle_frames(self.axis, np.linspace(0, self.angle_degrees, steps), degrees=True)
-        self.path = stereographic_path(turn, limit=4 * SPHERE_LIMIT)
+        self.path = inside_box(stereographic_path(turn, limit=4 * SPHERE_LIMIT), SPHERE_LIMIT)
         self.point, self.opposite = _projected(self.q), _projected(-self.q)
         self.path_line.set_data_3d(*self.path.T)
         for dot, point in ((self.q_dot, self.point), (self.minus_dot, self.opposite)):
@@ -128,10 +128,7 @@ class SphereView(FrameView):
 
     def _sphere_words(self) -> str:
         """The right panel in words: where q and -q land."""
-        where = [
-            f"{name} at infinity" if point is None else f"{name} at {format_point(point, 2)}"
-            for name, point in (("q", self.point), ("−q", self.opposite))
-        ]
+        where = [_where(name, point) for name, point in (("q", self.point), ("−q", self.opposite))]
         return (
             f"q on the 3-sphere, projected, after {self.angle_degrees:.0f}°: the path of the "
             f"turn from 1 at the origin, {where[0]} (filled dot), {where[1]} (hollow dot)."
@@ -146,11 +143,21 @@ class SphereView(FrameView):
             if point is None:
                 lines.append(f"{name:>2} = -1 lands at infinity (the point projected from)")
             else:
+                off = ", off the picture" if np.abs(point).max() > SPHERE_LIMIT else ""
                 lines.append(
                     f"{name:>2} lands at {format_point(point)}, "
-                    f"{np.linalg.norm(point):.3f} from the origin"
+                    f"{np.linalg.norm(point):.3f} from the origin{off}"
                 )
         return "\n".join(lines)
+
+
+def _where(name: str, point: np.ndarray | None) -> str:
+    """Where a point of the sphere view lands, in words, saying when it is off the picture."""
+    if point is None:
+        return f"{name} at infinity"
+    if np.abs(point).max() > SPHERE_LIMIT:
+        return f"{name} off the picture at {format_point(point, 2)} (the path runs to the edge)"
+    return f"{name} at {format_point(point, 2)}"
 
 
 def _projected(q: Quaternion) -> np.ndarray | None:
@@ -200,15 +207,20 @@ def sphere_picture(
     paths: dict[str, list[Quaternion]],
     points: dict[str, Quaternion] | None = None,
     title: str = "unit quaternions, projected",
+    great_circles: dict[str, tuple[Quaternion, Quaternion]] | None = None,
 ):
     """Paths and points of the 3-sphere, projected, on the unit sphere of half turns.
 
     Parameters
     ----------
     paths : dict of name -> list of Quaternion
-        Each drawn as a line (broken where it nears ``−1``), named in the legend.
+        Each drawn as a line (broken where it nears ``−1``, cut at the picture's edge),
+        named in the legend.
     points : dict of name -> Quaternion, optional
-        Each drawn as a dot with its name beside it.
+        Each drawn as a dot with its name beside it (left out if it lands off the picture).
+    great_circles : dict of name -> (q0, q1), optional
+        The whole great circle through ``q0`` and ``q1`` (the circle slerp from ``q0`` to
+        ``q1`` runs along), drawn thin and dashed in the colour of the first path.
 
     Returns
     -------
@@ -224,20 +236,37 @@ def sphere_picture(
     """
     if len(paths) > len(PICTURE_STYLES):
         raise ValueError(f"at most {len(PICTURE_STYLES)} paths fit one picture, got {len(paths)}")
-    ax = space_axes(limit=SPHERE_LIMIT, title=title, figsize=(5.2, 5.2))
+    ax = space_axes(limit=PICTURE_LIMIT, title=title, figsize=(5.2, 5.2))
     _unit_sphere_lines(ax)
     _label_units(ax)
-    for (name, frames), (colour, style) in zip(paths.items(), PICTURE_STYLES):
+    for name, (q0, q1) in (great_circles or {}).items():
         ax.plot(
-            *stereographic_path(frames, limit=4 * SPHERE_LIMIT).T,
-            style,
-            color=colour,
-            linewidth=2,
-            label=name,
+            *_cut(great_circle(q0, q1)).T, "--", color=PICTURE_STYLES[0][0], linewidth=1, label=name
         )
+    for (name, frames), (colour, style) in zip(paths.items(), PICTURE_STYLES):
+        ax.plot(*_cut(frames).T, style, color=colour, linewidth=2.5, label=name)
     for name, q in (points or {}).items():
         point = stereographic(q)
+        if np.abs(point).max() > PICTURE_LIMIT:
+            continue
         ax.scatter(*([value] for value in point), color=ROTATED_COLOUR, s=30)
-        ax.text(*(point + 0.12), name, color="black")
+        ax.text(*_label_place(point), name, color="black", fontweight="bold")
     ax.legend(loc="upper left", fontsize=8)
     return ax.figure
+
+
+#: How far :func:`sphere_picture` reaches along each axis (a great circle through two
+#: quarter turns reaches 2.73 from the origin).
+PICTURE_LIMIT = 3.0
+
+
+def _cut(frames: list[Quaternion]) -> np.ndarray:
+    """The projected path of ``frames``, cut at the edge of :func:`sphere_picture`."""
+    return inside_box(stereographic_path(frames, limit=4 * PICTURE_LIMIT), PICTURE_LIMIT)
+
+
+def _label_place(point: np.ndarray) -> np.ndarray:
+    """Where a point's name goes: outwards from the origin, off the paths through it."""
+    distance = float(np.linalg.norm(point))
+    outwards = point / distance if distance > 1e-9 else np.array([1.0, 1.0, 1.0]) / np.sqrt(3)
+    return np.clip(point + 0.3 * outwards + (0, 0, 0.15), -PICTURE_LIMIT, PICTURE_LIMIT)
