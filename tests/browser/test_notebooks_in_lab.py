@@ -27,7 +27,9 @@ repository (``$QUATLESSON_ARTIFACTS`` or
 
 from __future__ import annotations
 
+import re
 import time
+from collections import Counter
 from pathlib import Path
 
 import pytest
@@ -241,15 +243,107 @@ FIGURES_WITHOUT_ALT = """(panelId) => Array.from(document.getElementById(panelId
   .querySelectorAll('.jp-OutputArea-output img')).filter(img => !img.closest('.jupyter-widgets')
   && !(img.getAttribute('alt') || '').trim()).length"""
 LIVE_TEXT = "(box) => box.querySelector('[aria-live]').textContent"
+# What a screen reader is told of the widgets (the course's JupyterLab extension,
+# jupyter/labextensions/quatlesson-access, names them). Per slider: its description, the
+# number shown beside it, its handle's value text.
+SLIDER_TEXTS = """(panelId) => Array.from(document.getElementById(panelId)
+  .querySelectorAll('.jp-Cell-outputArea .widget-slider')).map(slider => [
+    slider.querySelector('.widget-label')?.textContent.trim() ?? '',
+    slider.querySelector('.widget-readout')?.textContent.trim() ?? '',
+    slider.querySelector('.noUi-handle')?.getAttribute('aria-valuetext') ?? ''])"""
+UNIT = re.compile(r"\(([^()\s]{1,5})\)$")  # "angle θ (°)" ends with its unit, °
+# A widget view: its pictures, then a live region with their description in words.
+VIEWS = ".widget-vbox:has(.widget-image, .jupyter-matplotlib):has(> .widget-html [aria-live])"
+LIVE_WORDS = "(view) => view.querySelector('[aria-live] p')?.textContent.trim() ?? ''"
+
+
+def unnamed_sliders(notebook: NotebookInLab) -> list[str]:
+    """Sliders a screen reader cannot tell apart or read: its handle and its number box
+    must be named by its description, and the handle's value text must be the number shown,
+    with the unit the description ends with in brackets."""
+    panel = notebook.page.locator(f"#{notebook.panel_id}")
+    sliders = notebook.page.evaluate(SLIDER_TEXTS, notebook.panel_id)
+    problems = []
+    for description, shown, spoken in sliders:
+        unit = UNIT.search(description)
+        if spoken.replace(" ", "") != shown + (unit.group(1) if unit else ""):
+            problems.append(f"slider {description!r} shows {shown}; its value is read {spoken!r}")
+    for description, count in Counter(slider[0] for slider in sliders).items():
+        for role in ("slider", "textbox"):
+            named = panel.get_by_role(role, name=description, exact=True).count()
+            if not description or named != count:
+                problems.append(f"{count} slider(s) {description!r}: {named} {role}(s) so named")
+    return problems
+
+
+def unnamed_play_buttons(notebook: NotebookInLab) -> list[str]:
+    """Play widgets whose buttons have no name (a screen reader would say "button")."""
+    problems = []
+    for play in notebook.plays():
+        names = re.findall(r'- button(?: "(.*?)")?', play.aria_snapshot())
+        if not names or "" in names or names[0] not in ("play", "pause"):
+            problems.append(f"cell {notebook.cell_index_of(play)}: Play's buttons read {names}")
+    return problems
+
+
+def unnamed_pictures(notebook: NotebookInLab) -> list[str]:
+    """Widget views whose picture is not an image named by the words of its live region."""
+    problems = []
+    for view in notebook.page.locator(f"#{notebook.panel_id} {VIEWS}").all():
+        words = view.evaluate(LIVE_WORDS)
+        if not view.get_by_role("img", name=words, exact=True).count():
+            names = [image.get_attribute("aria-label") for image in view.get_by_role("img").all()]
+            problems.append(
+                f"cell {notebook.cell_index_of(view)}: no picture is named {words!r}; "
+                f"its images are named {names}"
+            )
+    return problems
+
+
+def check_ipympl_view(notebook: NotebookInLab) -> list[str]:
+    """The first view drawn by ipympl (%matplotlib widget): its canvas is an image whose
+    name follows the words of its view when its first slider moves by keyboard, and the
+    buttons of its toolbar (shown while the mouse is over the figure) have names."""
+    views = notebook.page.locator(f"#{notebook.panel_id} {VIEWS}:has(.jupyter-matplotlib)")
+    if not views.count():
+        return []
+    view = views.first
+    cell = notebook.cell_index_of(view)
+    canvas = view.locator(".jupyter-matplotlib-canvas-div canvas").first
+    before = canvas.get_attribute("aria-label")
+    state = notebook.wait_until_settled()
+    notebook.press_slider_key(view.locator(".widget-slider").first)
+    notebook.wait_until_settled(changed_from=state)
+    role, after = canvas.get_attribute("role"), canvas.get_attribute("aria-label")
+    words = view.evaluate(LIVE_WORDS)
+    problems = []
+    if role != "img" or after == before or after != words:
+        problems.append(
+            f"cell {cell}: after a key moved its slider, its canvas is {role!r} named "
+            f"{after!r} (was {before!r}); its live words: {words!r}"
+        )
+    toolbar = view.locator(".jupyter-matplotlib-toolbar")
+    if toolbar.count():
+        view.locator(".jupyter-matplotlib-canvas-div").first.hover()
+        toolbar.wait_for(state="visible", timeout=10_000)
+        names = re.findall(r'- button(?: "(.*?)")?', toolbar.aria_snapshot())
+        if not names or "" in names:
+            problems.append(f"cell {cell}: the figure's toolbar buttons read {names}")
+    return problems
 
 
 def check_accessibility(notebook: NotebookInLab) -> list[str]:
-    """Figures have alt text; Tab reaches the first view's slider, ArrowRight moves it,
-    and its picture and the description in its live region change."""
+    """Figures have alt text; sliders, buttons and widget pictures have names a screen
+    reader reads; Tab reaches the first view's slider, ArrowRight moves it, and its picture
+    and the description in its live region change; so does an ipympl canvas's name."""
     page = notebook.page
     problems = []
     if page.evaluate(FIGURES_WITHOUT_ALT, notebook.panel_id):
         problems.append("a figure has no alt text")
+    problems += unnamed_sliders(notebook)
+    problems += unnamed_play_buttons(notebook)
+    problems += unnamed_pictures(notebook)
+    problems += check_ipympl_view(notebook)
     views = page.locator(f"#{notebook.panel_id} .widget-vbox:has(.widget-image):has([aria-live])")
     if not views.count():
         return problems
