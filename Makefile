@@ -106,8 +106,12 @@ teacher-slides: $(STAMP)
 	$(RUN) $(BIN)/python tools/build_slides.py notebooks slides-teacher
 
 # The worked solutions as web pages, in solutions/: to release after the deadline.
+# STUDENTS="alice bob", ROSTER=file (one a line) or SUBMISSIONS=folder add each student's own
+# numbers' solutions, in solutions/students/<student>/ (a page there that differs is kept aside).
 solutions: $(STAMP)
-	$(RUN) $(BIN)/python tools/build_slides.py --solutions notebooks solutions
+	$(RUN) $(BIN)/python tools/build_slides.py --solutions notebooks solutions \
+	  $(if $(STUDENTS),--students "$(STUDENTS)") $(if $(ROSTER),--roster "$(ROSTER)") \
+	  $(if $(SUBMISSIONS),--submissions "$(SUBMISSIONS)")
 
 # One archive for students: the student notebooks, the package, the environment files.
 # Graded notebooks (default 09_problem_set) ship without their checkers' answers; choose with

@@ -27,6 +27,8 @@ teacher's decks, solutions and all, from ``notebooks/`` into ``slides-teacher/``
 Usage: python tools/build_slides.py student slides
        python tools/build_slides.py notebooks/03_rotating_a_point.ipynb slides-teacher
        python tools/build_slides.py --solutions notebooks solutions
+       python tools/build_slides.py --solutions notebooks solutions --students "alice bob"
+       (or --roster FILE, --submissions FOLDER: quatlesson/course/student_solutions.py)
 """
 
 from __future__ import annotations
@@ -605,8 +607,16 @@ def build_solution_pages(sources: list[Path], output: Path) -> list[Path]:
 
 
 def main(arguments: list[str]) -> int:
+    from quatlesson.course import student_solutions
+
     solutions = "--solutions" in arguments
     arguments = [argument for argument in arguments if argument != "--solutions"]
+    try:  # make solutions STUDENTS=... ROSTER=... SUBMISSIONS=...: each student's own pages
+        arguments, students = student_solutions.split_student_options(arguments)
+        student_solutions.students_asked(students)  # a missing roster fails before any page
+    except student_solutions.StudentsProblem as problem:
+        print(problem, file=sys.stderr)
+        return 2
     if len(arguments) < 2:
         print(__doc__.split("Usage:")[1].strip(), file=sys.stderr)
         return 2
@@ -616,6 +626,9 @@ def main(arguments: list[str]) -> int:
         print(f"wrote {path}")
     what = "solution pages" if solutions else "decks"
     print(f"{len(built)} {what} in {output}/ (open them in a browser; no internet needed)")
+    if solutions and students:
+        notebooks = notebooks_in(sources)
+        student_solutions.write_student_pages(notebooks, output, students, build_solution_page)
     return 0
 
 
