@@ -45,6 +45,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 
 import build_slides  # noqa: E402  (tools/ is a folder of scripts, not a package)
+from execute_notebooks import hide_install_paths  # noqa: E402
 
 SOURCE = Path(os.environ.get("QUATLESSON_NOTEBOOKS", ROOT / "notebooks"))
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
@@ -82,6 +83,8 @@ def picture_problems(output: dict) -> list[str]:
     alts = alt_texts(page)
     if not alts:
         problems.append("no text/html <img> of a PNG with an alt text")
+    elif IMG.findall(page) != [png.replace("\n", "")]:
+        problems.append("the <img> is not the image/png")
     elif any(PLACEHOLDERS.match(alt) for alt in alts):
         problems.append(f"an alt text that describes nothing: {alts}")
     if PLACEHOLDERS.match(words):
@@ -208,6 +211,17 @@ def test_an_output_without_its_picture_is_caught():
     )
     assert picture_problems(placeholder) == ["an alt text that describes nothing: ['A plot.']"]
     plt.close("all")
+
+
+def test_hiding_install_paths_leaves_an_embedded_picture_whole():
+    """Stored outputs have their file paths cut (tools/execute_notebooks.py); a picture's
+    base64 data may hold "/usr/..." by chance, and must stay as it is."""
+    picture = '<img src="data:image/png;base64,iVBO/usr/lib/x/yZ==" alt="The F.">'
+    cell = nbformat.v4.new_code_cell("plane_widget()")
+    html_text = picture + " drawn by /usr/lib/python3/site-packages/quatlesson/plane.py"
+    cell.outputs = [nbformat.v4.new_output("display_data", data={"text/html": html_text})]
+    assert hide_install_paths(nbformat.v4.new_notebook(cells=[cell])) == 1
+    assert cell.outputs[0].data["text/html"] == picture + " drawn by plane.py"
 
 
 # ----- static decks and solutions pages ---------------------------------------------------

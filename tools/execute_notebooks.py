@@ -84,6 +84,25 @@ def shorten_tracebacks(notebook: nbformat.NotebookNode) -> int:
 
 # A file path on the machine that ran the notebook (a warning names where it was raised).
 INSTALL_PATH = re.compile(r"""(?:/work|/root|/home|/Users|/opt|/usr)/[^\s'"<>:]*/([^/\s'"<>:]+)""")
+# A picture embedded in HTML (an <img>'s data: address): base64 may hold "/usr/..." by chance.
+EMBEDDED = re.compile(r"(data:[\w/+.-]+;base64,[A-Za-z0-9+/=]+)")
+
+
+def without_install_paths(text: str) -> tuple[str, int]:
+    """``text`` with each file path cut to the file's name, and how many were cut; the
+    base64 data of embedded pictures is left as it is.
+
+    Example
+    -------
+    >>> without_install_paths('/usr/lib/a.py <img src="data:image/png;base64,/usr/b/c=">')
+    ('a.py <img src="data:image/png;base64,/usr/b/c=">', 1)
+    """
+    parts = EMBEDDED.split(text)  # the embedded pictures are the odd parts
+    hidden = 0
+    for index in range(0, len(parts), 2):
+        parts[index], found = INSTALL_PATH.subn(r"\1", parts[index])
+        hidden += found
+    return "".join(parts), hidden
 
 
 def hide_install_paths(notebook: nbformat.NotebookNode) -> int:
@@ -103,7 +122,7 @@ def hide_install_paths(notebook: nbformat.NotebookNode) -> int:
             texts = output.get("data", output)
             for key in ("text", "text/plain", "text/html"):
                 if isinstance(texts.get(key), str):
-                    texts[key], found = INSTALL_PATH.subn(r"\1", texts[key])
+                    texts[key], found = without_install_paths(texts[key])
                     hidden += found
     return hidden
 
