@@ -10,7 +10,6 @@ one run of its learner's edition (a small notebook, one kernel) tries ``another`
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -18,8 +17,11 @@ import pytest
 from quatlesson.course.editions import (
     STUDENT_LINES,
     build_learner_edition,
+    exercise_cells,
+    exercise_of,
     write_student_edition,
 )
+from quatlesson.exercises.variants import has_variants
 from tests.notebook_runs import errors_by_cell, run_notebook, shown_text
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -90,10 +92,19 @@ def test_without_the_declaration_the_students_edition_is_as_before(tmp_path):
 
 
 def test_a_notebook_without_variants_keeps_its_first_cell_in_the_learners_edition(tmp_path):
+    """The sample without its exercises that have variants (rotate-2d and rotate-point
+    have them since 01 and 03 do): only sample-question is left, which has none."""
+    notebook = json.loads(SAMPLE.read_text(encoding="utf-8"))
+    notebook["cells"] = [
+        cell for cell in notebook["cells"]
+        if not has_variants(exercise_of("".join(cell["source"])))
+    ]  # fmt: skip
     (tmp_path / "notebooks").mkdir()
-    shutil.copy(SAMPLE, tmp_path / "notebooks" / "01_sample.ipynb")
+    plain = tmp_path / "notebooks" / "01_sample.ipynb"
+    plain.write_text(json.dumps(notebook), encoding="utf-8")
+    assert "sample-question" in exercise_cells(notebook)
     build_learner_edition(tmp_path / "notebooks", tmp_path / "learn")
-    assert first_code_cell(tmp_path / "learn" / "01_sample.ipynb") == first_code_cell(SAMPLE)
+    assert first_code_cell(tmp_path / "learn" / "01_sample.ipynb") == first_code_cell(plain)
 
 
 def test_in_a_learners_notebook_another_gives_a_variant_that_check_judges(tmp_path):

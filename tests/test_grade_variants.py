@@ -91,3 +91,38 @@ def test_the_student_line_is_read_never_run():
     assert student_line(["student = 'alice'  # your name"]) == "alice"
     assert student_line(["student = open('/etc/passwd').read()"]) is None
     assert student_line(["def f(:", "x = 1"]) is None
+
+
+def lesson_answers(student: str) -> dict[str, str]:
+    """The teacher's solutions of 01-05's generated exercises run on ``student``'s numbers,
+    each answer as the kernel's probe sends it."""
+    from quatlesson.course.grade_probe import answer_json as probe_json
+    from tests.test_lesson_variants_notebooks import run_solution, teachers_solutions
+
+    return {
+        exercise: probe_json(run_solution(name, code, variant_of(exercise, student).numbers))
+        for name, exercise, code in teachers_solutions()
+    }
+
+
+def test_the_lessons_teachers_solutions_get_full_marks_and_a_copy_is_reported():
+    """The grader's path for 01-05 (probe JSON, each judged on the submitter's own
+    variant): the teacher's solution code is right for ann and for bob; carol hands in
+    bob's answers, which are wrong for her numbers and reported as bob's."""
+    owners = {"ann": "ann", "bob": "bob", "carol": "bob"}
+    answers = {student: lesson_answers(owner) for student, owner in owners.items()}
+    exercises = list(answers["ann"])
+    assert len(exercises) == 16
+    graded_ones = []
+    for student, theirs in answers.items():
+        one = Graded(student, f"{student}.ipynb", "03_rotating_a_point.ipynb")
+        judged_on_own_variants(one, Run(answers=theirs), exercises, ["student = None"])
+        graded_ones.append(one)
+    ann, bob, carol = graded_ones
+    assert all(ann.verdicts[e].correct and bob.verdicts[e].correct for e in exercises)
+    wrong = [e for e in exercises if not carol.verdicts[e].correct]
+    assert len(wrong) >= 12
+    sheet = class_sheet(graded_ones, {"03_rotating_a_point.ipynb": exercises})
+    assert {copy.student for copy in sheet.copies} == {"carol"}
+    copied = {copy.exercise_id for copy in sheet.copies if copy.matches == "bob"}
+    assert copied == set(wrong)

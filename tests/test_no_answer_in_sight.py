@@ -355,11 +355,7 @@ NOT_THE_ANSWER: dict[tuple[str, str, str], str] = {
     ),
     **{
         ("alt-euler-to-quaternion", "'0.5 + 0.5i + 0.5j + 0.5k'", notebook): THIRD_TURN
-        for notebook in (
-            "03_rotating_a_point.ipynb",
-            "04_composing_rotations.ipynb",
-            "05_sample_question.ipynb",
-        )
+        for notebook in ("04_composing_rotations.ipynb", "05_sample_question.ipynb")
     },
     **{
         ("ps-sequence-of-turns", shown, notebook): SAMPLE

@@ -15,6 +15,7 @@ import pytest
 from quatlesson.exercises import (
     another,
     check,
+    hint,
     practice_variants,
     progress,
     registry,
@@ -22,7 +23,9 @@ from quatlesson.exercises import (
     solution,
 )
 from quatlesson.exercises.graded import form_judge
+from quatlesson.exercises.hints import HINTS
 from quatlesson.exercises.variants.judging import solve
+from quatlesson.exercises.variants.lessons import LESSON_IDS
 from tests.test_self_study import edition_folder
 
 FIXED_INVERSE = (0.04, -0.08, -0.08, -0.16)  # the right answer of the notebook's own numbers
@@ -90,3 +93,22 @@ def test_a_graded_hand_out_judges_no_variant_in_the_students_kernel(monkeypatch)
     alices = practice_variants.current_variant("ps-inverse")
     assert not check("ps-inverse", solve(alices)).correct  # received, graded later
     assert "graded after the deadline" in str(check("ps-inverse", solve(alices)))
+
+
+@pytest.mark.parametrize("exercise_id", LESSON_IDS)
+def test_another_works_on_the_lessons_exercises(tmp_path, monkeypatch, exercise_id):
+    """01-05's exercises with variants: a new one, judged, with its hints, worked solution
+    and the count of variants solved."""
+    monkeypatch.chdir(edition_folder(tmp_path, "learner"))
+    fixed = practice_variants.current_variant(exercise_id)
+    variant = another(exercise_id)
+    assert variant.seed != 0 and variant.numbers != fixed.numbers
+    assert str(hint(exercise_id))
+    for line in HINTS[exercise_id]:  # no hint gives this variant's answer away
+        assert not check(exercise_id, line).correct, line
+    assert check(exercise_id, solve(variant)).correct
+    assert not check(exercise_id, solve(fixed)).correct or exercise_id == "read-identity"
+    shown = str(solution(exercise_id))
+    assert shown.startswith(f"Worked solution of your variant of {exercise_id!r}.")
+    assert f"numbers = {dict(variant.numbers)!r}" in shown
+    assert f"{exercise_id} 1" in str(progress())

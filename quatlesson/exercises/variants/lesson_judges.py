@@ -35,9 +35,9 @@ from quatlesson.exercises.rotating import (
     named_mistakes,
 )
 from quatlesson.exercises.variants.judging import VariantJudge, per_variant, register_judge
-from quatlesson.exercises.variants.lessons import PART_NAMES, turn_text
+from quatlesson.exercises.variants.lessons import PART_NAMES, UNIT_NAMES, turn_text
 from quatlesson.exercises.variants.seeds import Numbers, axis_name, number_text, point_text
-from quatlesson.quaternion import Quaternion, i, j, k
+from quatlesson.quaternion import Quaternion
 
 
 def _slips_of(mistakes: list[Mistake]) -> list[tuple[object, str]]:
@@ -248,27 +248,30 @@ _register(
 
 # ----- ijk-product ----------------------------------------------------------------------------
 
-UNITS = {"i": i, "j": j, "k": k}
 
-
-def _product(names: object) -> Quaternion:
+def _product(units: object) -> Quaternion:
     result = Quaternion(1)
-    for name in names:
-        result = result * UNITS[name]
+    for unit in units:
+        result = result * Quaternion(*unit)
     return result
+
+
+def _names(units: object) -> list[str]:
+    return [UNIT_NAMES[tuple(unit)] for unit in units]
 
 
 @per_variant
 def ijk_mistakes(numbers: Numbers) -> list[Mistake]:
-    a, b, _ = numbers["units"]
+    a, b, _ = _names(numbers["units"])
+    first_two = numbers["units"][:2]
     right = _product(numbers["units"])
     return [
         (-right, f"{'+1' if right.w < 0 else '-1'}, from ij = -k (the JPL convention)",
          "Check the first step: with Hamilton's rules (this course's) i j = k, "
          "not -k."),
-        (_product((a, b)), f"{a} {b} alone",
+        (_product(first_two), f"{a} {b} alone",
          f"{a} {b} is the first step; the product still needs the third unit."),
-        (-_product((a, b)), f"{b} {a}, or {a} {b} with the sign flipped",
+        (-_product(first_two), f"{b} {a}, or {a} {b} with the sign flipped",
          "i j = k: the cycle i → j → k is positive, the other way round negative."),
         (Quaternion(0), "zero", "No product of units is zero: each of i, j, k has length 1."),
     ]  # fmt: skip
@@ -279,14 +282,14 @@ def judge_ijk(answer: object, numbers: Numbers) -> Feedback:
 
     Examples
     --------
-    >>> judge_ijk(1, {"units": ("k", "j", "i")}).correct
+    >>> judge_ijk(1, {"units": ((0, 0, 0, 1), (0, 0, 1, 0), (0, 1, 0, 0))}).correct
     True
     """
     q = read_quaternion(answer, "the product")
     if isinstance(q, Feedback):
         return q
-    a, b, c = numbers["units"]
-    first = _product((a, b))
+    a, b, c = _names(numbers["units"])
+    first = _product(numbers["units"][:2])
     return verdict(
         q,
         _product(numbers["units"]),
@@ -302,11 +305,9 @@ _register(
     judge_ijk,
     lambda numbers: _product(numbers["units"]),
     lambda numbers: _slips_of(ijk_mistakes(numbers)),
-    'units = {"i": Quaternion(0, 1, 0, 0), "j": Quaternion(0, 0, 1, 0), '
-    '"k": Quaternion(0, 0, 0, 1)}\n'
     "answer = Quaternion(1)\n"
-    'for name in numbers["units"]:\n'
-    "    answer = answer * units[name]\n",
+    'for unit in numbers["units"]:\n'
+    "    answer = answer * Quaternion(*unit)\n",
 )
 
 

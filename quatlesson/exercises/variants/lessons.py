@@ -103,17 +103,21 @@ _lesson("undo-quarter-turn", {"degrees": 90}, _draw_undo_turn, _task_undo_turn)
 # ----- 02: ijk-product, q1-plus-q2, inverse-q1 ------------------------------------------------
 
 
+#: The units i, j, k as quaternions (w, x, y, z), and their names.
+UNIT_NAMES = {(0, 1, 0, 0): "i", (0, 0, 1, 0): "j", (0, 0, 0, 1): "k"}
+
+
 def _draw_ijk(rng: random.Random) -> dict:
-    return {"units": tuple(rng.sample(("i", "j", "k"), 3))}
+    return {"units": tuple(rng.sample(list(UNIT_NAMES), 3))}
 
 
 def _task_ijk(numbers: Numbers) -> str:
-    units = numbers["units"]
+    names = " ".join(UNIT_NAMES[tuple(unit)] for unit in numbers["units"])
     stone = " (the rule Hamilton carved in the stone of Brougham Bridge)"
-    return f"Compute the product {' '.join(units)}{stone if units == ('i', 'j', 'k') else ''}."
+    return f"Compute the product {names}{stone if names == 'i j k' else ''}."
 
 
-_lesson("ijk-product", {"units": ("i", "j", "k")}, _draw_ijk, _task_ijk)
+_lesson("ijk-product", {"units": tuple(UNIT_NAMES)}, _draw_ijk, _task_ijk)
 
 #: The parts of a quaternion, by position (w, x, y, z).
 PART_NAMES = ("w", "i", "j", "k")

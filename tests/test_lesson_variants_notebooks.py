@@ -1,0 +1,140 @@
+"""Notebooks 01, 02, 03 and 05 with variants (issue 24), without a kernel: each exercise
+that has a generator prints its numbers in the cell above its answer cell (``numbers =
+problem(id)``), the teacher's edition stores the fixed variant there, the student's edition
+gets the student line and shows two students different numbers in most exercises, and the
+teacher's solution code, which computes from ``numbers``, is right for any student's.
+
+The notebooks' own runs are nbval's; here the first code cell of each notebook (its
+imports) and each solution region run in-process, as the grader's kernel would run them.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import shutil
+import warnings
+from pathlib import Path
+
+import pytest
+
+from quatlesson.course.editions import (
+    STUDENT_LINES,
+    declares_variants,
+    exercise_cells,
+    exercise_of,
+    has_solution,
+    solution_code,
+    write_student_edition,
+)
+from quatlesson.exercises import practice_variants
+from quatlesson.exercises.variants import has_variants, variant_of
+from quatlesson.exercises.variants.copying import judge_for_student
+from quatlesson.exercises.variants.lessons import LESSON_IDS
+
+ROOT = Path(__file__).resolve().parent.parent
+LESSONS = [
+    "01_complex_numbers.ipynb",
+    "02_ijk_rules.ipynb",
+    "03_rotating_a_point.ipynb",
+    "05_sample_question.ipynb",
+]
+
+
+def read(name: str) -> dict:
+    return json.loads((ROOT / "notebooks" / name).read_text(encoding="utf-8"))
+
+
+def source(cell: dict) -> str:
+    return "".join(cell["source"])
+
+
+def shown(cell: dict) -> str:
+    return "".join("".join(output.get("text", "")) for output in cell.get("outputs", []))
+
+
+def code_cells(notebook: dict) -> list[dict]:
+    return [cell for cell in notebook["cells"] if cell["cell_type"] == "code"]
+
+
+def test_the_lessons_declare_variants_and_pose_every_generated_exercise():
+    posed = []
+    for name in LESSONS:
+        notebook = read(name)
+        assert declares_variants(notebook), name
+        exercises = [exercise for exercise in exercise_cells(notebook) if has_variants(exercise)]
+        posed += exercises
+        code = code_cells(notebook)
+        for above, cell in zip(code, code[1:]):
+            exercise = exercise_of(source(cell))
+            if has_solution(source(cell)) and has_variants(exercise):
+                assert source(above) == f'numbers = problem("{exercise}")', exercise
+                assert shown(above).strip() == variant_of(exercise, None).text
+                assert 'numbers["' in solution_code(source(cell)), f"{exercise} types its numbers"
+    assert sorted(posed) == sorted(LESSON_IDS)
+
+
+def test_the_students_edition_has_the_student_line(tmp_path):
+    (tmp_path / "notebooks").mkdir()
+    for name in LESSONS:
+        shutil.copy(ROOT / "notebooks" / name, tmp_path / "notebooks" / name)
+    write_student_edition(tmp_path / "notebooks", tmp_path / "student")
+    for name in LESSONS:
+        students = json.loads((tmp_path / "student" / name).read_text(encoding="utf-8"))
+        first = source(code_cells(students)[0])
+        assert first.endswith("\n".join(STUDENT_LINES)), name
+        assert "use_student" in first and "problem" in first
+
+
+def printed_numbers(student: str) -> dict[str, str]:
+    """What each ``numbers = problem(id)`` cell prints once ``use_student(student)`` ran."""
+    practice_variants.forget()
+    practice_variants.use_student(student)
+    printed = {}
+    for exercise in LESSON_IDS:
+        with contextlib.redirect_stdout(io.StringIO()) as out:
+            practice_variants.problem(exercise)
+        printed[exercise] = out.getvalue()
+    practice_variants.forget()
+    return printed
+
+
+def test_two_students_see_different_numbers_in_most_exercises():
+    alice, bob = printed_numbers("alice"), printed_numbers("bob")
+    for exercise in LESSON_IDS:
+        assert alice[exercise].strip() == variant_of(exercise, "alice").text
+    differ = [exercise for exercise in LESSON_IDS if alice[exercise] != bob[exercise]]
+    assert len(differ) >= 10, differ
+
+
+def teachers_solutions() -> list[tuple[str, str, str]]:
+    """(notebook, exercise, solution code) of each generated exercise of the lessons."""
+    found = []
+    for name in LESSONS:
+        for cell in code_cells(read(name)):
+            exercise = exercise_of(source(cell))
+            if has_solution(source(cell)) and has_variants(exercise):
+                found.append((name, exercise, solution_code(source(cell))))
+    return found
+
+
+def run_solution(name: str, code: str, numbers: dict) -> object:
+    """The ``answer`` that a solution region of notebook ``name`` computes from
+    ``numbers``, after the notebook's first code cell (its imports)."""
+    imports = source(code_cells(read(name))[0]).replace("%matplotlib inline", "")
+    names = {"numbers": dict(numbers)}
+    with contextlib.redirect_stdout(io.StringIO()), warnings.catch_warnings():
+        warnings.simplefilter("error")
+        exec(imports, names)  # noqa: S102 (the course's own notebook)
+        exec(code, names)  # noqa: S102
+    return names["answer"]
+
+
+@pytest.mark.parametrize(("name", "exercise", "code"), teachers_solutions())
+def test_the_teachers_solution_is_right_for_a_hundred_students(name, exercise, code):
+    for number in range(100):
+        student = f"student {number}"
+        answer = run_solution(name, code, variant_of(exercise, student).numbers)
+        verdict = judge_for_student(exercise, answer, student)
+        assert verdict.correct, f"{student}, {variant_of(exercise, student).text}: {verdict}"
