@@ -19,6 +19,7 @@ from scipy.spatial.transform import Rotation
 
 import quatlesson.exercises  # noqa: F401  (registers the checkers)
 from quatlesson.exercises.answers import close
+from quatlesson.exercises.hints import HINTS
 from quatlesson.exercises.registry import all_exercises, check
 from quatlesson.exercises.variants import generators, variant_from_seed, variant_of
 from quatlesson.exercises.variants.judging import check_variant, solve, variant_judges
@@ -218,3 +219,23 @@ def test_the_fixed_answer_is_wrong_for_most_other_variants():
         fixed = variant_judges()[exercise_id].right(variant_from_seed(exercise_id, 0).numbers)
         wrong += not check_variant(exercise_id, fixed, variant_of(exercise_id, "alice")).correct
     assert wrong >= 12
+
+
+#: Numbers a hint may name that every variant's method uses (θ/2 = 90° of a half turn,
+#: the √3 of a diagonal, a printed 0.707 as the example of rounding).
+LESSON_HINT_NUMBERS = {
+    "half-turn-x": {"90"},
+    "rotate-diagonal": {"3"},
+    "read-minus-q": {"0.707"},
+}
+
+
+@pytest.mark.parametrize("exercise_id", LESSON_IDS)
+def test_no_hint_names_a_number_of_one_variant(exercise_id):
+    from tests.test_problem_set_one_judge import METHOD_NUMBERS, numbers_in
+
+    tasks = [variant_from_seed(exercise_id, seed).text for seed in range(0, 301)]
+    allowed = set.intersection(*(numbers_in(task) for task in tasks)) | METHOD_NUMBERS
+    allowed |= LESSON_HINT_NUMBERS.get(exercise_id, set())
+    for step in HINTS[exercise_id]:
+        assert numbers_in(step) <= allowed, (step, numbers_in(step) - allowed)
