@@ -38,14 +38,16 @@
   "use strict";
 
   const EXTENSION = "quatlesson-access";
-  const SLIDERS = ".widget-slider";
-  const PLAYS = ".widget-play";
-  // An ipympl figure's canvas (the first of its canvases: the others are overlays), and
-  // an Image widget's picture.
-  const PICTURES = ".jupyter-matplotlib-canvas-div > canvas:first-child, img.widget-image";
-  const OVERLAYS = ".jupyter-matplotlib-canvas-div > canvas:not(:first-child)";
+  // Widgets are looked up by class name (getElementsByClassName): in a page of 10,000
+  // elements that is a hundred times faster than a CSS selector, and a pass runs often.
+  const SLIDER = "widget-slider";
+  const PLAY = "widget-play";
+  const IMAGE = "widget-image"; // an Image widget's <img>
+  const CANVASES = "jupyter-matplotlib-canvas-div"; // an ipympl figure's canvases
+  const FIGURE_BUTTON = "jupyter-matplotlib-button";
   const BOXES = ".widget-box"; // ipywidgets' VBox and HBox: a view is one
-  const FIGURE_BUTTONS = ".jupyter-matplotlib-button[title]";
+  // Where widgets are shown: a change anywhere else (typing in a cell...) is not looked at.
+  const OUTPUTS = ".jp-OutputArea, .jupyter-widgets";
 
   /** The unit a slider's description ends with, in brackets: "angle θ (°)" gives "°". */
   function unitOf(description) {
@@ -113,7 +115,9 @@
 
   /** Name an ipympl toolbar button by its tooltip's first line (the rest says how to use it). */
   function nameFigureButton(button) {
-    setAttribute(button, "aria-label", button.title.split("\n")[0]);
+    if (button.title) {
+      setAttribute(button, "aria-label", button.title.split("\n")[0]);
+    }
   }
 
   /** The live region of the widget view a picture belongs to (the nearest box holding
@@ -150,23 +154,44 @@
     }
   }
 
-  /** Name every slider, Play widget, figure button and view picture in the page. */
-  function nameAll() {
-    document.querySelectorAll(SLIDERS).forEach(nameSlider);
-    document.querySelectorAll(PLAYS).forEach(namePlay);
-    document.querySelectorAll(FIGURE_BUTTONS).forEach(nameFigureButton);
-    document.querySelectorAll(PICTURES).forEach(namePicture);
-    document.querySelectorAll(OVERLAYS).forEach((overlay) => {
-      setAttribute(overlay, "aria-hidden", "true"); // ipympl's empty layer for the zoom box
-    });
+  /** Name an ipympl figure's canvas as a picture; hide its overlays (the zoom box's). */
+  function nameCanvases(holder) {
+    const [canvas, ...overlays] = holder.getElementsByTagName("canvas");
+    if (canvas) {
+      namePicture(canvas);
+    }
+    overlays.forEach((overlay) => setAttribute(overlay, "aria-hidden", "true"));
   }
 
-  /** Does this change concern the widgets? (The page changes classes all the time.) */
+  /** Every element of the page with this class. */
+  function all(className) {
+    return Array.from(document.getElementsByClassName(className));
+  }
+
+  /** Name every slider, Play widget, figure button and view picture in the page. */
+  function nameAll() {
+    all(SLIDER).forEach(nameSlider);
+    all(PLAY).forEach(namePlay);
+    all(FIGURE_BUTTON).forEach(nameFigureButton);
+    all(IMAGE).forEach(namePicture);
+    all(CANVASES).forEach(nameCanvases);
+  }
+
+  /** Does this change concern widgets: inside an output, or bringing one (a cell shown)? */
   function concernsWidgets(record) {
-    if (record.type !== "attributes" || record.attributeName !== "class") {
+    const target = record.target instanceof Element ? record.target : record.target.parentElement;
+    if (!target) {
+      return false;
+    }
+    if (record.type === "attributes" && record.attributeName === "class") {
+      return !!target.closest("." + PLAY); // a Play's icon says playing, or not
+    }
+    if (target.closest(OUTPUTS)) {
       return true;
     }
-    return !!record.target.closest(PLAYS); // a Play's button says playing, or repeating
+    return Array.from(record.addedNodes).some(
+      (node) => node instanceof Element && node.getElementsByClassName("jupyter-widgets").length
+    );
   }
 
   const plugin = {
