@@ -36,6 +36,7 @@ def fresh_kernel(monkeypatch, tmp_path):
     """A kernel that has checked nothing and has the fixed variants in front."""
     monkeypatch.setattr(self_study, "_done_this_session", {})
     monkeypatch.setattr(self_study, "_said", set())
+    monkeypatch.setattr(self_study, "_hints_given", {})  # hint() counts per kernel
     monkeypatch.chdir(tmp_path)
     practice_variants.forget()
     yield
