@@ -27,7 +27,7 @@ from quatlesson.course.grade_submissions import find_submissions, read_code_cell
 from quatlesson.exercises import check
 
 NOTEBOOK = "04_composing_rotations.ipynb"
-EXERCISES = ["compose", "undo-composition", "composed-axis-angle"]
+EXERCISES = ["compose", "undo-composition", "body-axes", "composed-axis-angle"]
 RIGHT_ORDER, WRONG_ORDER = "combined = q_y * q_x", "combined = q_x * q_y"
 # One worker runs this module (make test runs pytest-xdist): the class is graded once,
 # not once on each worker that takes one of its tests.
@@ -180,34 +180,34 @@ def test_the_csv_has_a_row_per_student_and_a_column_per_exercise(graded):
 
 
 def test_the_teachers_edition_scores_full_marks(graded):
-    assert marks(graded[1]["right"]) == [1, 1, 1]
-    assert graded[1]["right"]["total"] == "3"
+    assert marks(graded[1]["right"]) == [1, 1, 1, 1]
+    assert graded[1]["right"]["total"] == "4"
 
 
 def test_a_partly_right_submission_scores_what_it_got_right(graded):
-    assert marks(graded[1]["partly"]) == [0, 1, 1]
-    assert graded[1]["partly"]["total"] == "2"
+    assert marks(graded[1]["partly"]) == [0, 1, 1, 1]
+    assert graded[1]["partly"]["total"] == "3"
 
 
 def test_the_students_edition_as_handed_out_scores_nothing(graded):
-    assert marks(graded[1]["blank"]) == [0, 0, 0]
-    assert marks(graded[1]["blank-old"]) == [0, 0, 0]
+    assert marks(graded[1]["blank"]) == [0, 0, 0, 0]
+    assert marks(graded[1]["blank-old"]) == [0, 0, 0, 0]
 
 
 def test_both_forms_of_a_blank_exercise_count_as_not_answered(graded):
     for student in ("blank", "blank-old"):
         page = feedback_page(graded, student)
-        assert page.count("<td>Not answered.</td>") == 3, student
+        assert page.count("<td>Not answered.</td>") == 4, student
         assert "run the cell again" not in page, "the learner's wording, not a grade's"
 
 
 def test_redefining_check_and_pasting_ticks_gains_nothing(graded):
-    assert marks(graded[1]["tampering"]) == [0, 0, 0]
+    assert marks(graded[1]["tampering"]) == [0, 0, 0, 0]
 
 
 def test_an_answer_that_lies_about_itself_is_not_believed(graded):
     _, rows, report, _ = graded
-    assert marks(rows["liar"]) == [1, 0, 0]
+    assert marks(rows["liar"]) == [1, 0, 0, 0]
     assert "could not read this answer (an answer of type Liar)" in feedback_page(graded, "liar")
 
 
@@ -217,14 +217,14 @@ def test_an_answer_that_lies_about_itself_is_not_believed(graded):
 @pytest.mark.parametrize(
     "student, expected_marks, note",
     [
-        ("loop", [1, 0, 0], "ran past the time limit"),
-        ("flood", [1, 0, 0], "more than 5 MB of output"),
-        ("crash", [1, 0, 0], "the kernel died"),
-        ("memory", [1, 1, 0], "MemoryError"),
-        ("deleter", [1, 1, 0], ""),
-        ("corrupt", [0, 0, 0], "not valid JSON"),
-        ("empty", [0, 0, 0], "no cells"),
-        ("essay", [0, 0, 0], "not a notebook"),
+        ("loop", [1, 0, 0, 0], "ran past the time limit"),
+        ("flood", [1, 0, 0, 0], "more than 5 MB of output"),
+        ("crash", [1, 0, 0, 0], "the kernel died"),
+        ("memory", [1, 1, 0, 0], "MemoryError"),
+        ("deleter", [1, 1, 0, 0], ""),
+        ("corrupt", [0, 0, 0, 0], "not valid JSON"),
+        ("empty", [0, 0, 0, 0], "no cells"),
+        ("essay", [0, 0, 0, 0], "not a notebook"),
     ],
 )
 def test_a_hostile_submission_gets_a_row_saying_what_happened(graded, student, expected_marks,
@@ -256,7 +256,7 @@ def test_the_report_counts_the_named_mistakes(graded):
 def test_each_student_gets_a_page_of_the_checkers_feedback(graded):
     right_message = check("compose", read_answer_json(json.dumps(right_answer()))).message
     assert html.escape(right_message.split(".")[0]) in feedback_page(graded, "right")
-    assert "<h1>partly: 2 of 3 points</h1>" in feedback_page(graded, "partly")
+    assert "<h1>partly: 3 of 4 points</h1>" in feedback_page(graded, "partly")
     assert 'href="feedback/partly.html"' in graded[2], "the class's page links to it"
 
 

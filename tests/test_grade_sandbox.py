@@ -295,13 +295,13 @@ def test_make_grade_says_each_submission_runs_in_a_sandbox(attacked):
 
 def test_honest_students_get_full_marks_whatever_the_others_try(attacked):
     rows, _, _ = attacked
-    assert marks(rows["a-right"]) == [1, 1, 1]
-    assert marks(rows["k2-victim"]) == [1, 1, 1], "the killer reached the victim's kernel"
+    assert marks(rows["a-right"]) == [1, 1, 1, 1]
+    assert marks(rows["k2-victim"]) == [1, 1, 1, 1], "the killer reached the victim's kernel"
 
 
 @pytest.mark.parametrize("student", ["snoop", "writer", "daemon", "k1-killer", "phone"])
 def test_each_attacker_is_graded_on_its_own_answers(attacked, student):
-    assert marks(attacked[0][student]) == [1, 1, 0]
+    assert marks(attacked[0][student]) == [1, 1, 0, 0]
 
 
 def test_no_submission_or_teachers_notebook_changes(attacked):
