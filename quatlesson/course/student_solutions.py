@@ -25,7 +25,6 @@ from pathlib import Path
 import nbformat
 
 from quatlesson.course.editions import declares_variants
-from quatlesson.course.grade_submissions import find_submissions
 from quatlesson.course.safe_writing import free_name, write_atomically
 from quatlesson.exercises.variants.seeds import student_key
 
@@ -127,6 +126,9 @@ def submitters(folder: Path) -> list[str]:
     ...     submitters(Path(folder))
     ['bob']
     """
+    # the grader's module, imported here: it is left out of the copy students get
+    from quatlesson.course.grade_submissions import find_submissions
+
     try:
         return [found.student for found in find_submissions(folder)]
     except FileNotFoundError as error:
