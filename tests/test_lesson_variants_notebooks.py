@@ -40,6 +40,7 @@ LESSONS = [
     "03_rotating_a_point.ipynb",
     "05_sample_question.ipynb",
 ]
+ROTATING = "03_rotating_a_point.ipynb"
 
 
 def read(name: str) -> dict:
@@ -138,3 +139,28 @@ def test_the_teachers_solution_is_right_for_a_hundred_students(name, exercise, c
         answer = run_solution(name, code, variant_of(exercise, student).numbers)
         verdict = judge_for_student(exercise, answer, student)
         assert verdict.correct, f"{student}, {variant_of(exercise, student).text}: {verdict}"
+
+
+def test_make_grade_gives_full_marks_on_03_and_flags_a_copy(tmp_path):
+    """One `make grade` run (two kernels): bob hands in the student's edition of 03 with
+    the teacher's solutions, which compute from his numbers; carol hands in bob's notebook
+    as it is (its student line says bob), judged on her own numbers."""
+    import grading_helpers
+
+    (tmp_path / "notebooks").mkdir()
+    shutil.copy(ROOT / "notebooks" / ROTATING, tmp_path / "notebooks" / ROTATING)
+    write_student_edition(tmp_path / "notebooks", tmp_path / "student")
+    bobs = json.loads((tmp_path / "student" / ROTATING).read_text(encoding="utf-8"))
+    first = code_cells(bobs)[0]
+    first["source"] = source(first).replace("student = None", 'student = "bob"', 1)
+    solved = dict((exercise, code) for _, exercise, code in teachers_solutions())
+    for exercise, index in exercise_cells(bobs).items():
+        cell = bobs["cells"][index]
+        cell["source"] = source(cell).replace("answer = ...", solved[exercise], 1)
+    (tmp_path / "submissions").mkdir()
+    for student in ("bob", "carol"):
+        grading_helpers.write(tmp_path / "submissions" / f"{student}.ipynb", bobs)
+    rows, _, _ = grading_helpers.grade_with_make(tmp_path / "submissions", tmp_path / "grades")
+    assert (rows["bob"]["total"], rows["bob"]["out of"], rows["bob"]["flags"]) == ("5", "5", "")
+    assert int(rows["carol"]["total"]) <= 1
+    assert "student line says 'bob', not carol" in rows["carol"]["flags"]

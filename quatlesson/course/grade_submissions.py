@@ -413,10 +413,15 @@ def student_line(cells: list[str]) -> object:
     'Bob'
     >>> student_line(["student = None"]), student_line(["student = input()"]), student_line([])
     (None, None, None)
+    >>> student_line(["%matplotlib inline\nstudent = 'bob'"])  # IPython's %magics left out
+    'bob'
     """
     for code in cells:
+        plain = "\n".join(
+            "" if line.lstrip().startswith(("%", "!")) else line for line in code.splitlines()
+        )
         try:
-            tree = ast.parse(code)
+            tree = ast.parse(plain)
         except (SyntaxError, ValueError, RecursionError, MemoryError):
             continue
         for node in tree.body:
