@@ -413,7 +413,7 @@ def student_line(cells: list[str]) -> object:
     'Bob'
     >>> student_line(["student = None"]), student_line(["student = input()"]), student_line([])
     (None, None, None)
-    >>> student_line(["%matplotlib inline\nstudent = 'bob'"])  # IPython's %magics left out
+    >>> student_line(["%matplotlib inline\\nstudent = 'bob'"])  # IPython's %magics left out
     'bob'
     """
     for code in cells:
