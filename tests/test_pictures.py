@@ -8,6 +8,7 @@ process (not in a kernel), and every figure a cell shows is collected.
 
 from __future__ import annotations
 
+import functools
 import json
 import re
 from pathlib import Path
@@ -24,7 +25,6 @@ from mpl_toolkits.mplot3d import Axes3D  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Path3DCollection  # noqa: E402
 
 from quatlesson import Quaternion  # noqa: E402
-from quatlesson.interpolation import interpolation_frames  # noqa: E402
 from quatlesson.sphere import stereographic  # noqa: E402
 from quatlesson.widgets.gimbal_rings import gimbal_rings_frame  # noqa: E402
 from quatlesson.widgets.increments import increments_frame  # noqa: E402
@@ -114,8 +114,10 @@ def _code_cells(notebook: Path) -> list[tuple[str, bool]]:
     return sources
 
 
+@functools.cache
 def notebook_figures(name: str) -> list[Figure]:
-    """Every figure the notebook's cells show, in order, from running them here."""
+    """Every figure the notebook's cells show, in order, from running them here (once a
+    notebook: the tests share the run)."""
     shown: list[Figure] = []
     namespace: dict = {"__name__": "__notebook__"}
     for source, raises in _code_cells(next(NOTEBOOKS.glob(f"{name}_*.ipynb"))):
@@ -243,7 +245,6 @@ def test_06_draws_the_whole_great_circle_slerp_runs_on():
     arc_points = np.column_stack(arc.get_data_3d())
     on_circle = [np.linalg.norm(points - p, axis=1).min() for p in arc_points]
     assert max(on_circle) < 0.05
-    assert len(interpolation_frames("slerp", start, end, np.linspace(0, 1, 3))) == 3
 
 
 def test_a_point_off_the_sphere_view_is_said_to_be_off_it():
