@@ -35,6 +35,8 @@ dependencies:
       - jupyterlab-slideshow==0.3.4
       - jupyterlab-rise==0.43.1
       - playwright==1.66.0
+      # axe-core for the browser tests' accessibility checks (WCAG 2.1 AA)
+      - axe-playwright-python==0.1.8
       # the build plan of make student-repo's folder (Binder, JupyterHub), tested without Docker
       - jupyter-repo2docker==2026.4.0
       # make slides: offline reveal.js and MathJax files for the decks

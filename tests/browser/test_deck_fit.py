@@ -18,6 +18,15 @@ fitting of the slide to the window, the deck's shrinking of a tall slide). None 
 under 18 px, the least a hall can read (speaker notes, MathJax's hidden copy of each
 formula for screen readers and empty or hidden boxes are not seen, so not measured).
 The solution pages (`make solutions`) are web pages, not decks: they are not measured.
+
+Each deck posted to students (`make slides`, the student's edition) is also opened as
+reveal.js prints it (``?print-pdf``: every slide laid out at its size, with its fragments;
+shown as a deck, axe-core would see only the current slide), each slide shown to assistive
+technology as it is when presented (reveal hides all but the current one), and axe-core
+(tests/browser/axe.py) must find no WCAG 2.1 AA violation in it. Every formula must have its
+MathML copy for screen readers (MathJax's AssistiveMML) and the deck may ask for nothing but
+its own files. The teacher's decks use the same template and styles (they add the solution
+cells): at some 5 s of the browser's time a deck, they are not checked again.
 """
 
 from __future__ import annotations
@@ -33,6 +42,8 @@ sys.path.insert(0, str(REPOSITORY / "tests"))
 
 import build_slides  # noqa: E402  (tools/ is a folder of scripts, not a package)
 from test_posting import write_student_edition  # noqa: E402
+
+from .axe import describe, formulas_problems, violations  # noqa: E402
 
 pytestmark = pytest.mark.browser
 
@@ -156,6 +167,8 @@ def decks(tmp_path_factory) -> dict[str, Path]:
 def deck_page(browser):
     context = browser.new_context(viewport={"width": 1280, "height": 720})
     page = context.new_page()
+    page.requested = []  # every address the page asked for (a deck needs only its own files)
+    page.on("request", lambda request: page.requested.append(request.url))
     yield page
     context.close()
 
@@ -189,3 +202,31 @@ def slides_that_do_not_fit(page, deck: Path) -> list[str]:
 @pytest.mark.parametrize("notebook", [path.stem for path in NOTEBOOKS])
 def test_every_slide_fits(decks, deck_page, edition, notebook):
     assert slides_that_do_not_fit(deck_page, decks[f"{edition}/{notebook}"]) == []
+
+
+# The print view's slides as assistive technology sees each when it is presented (reveal
+# marks all others hidden).
+SHOW_EVERY_SLIDE = """
+() => document.querySelectorAll(".reveal .slides section").forEach((slide) => {
+  slide.removeAttribute("hidden");
+  slide.removeAttribute("aria-hidden");
+})
+"""
+
+
+def accessibility_problems(page, deck: Path) -> list[str]:
+    """What axe-core finds on the deck's slides, its formulas without a MathML copy, and
+    the addresses it asked for outside its own files."""
+    del page.requested[:]
+    page.goto(deck.as_uri() + "?print-pdf")
+    page.wait_for_selector(".reveal.ready", timeout=30_000)
+    page.wait_for_function("() => !window.MathJax || MathJax.Hub.queue.pending === 0")
+    page.evaluate(SHOW_EVERY_SLIDE)
+    found = violations(page)
+    problems = [describe(found, deck.name)] if found else []
+    return problems + formulas_problems(page)
+
+
+@pytest.mark.parametrize("notebook", [path.stem for path in NOTEBOOKS])
+def test_every_slide_of_the_posted_decks_is_accessible(decks, deck_page, notebook):
+    assert accessibility_problems(deck_page, decks[f"student/{notebook}"]) == []
