@@ -34,6 +34,9 @@ from pathlib import Path
 
 import pytest
 
+from .axe import Known
+from .axe import describe as describe_violations
+from .axe import violations as axe_violations
 from .helpers import (
     NOTEBOOKS,
     SCREENSHOTS_OF_PASSING_TESTS,
@@ -370,6 +373,29 @@ def check_accessibility(notebook: NotebookInLab) -> list[str]:
     return problems
 
 
+# What axe-core finds in JupyterLab's own page (4.6.7), not in what the course wrote or
+# drew: left out by rule and place (tests/browser/axe.py's Known), each with why. Seen on
+# every notebook, the same; nothing else is left out.
+JUPYTERLAB_KNOWN: tuple[Known, ...] = (
+    Known("aria-input-field-name", ".jp-CodeMirrorEditor .cm-content",
+          "CodeMirror's cell editor: a textbox JupyterLab gives no name"),
+    Known("aria-required-children", ".jp-WindowedPanel-viewport",
+          "JupyterLab's list of cells: a feed whose cells are not articles"),
+    Known("button-name", ".jp-collapseHeadingButton",
+          "JupyterLab's button that folds a heading's section: empty, unnamed"),
+    Known("aria-allowed-attr", ".jp-NotebookPanel-toolbar jp-button",
+          "the notebook toolbar's buttons: aria-pressed on a plain button"),
+)  # fmt: skip
+
+
+def check_axe(notebook: NotebookInLab) -> list[str]:
+    """axe-core over the notebook's panel after Run All (its cells, their outputs and
+    widgets, and the panel's toolbar), at WCAG 2.1 AA: no violation but
+    :data:`JUPYTERLAB_KNOWN`'s."""
+    found = axe_violations(notebook.page, f"#{notebook.panel_id}", JUPYTERLAB_KNOWN)
+    return [describe_violations(found, "the notebook's panel")] if found else []
+
+
 @pytest.mark.parametrize("name", NOTEBOOK_NAMES, ids=[Path(n).stem for n in NOTEBOOK_NAMES])
 def test_notebook_runs_and_its_widgets_work(name, ran_notebook, lab_root, artifacts_dir):
     tags = cell_tags(lab_root / name)
@@ -385,6 +411,8 @@ def test_notebook_runs_and_its_widgets_work(name, ran_notebook, lab_root, artifa
         notebook.scroll_through()
         problems += check_no_errors(notebook, expected_errors, "after Run All")
         problems += check_widgets_render(notebook, stored_widget_views(lab_root / name))
+        timings["axe"] = time.monotonic()
+        problems += check_axe(notebook)
         if SCREENSHOTS_OF_PASSING_TESTS:
             timings["screenshot"] = time.monotonic()
             shots.append(notebook.screenshot(artifacts_dir / f"{Path(name).stem}.png"))
