@@ -394,17 +394,17 @@ def inverse_mistakes(numbers: Numbers) -> list[Mistake]:
     ]  # fmt: skip
 
 
-def right_inverse(numbers: Numbers) -> Quaternion:
+def right_inverse_of_q1(numbers: Numbers) -> Quaternion:
     q = Quaternion(*numbers["q"])
     return q.conjugate() / q.norm_squared()
 
 
-def judge_inverse(answer: object, numbers: Numbers) -> Feedback:
+def judge_inverse_of_q1(answer: object, numbers: Numbers) -> Feedback:
     """Judge ``q1⁻¹ = q1* / |q1|²`` (the sign matters: it is a number, not a rotation).
 
     Examples
     --------
-    >>> judge_inverse((0.2, -0.4, 0, 0), {"q": (1, 2, 0, 0)}).correct
+    >>> judge_inverse_of_q1((0.2, -0.4, 0, 0), {"q": (1, 2, 0, 0)}).correct
     True
     """
     q = read_quaternion(answer, "the inverse of q1")
@@ -413,8 +413,8 @@ def judge_inverse(answer: object, numbers: Numbers) -> Feedback:
     square = Quaternion(*numbers["q"]).norm_squared()
     return verdict(
         q,
-        right_inverse(numbers),
-        f"q1⁻¹ = q1* / |q1|² = q1*/{square} = {right_inverse(numbers)}, and q1 q1⁻¹ = 1.",
+        right_inverse_of_q1(numbers),
+        f"q1⁻¹ = q1* / |q1|² = q1*/{square} = {right_inverse_of_q1(numbers)}, and q1 q1⁻¹ = 1.",
         named_mistakes(inverse_mistakes(numbers)),
         "Not the inverse. Check your answer: q1 times it should give 1. Start from the "
         "conjugate q1* and think about what q1 q1* is.",
@@ -423,8 +423,8 @@ def judge_inverse(answer: object, numbers: Numbers) -> Feedback:
 
 _register(
     "inverse-q1",
-    judge_inverse,
-    right_inverse,
+    judge_inverse_of_q1,
+    right_inverse_of_q1,
     lambda numbers: _slips_of(inverse_mistakes(numbers)),
     'q1 = Quaternion(*numbers["q"])\nanswer = q1.conjugate() / q1.norm_squared()\n',
 )
