@@ -26,7 +26,8 @@ technology as it is when presented (reveal hides all but the current one), and a
 (tests/browser/axe.py) must find no WCAG 2.1 AA violation in it. Every formula must have its
 MathML copy for screen readers (MathJax's AssistiveMML) and the deck may ask for nothing but
 its own files. The teacher's decks use the same template and styles (they add the solution
-cells): at some 5 s of the browser's time a deck, they are not checked again.
+cells): at some 10 s of the browser's processor time a deck (opening it to print and axe's
+run, measured 2026-12-18), they are not checked again.
 """
 
 from __future__ import annotations
