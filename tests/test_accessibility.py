@@ -3,6 +3,8 @@ described, the widgets announce what changes, quaternions can be read aloud."""
 
 from __future__ import annotations
 
+import importlib
+
 import html
 import itertools
 import os
@@ -11,6 +13,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import ipywidgets as widgets  # noqa: E402
 import pytest  # noqa: E402
 from colour_vision import VISIONS, delta_e_2000, delta_e_lab  # noqa: E402
 
@@ -140,10 +143,40 @@ def test_the_widget_announces_its_new_picture_and_numbers():
     box.view.close()
 
 
-def test_every_slider_says_what_it_changes_and_in_which_unit():
-    box = rotation_widget()
-    for slider in box.children[0].children:
-        assert "(°)" in slider.description and "in degrees" in slider.tooltip
+def sliders_in(box: widgets.Widget) -> list[widgets.Widget]:
+    """Every slider inside ``box``, however deep its rows and columns nest."""
+    if isinstance(box, (widgets.FloatSlider, widgets.IntSlider)):
+        return [box]
+    return [slider for child in getattr(box, "children", ()) for slider in sliders_in(child)]
+
+
+#: Every widget the notebooks show, by its module in quatlesson.widgets.
+COURSE_WIDGETS = {
+    "rotation_widget": "rotation",
+    "reading_widget": "rotation",
+    "composition_widget": "composition",
+    "gimbal_widget": "gimbal",
+    "gimbal_rings_widget": "gimbal_rings",
+    "increments_widget": "increments",
+    "sphere_widget": "sphere",
+    "plane_widget": "plane",
+    "products_widget": "products",
+    "dot_cross_widget": "vectors",
+    "step_angle_widget": "animation",
+    "path_widget": "animation",
+}
+
+
+@pytest.mark.parametrize("name", COURSE_WIDGETS)
+def test_every_slider_says_what_it_changes_and_in_which_unit(name):
+    """A screen reader announces a slider by its description: an angle's says (°)."""
+    box = getattr(importlib.import_module(f"quatlesson.widgets.{COURSE_WIDGETS[name]}"), name)()
+    sliders = sliders_in(box)
+    assert sliders, f"the {name} widget has no slider"
+    for slider in sliders:
+        assert slider.description.strip() and slider.tooltip, slider
+        if "in degrees" in slider.tooltip:
+            assert "(°)" in slider.description, f"{name}: {slider.description!r} has no unit"
     box.view.close()
 
 

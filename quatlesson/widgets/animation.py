@@ -68,6 +68,7 @@ def frame_controls(frames: int, value: int = 0) -> tuple[widgets.Play, widgets.I
         step=1,
         description="frame",
         continuous_update=True,
+        tooltip=f"frame: the animation's step, from 0 to {frames}",
         layout=widgets.Layout(width="420px"),
     )
     widgets.link((play, "value"), (slider, "value"))

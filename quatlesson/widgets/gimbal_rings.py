@@ -235,8 +235,8 @@ def gimbal_rings_frame(yaw: float, pitch: float, roll: float) -> GimbalRingsView
 def gimbal_rings_widget(yaw: float = 30.0, pitch: float = 30.0, roll: float = 0.0) -> widgets.VBox:
     """Three sliders, one per ring: set pitch to 90° and watch two rings fold into one plane."""
     controls = {
-        "yaw": angle_slider("yaw (outer ring)", yaw),
-        "pitch": angle_slider("pitch (middle ring)", pitch, -90, 90),
-        "roll": angle_slider("roll (inner ring)", roll),
+        "yaw": angle_slider("yaw, outer ring (°)", yaw),
+        "pitch": angle_slider("pitch, middle ring (°)", pitch, -90, 90),
+        "roll": angle_slider("roll, inner ring (°)", roll),
     }
     return interactive_view(GimbalRingsView(yaw, pitch, roll), controls)

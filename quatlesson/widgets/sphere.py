@@ -187,9 +187,9 @@ def sphere_widget(
 ) -> widgets.VBox:
     """Sliders for the angle (−720° to 720°) and the axis, turning the F and its point."""
     controls = {
-        "angle": angle_slider("angle θ", angle, -720, 720, 5),
-        "azimuth": angle_slider("azimuth", azimuth, -180, 180, 5),
-        "elevation": angle_slider("elevation", elevation, -90, 90, 5),
+        "angle": angle_slider("angle θ (°)", angle, -720, 720, 5),
+        "azimuth": angle_slider("axis azimuth (°)", azimuth, -180, 180, 5),
+        "elevation": angle_slider("axis elevation (°)", elevation, -90, 90, 5),
     }
     return interactive_view(SphereView(angle, azimuth, elevation), controls)
 
