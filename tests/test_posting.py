@@ -209,7 +209,9 @@ def make_recipe(target: str) -> str:
         text=True,
         check=True,
     )
-    return dry_run.stdout.splitlines()[-1]
+    # A recipe continued over lines (a trailing backslash) is one command: join it.
+    commands = dry_run.stdout.replace("\\\n", " ").splitlines()
+    return " ".join(commands[-1].split())
 
 
 def test_make_slides_builds_from_the_students_edition_and_teacher_slides_apart():
