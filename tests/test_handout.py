@@ -32,7 +32,8 @@ import make_handout  # noqa: E402  (tools/ is a folder of scripts, not a package
 
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 # What only the teacher runs: the grader and its kernel, the hand-out, the class's
-# repository, the lecture's slides. None of it is in the hand-out.
+# repository, the lecture's slides, each student's solution pages. None of it is in the
+# hand-out.
 TEACHERS_MODULES = {
     *(p.relative_to(ROOT).as_posix() for p in (ROOT / "quatlesson/course").glob("grade*.py")),
     "quatlesson/course/limited_kernel.py",
@@ -40,6 +41,7 @@ TEACHERS_MODULES = {
     "quatlesson/course/student_repo.py",
     "quatlesson/course/presenting.py",
     "quatlesson/course/slide_layout.py",
+    "quatlesson/course/student_solutions.py",
 }
 # Words for teachers, not students: none is in the hand-out's README, Makefile or tests of
 # the student's notebooks.

@@ -51,6 +51,7 @@ TEACHERS_PARTS = (
     "quatlesson/course/student_repo_README.md",
     "quatlesson/course/presenting.py",
     "quatlesson/course/slide_layout.py",
+    "quatlesson/course/student_solutions.py",
 )
 
 
