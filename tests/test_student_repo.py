@@ -2,16 +2,18 @@
 
 Checked here: what it holds (the student's edition, a student README, an environment with
 only what the notebooks need, nbgitpuller), that it never overwrites a folder, the build
-plan repo2docker makes of it (``--no-build``: no Docker needed), and that the package it
-installs imports from anywhere: installed non-editably into a fresh virtual environment,
-then imported from another folder, with HOME elsewhere and the repository folder gone (as
-on a hub that mounts each student's home folder over it).
+plan repo2docker makes of it (``--no-build``: no Docker needed), and what its postBuild
+installs, run into a fresh virtual environment: the package, non-editably (imported from
+another folder, with HOME elsewhere and the repository folder gone, as on a hub that
+mounts each student's home folder over it), and the course's JupyterLab extension, which
+that environment's JupyterLab lists as enabled.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -20,6 +22,7 @@ from pathlib import Path
 import pytest
 import yaml
 from fresh_venv import fresh_venv
+from test_lab_extension import LABEXTENSIONS, NAME, SOURCE, files_of, package
 
 from quatlesson.course import student_repo
 
@@ -38,6 +41,16 @@ def repo(tmp_path_factory) -> Path:
     )
 
 
+def listed_lab_extensions(python: Path, env: dict[str, str]) -> str:
+    """What `jupyter labextension list` says with ``python``'s JupyterLab, colours left out."""
+    code = "import sys; from jupyterlab.labextensions import main; sys.exit(main())"
+    listed = subprocess.run(
+        [str(python), "-c", code, "list"], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert listed.returncode == 0, listed.stderr[-2000:]
+    return re.sub(r"\x1b\[[0-9;]*m", "", listed.stdout + listed.stderr)
+
+
 def packages(environment: dict) -> set[str]:
     names = set()
     for entry in environment["dependencies"]:
@@ -53,7 +66,8 @@ def test_it_holds_the_students_edition_and_a_student_readme(repo):
     for notebook in (repo / "notebooks").glob("*.ipynb"):
         assert "BEGIN SOLUTION" not in notebook.read_text(encoding="utf-8"), notebook.name
     readme = (repo / "README.md").read_text(encoding="utf-8")
-    for told in ("answer = ...", "check(", "hint(", "progress()", "Not answered yet"):
+    for told in ("answer = ...", "check(", "hint(", "progress()", "Not answered yet",
+                 "bash postBuild"):  # fmt: skip
         assert told in readme
     assert "make teach" not in readme and "make grade" not in readme  # not the teacher's
     assert (repo / "quatlesson" / "__init__.py").is_file()
@@ -89,6 +103,11 @@ def test_post_build_installs_the_package_not_editable(repo):
     assert commands == ["python -m pip install --no-deps ."]
 
 
+def test_it_carries_the_courses_jupyterlab_extension(repo):
+    """Issue 26: the screen-reader names of the widgets reach the class too."""
+    assert files_of(repo / SOURCE.relative_to(ROOT)) == files_of(SOURCE)
+
+
 def test_an_existing_folder_is_never_overwritten(tmp_path):
     target = tmp_path / "student-repo"
     target.mkdir()
@@ -113,20 +132,29 @@ def test_repo2docker_plans_a_conda_build_then_post_build(repo):
     assert "requirements.txt" not in text and "pip install -e" not in text
 
 
-def test_the_package_imports_from_anywhere_once_installed(repo, tmp_path):
-    """Non-editable: it works with the repository folder gone and HOME elsewhere."""
+def test_its_post_build_installs_what_works_from_anywhere(repo, tmp_path):
+    """The repository's own postBuild, run as repo2docker runs it (its Python first on PATH,
+    NB_PYTHON_PREFIX naming it), into a fresh venv: the package is installed non-editably
+    (it imports with the repository folder gone and HOME elsewhere) and the course's
+    JupyterLab extension is where that Python's JupyterLab finds it, enabled."""
     copy = shutil.copytree(repo, tmp_path / "checkout")
-    python, site = fresh_venv(tmp_path / "venv")
-    subprocess.run(
-        [str(python), "-m", "pip", "install", "--quiet", "--no-deps",
-         "--disable-pip-version-check", str(copy)],
-        check=True, capture_output=True, timeout=300,
-    )  # fmt: skip
-    shutil.rmtree(copy)  # like a home folder mounted over the repository
-    elsewhere = tmp_path / "elsewhere"
-    elsewhere.mkdir()
+    venv = tmp_path / "venv"
+    python, site = fresh_venv(venv)
     env = {**os.environ, "HOME": str(tmp_path / "other-home")}
     env.pop("PYTHONPATH", None)
+    built = subprocess.run(
+        ["bash", "postBuild"], cwd=copy, capture_output=True, text=True, timeout=300,
+        env=env | {"PATH": f"{python.parent}{os.pathsep}{env['PATH']}",
+                   "NB_PYTHON_PREFIX": str(venv), "PIP_DISABLE_PIP_VERSION_CHECK": "1"},
+    )  # fmt: skip
+    assert built.returncode == 0, built.stderr[-3000:]
+    shutil.rmtree(copy)  # like a home folder mounted over the repository
+    assert files_of(venv / LABEXTENSIONS / NAME) == files_of(SOURCE)
+    listed = listed_lab_extensions(python, env)
+    enabled = f"{venv / LABEXTENSIONS}\n        {NAME} v{package()['version']} enabled OK"
+    assert enabled in listed, listed
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
     code = "import json, quatlesson; print(json.dumps([quatlesson.__file__]))"
     where = subprocess.run(
         [str(python), "-c", code], cwd=elsewhere, env=env, capture_output=True, text=True

@@ -14,8 +14,10 @@ as a Git repository of its own:
   grading tool;
 - ``postBuild``: installs the package **non-editably** (``pip install --no-deps .``) into
   the image's Python, so ``import quatlesson`` works from any folder, also on a hub that
-  mounts each student's own home folder over the repository's copy; and the course's
-  quiet JupyterLab settings.
+  mounts each student's own home folder over the repository's copy; the course's
+  quiet JupyterLab settings; and the course's JupyterLab extension, from
+  ``jupyter/labextensions/quatlesson-access`` (it names the widgets' slider handles, Play
+  buttons and live pictures for screen readers).
 
 repo2docker (Binder, and the image builders of most hubs) reads ``environment.yml`` and
 then runs ``postBuild``. An existing folder is never overwritten: the command refuses.
@@ -48,6 +50,8 @@ NOTEBOOK_PACKAGES = ("numpy", "matplotlib", "ipywidgets", "ipympl", "ipykernel",
 HELD_BACK = ("jsonschema",)
 NBGITPULLER = "nbgitpuller==1.3.0"  # the version seen working with JupyterLab 4.6 here
 README = Path(__file__).resolve().parent / "student_repo_README.md"
+# The course's JupyterLab extension, prebuilt (screen-reader names for the widgets).
+LAB_EXTENSION = Path("jupyter", "labextensions", "quatlesson-access")
 
 POST_BUILD = """#!/bin/bash
 # repo2docker (Binder, JupyterHub images) runs this once, after environment.yml.
@@ -61,6 +65,12 @@ prefix="${NB_PYTHON_PREFIX:-$(python -c 'import sys; print(sys.prefix)')}"
 settings="$prefix/share/jupyter/lab/settings"
 mkdir -p "$settings"
 cp jupyter/overrides.json "$settings/"
+# The course's JupyterLab extension (it names the widgets' slider handles, Play buttons and
+# live pictures for screen readers), prebuilt: copied where JupyterLab finds extensions.
+labextensions="$prefix/share/jupyter/labextensions"
+mkdir -p "$labextensions"
+rm -rf "$labextensions/quatlesson-access"
+cp -R jupyter/labextensions/quatlesson-access "$labextensions/quatlesson-access"
 """
 
 
@@ -145,6 +155,7 @@ def write_student_repo(
     shutil.copy(root / "pyproject.toml", target / "pyproject.toml")
     (target / "jupyter").mkdir()
     shutil.copy(root / "jupyter" / "overrides.json", target / "jupyter" / "overrides.json")
+    shutil.copytree(root / LAB_EXTENSION, target / LAB_EXTENSION)
     readme = readme_for(README.read_text(encoding="utf-8"), chosen)
     (target / "README.md").write_text(readme, encoding="utf-8")
     pins = pinned_versions(root / "constraints.txt")
