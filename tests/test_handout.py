@@ -21,7 +21,9 @@ from pathlib import Path
 import nbformat
 import pytest
 from fresh_venv import fresh_venv
+from test_lab_extension import LABEXTENSIONS, NAME, SOURCE, files_of, package
 from test_make_lab import make_environment
+from test_student_repo import listed_lab_extensions
 
 from quatlesson.course.editions import read_course, write_student_edition
 
@@ -73,6 +75,15 @@ def unpacked(archive, tmp_path_factory) -> Path:
     return target / make_handout.TOP
 
 
+@pytest.fixture(scope="module")
+def venv(tmp_path_factory) -> Path:
+    """A fresh venv (the course venv's packages, not its quatlesson), shared by the tests
+    that run the hand-out's own Python or its make."""
+    folder = tmp_path_factory.mktemp("handout-venv") / "venv"
+    fresh_venv(folder)
+    return folder
+
+
 def handout_env(folder: Path) -> dict[str, str]:
     """The environment of a student's `make test` in ``folder``: its own package first."""
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
@@ -109,6 +120,8 @@ def test_it_holds_what_a_student_needs(unpacked):
     assert shipped == package
     for name in ("pyproject.toml", "constraints.txt", "environment.yml"):
         assert (unpacked / name).read_bytes() == (ROOT / name).read_bytes()
+    # The course's JupyterLab extension (issue 26: the widgets named for screen readers).
+    assert files_of(unpacked / SOURCE.relative_to(ROOT)) == files_of(SOURCE)
 
 
 def test_its_readme_is_for_the_student(unpacked):
@@ -150,6 +163,7 @@ def test_its_makefile_has_lab_and_test_only(unpacked):
     teachers = (ROOT / "Makefile").read_text(encoding="utf-8")
     assert recipe(makefile, "lab") == recipe(teachers, "lab")  # the same make lab
     assert recipe(makefile, "$(LAB_DEFAULTS)") == recipe(teachers, "$(LAB_DEFAULTS)")
+    assert recipe(makefile, "$(LAB_EXTENSION)") == recipe(teachers, "$(LAB_EXTENSION)")
     assert recipe(makefile, "$(STAMP)") == recipe(teachers, "$(STAMP)").replace(
         "-e '.[test,slides,lecture]'", "-e '.[check]'"
     )  # only the notebooks' packages and the tests': no slide, lecture or browser tools
@@ -167,6 +181,40 @@ def test_its_makefile_has_lab_and_test_only(unpacked):
         "env -u MPLBACKEND PYTHONHASHSEED=0 .venv/bin/python -m pytest tests",
     ]
     assert recipe(makefile, "clean") == "clean:\n\trm -rf $(VENV)\n"  # learn/ stays
+
+
+def make_in(folder: Path, venv: Path, *arguments: str) -> str:
+    """A student's `make ARGUMENTS` in ``folder``, with ``venv`` as its VENV taken as set up
+    (``-o``: its pip install is not run); what it printed."""
+    made = subprocess.run(
+        ["make", "--no-print-directory", f"VENV={venv}", "-o", f"{venv}/.installed", *arguments],
+        cwd=folder, env=make_environment(), capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert made.returncode == 0, made.stdout[-2000:] + made.stderr[-2000:]
+    return made.stdout
+
+
+def test_make_lab_installs_the_jupyterlab_extension_before_jupyterlab_starts(unpacked, venv):
+    """Issue 26: the hand-out's make lab copies the extension it ships into its venv, as the
+    course's make lab does, and that venv's JupyterLab then lists it, enabled."""
+    planned = make_in(unpacked, venv, "-n", "lab")
+    copied = f"mv {venv / LABEXTENSIONS}/.{NAME}.copy {venv / LABEXTENSIONS / NAME}"
+    before, starts, _ = planned.partition("/jupyter lab --ServerApp.ip=")
+    assert starts and copied in before, planned
+    make_in(unpacked, venv, str(venv / LABEXTENSIONS / NAME))
+    assert files_of(venv / LABEXTENSIONS / NAME) == files_of(SOURCE)
+    listed = listed_lab_extensions(venv / "bin" / "python", {**os.environ, "HOME": str(venv)})
+    assert f"{venv / LABEXTENSIONS}\n        {NAME} v{package()['version']} enabled OK" in listed
+
+
+def test_its_readmes_conda_set_up_installs_the_extension_too(unpacked, tmp_path):
+    """The README's command for conda users, run as written with CONDA_PREFIX set."""
+    readme = (unpacked / "README.md").read_text(encoding="utf-8")
+    [command] = re.findall(rf"`([^`\n]*cp -R {SOURCE.relative_to(ROOT)}[^`\n]*)`", readme)
+    prefix = tmp_path / "conda-env"
+    env = {**os.environ, "CONDA_PREFIX": str(prefix)}
+    subprocess.run(["bash", "-c", command], cwd=unpacked, env=env, check=True, timeout=60)
+    assert files_of(prefix / LABEXTENSIONS / NAME) == files_of(SOURCE)
 
 
 def test_it_speaks_only_to_students_and_carries_no_grader(archive, unpacked):
@@ -261,12 +309,12 @@ def raise_in_cell(path: Path, marker: str, source: str) -> int:
     return index + 1
 
 
-def test_make_test_runs_the_students_own_notebooks_and_names_the_cell(unpacked, tmp_path):
+def test_make_test_runs_the_students_own_notebooks_and_names_the_cell(unpacked, venv, tmp_path):
     """In a fresh venv with the hand-out's package only: make lab's build of learn/ works,
     every untouched notebook of learn/ runs (unanswered exercises are no error), and a cell
     of the student's that raises is reported with its notebook and number."""
     folder = shutil.copytree(unpacked, tmp_path / make_handout.TOP)
-    python, _ = fresh_venv(tmp_path / "venv")
+    python = venv / "bin" / "python"
     env = {**handout_env(folder), "HOME": str(tmp_path)}
     build = [str(python), "-m", "quatlesson.course.editions", "learner", "notebooks", "learn"]
     built = subprocess.run(build, cwd=folder, env=env, capture_output=True, text=True)
@@ -460,7 +508,7 @@ def test_the_graded_checkers_are_replaced_and_the_readme_says_so(unpacked):
     assert "`09_problem_set` is graded homework" in readme and "{graded" not in readme
 
 
-def test_no_call_in_a_graded_handout_tells_right_from_wrong(unpacked, tmp_path):
+def test_no_call_in_a_graded_handout_tells_right_from_wrong(unpacked, venv, tmp_path):
     """The oracle loop of issue 22, run in a fresh venv on the installed hand-out."""
     from quatlesson.exercises import check as teachers_check
 
@@ -470,7 +518,7 @@ def test_no_call_in_a_graded_handout_tells_right_from_wrong(unpacked, tmp_path):
         assert teachers_check(exercise, right).correct, exercise
         assert not teachers_check(exercise, twin).correct, exercise
         given[exercise] = [as_json(right), as_json(twin)]
-    python, _ = fresh_venv(tmp_path / "venv")
+    python = venv / "bin" / "python"
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     env = {**handout_env(unpacked), "HOME": str(tmp_path)}

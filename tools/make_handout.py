@@ -15,6 +15,9 @@ Used by ``make handout`` (after ``make student``). It writes
 - ``README.md`` and ``Makefile``: written for the student (``make lab``, ``make test``);
 - ``pyproject.toml``, ``constraints.txt``, ``environment.yml``, ``postBuild``: the same
   set-up as the teacher's copy (pip, conda or Binder);
+- ``jupyter/labextensions/quatlesson-access/``: the course's JupyterLab extension, prebuilt
+  (it names the widgets' slider handles, Play buttons and live pictures for screen
+  readers), which ``make lab`` copies into the hand-out's venv before JupyterLab starts;
 - ``tests/``: the package tests of :data:`SHIPPED_TESTS`, which hold no exercise's
   answer, and ``test_notebooks_run.py``, which runs each of the student's own notebooks
   in ``learn/`` top to bottom: an exercise not answered yet says so and is no error, a
@@ -60,6 +63,8 @@ SETUP_FILES = (
     "jupyter/overrides.json",
     "jupyter/learner/labconfig/page_config.json",
 )
+# Folders shipped whole, every file in them.
+SETUP_FOLDERS = ("jupyter/labextensions/quatlesson-access",)
 # The teacher's tests a student gets: they test the package and hold no exercise's answer.
 # The others stay with the teacher: they hold the right answers (test_checker_truth.py,
 # test_problem_set.py...) or need what the hand-out leaves out (notebooks, tools/, docs/,
@@ -151,6 +156,27 @@ def package_tests(tests_dir: Path) -> list[Path]:
     return paths
 
 
+def folder_files(root: Path, folder: str) -> dict[str, bytes]:
+    """Every file under ``root / folder``, by its path relative to ``root``, with its bytes.
+
+    Raises ``FileNotFoundError`` when the folder has no file: a hand-out is never made
+    without it.
+
+    Example
+    -------
+    >>> sorted(folder_files(ROOT, "jupyter/labextensions/quatlesson-access"))[0]
+    'jupyter/labextensions/quatlesson-access/package.json'
+    """
+    files = {
+        path.relative_to(root).as_posix(): path.read_bytes()
+        for path in sorted((root / folder).rglob("*"))
+        if path.is_file()
+    }
+    if not files:
+        raise FileNotFoundError(f"no {folder} in {root}: the hand-out needs it")
+    return files
+
+
 def handout_contents(
     student_dir: Path,
     root: Path = ROOT,
@@ -173,6 +199,8 @@ def handout_contents(
     files.update(students_package(student_dir, chosen, root, leave_out=TEACHERS_PARTS))
     for name in SETUP_FILES:
         files[name] = (root / name).read_bytes()
+    for folder in SETUP_FOLDERS:
+        files.update(folder_files(root, folder))
     for path in package_tests(root / "tests"):
         files[f"tests/{path.name}"] = path.read_bytes()
     for path in sorted(HANDOUT_FILES.rglob("*")):
