@@ -228,6 +228,14 @@ def test_it_speaks_only_to_students_and_carries_no_grader(archive, unpacked):
     assert "quatlesson/course/editions.py" in names  # make lab builds learn/ with it
 
 
+def test_a_course_without_the_extension_makes_no_handout(tmp_path):
+    """The hand-out never goes out without the folder its make lab copies."""
+    (tmp_path / SOURCE.relative_to(ROOT)).mkdir(parents=True)  # there, but empty
+    for folder in make_handout.SETUP_FOLDERS:
+        with pytest.raises(FileNotFoundError, match="the hand-out needs it"):
+            make_handout.folder_files(tmp_path, folder)
+
+
 def test_no_student_notebooks_is_explained(tmp_path):
     with pytest.raises(FileNotFoundError, match="run `make student` first"):
         make_handout.make_handout(tmp_path, tmp_path / "handout")
