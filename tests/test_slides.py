@@ -425,3 +425,101 @@ def test_each_widget_view_keeps_its_picture_and_alt_text_above_the_note(course_d
                 kept += 1
     assert missing == [], "widget views not kept as pictures on the slides:\n" + "\n".join(missing)
     assert kept >= 10
+
+
+# --- the presenter's copy (make present): a code cell too tall beside its picture --------
+
+
+def picture_cell(source: str) -> nbformat.NotebookNode:
+    """A code cell that printed a line and then showed a picture, as 06's sphere cells do."""
+    cell = nbformat.v4.new_code_cell(source, execution_count=7)
+    cell.outputs = [
+        nbformat.v4.new_output("stream", name="stdout", text="printed\n"),
+        nbformat.v4.new_output("display_data", data={"image/png": "", "text/plain": "<Figure>"}),
+    ]
+    return cell
+
+
+def printed_by(*sources: str) -> str:
+    """What running these cells one after the other in one namespace prints."""
+    import contextlib
+    import io
+
+    namespace, out = {}, io.StringIO()
+    with contextlib.redirect_stdout(out):
+        for source in sources:
+            exec(source, namespace)
+    return out.getvalue()
+
+
+def test_code_too_tall_beside_its_picture_is_cut_between_statements_into_sub_slides():
+    """On a 1280x720 projector code beside its picture holds some 26 lines at 18 px: a
+    taller cell becomes cells of whole statements, each fitting, that print what it printed;
+    the stored outputs go with the last part, and each part after the first starts a
+    sub-slide."""
+    from quatlesson.course import presenting
+
+    statements = [f"value_{n} = {n} * 2\nprint('value', value_{n})" for n in range(20)]
+    cell = picture_cell("\n".join(statements) + "\nshow = value_19")
+    cell.id = "sphere"
+    notebook = nbformat.v4.new_notebook(cells=[cell])
+    assert presenting.code_too_tall(cell)
+    assert presenting.split_long_markdown(notebook) >= 1
+    parts = notebook.cells
+    assert all(not presenting.code_too_tall(part) for part in parts)
+    limit = (presenting.SCREEN_PX - presenting.BESIDE_MARGIN_PX) / presenting.BESIDE_LINE_PX
+    assert all(
+        presenting.wrapped_lines(part["source"], presenting.BESIDE_CHARACTERS) <= limit
+        for part in parts
+    )
+    assert printed_by(*(part["source"] for part in parts)) == printed_by(cell.source)
+    assert [len(part["outputs"]) for part in parts] == [0] * (len(parts) - 1) + [2]
+    assert [presenting.slide_type_of(part) for part in parts[1:]] == ["subslide"] * (len(parts) - 1)
+    assert [part["id"] for part in parts] == ["sphere"] + [
+        f"sphere-{n}" for n in range(2, len(parts) + 1)
+    ]
+
+
+@pytest.mark.parametrize(
+    "source",
+    [
+        # an exercise: the learner's edition rewrites it, so it stays whole
+        "\n".join(f"x{n} = {n}" for n in range(30)) + "\nanswer = x0\ncheck('an-id', answer)",
+        # IPython's own lines: Python cannot read them, so nothing tells where a statement ends
+        "%time x = 1\n" + "\n".join(f"x{n} = {n}" for n in range(30)),
+        # each line but the last shows a value: a cut there would show it on the slide
+        "\n".join(f"x{n}" for n in range(30)) + "\ny = 1",
+        # beside no picture: not this rule's to cut
+        None,
+    ],
+)
+def test_code_that_cannot_be_cut_the_same_way_stays_one_cell(source):
+    from quatlesson.course import presenting
+
+    if source is None:
+        cell = nbformat.v4.new_code_cell("\n".join(f"x{n} = {n}" for n in range(40)))
+    else:
+        cell = picture_cell(source)
+    assert presenting.code_parts(cell) == [cell]
+
+
+def test_06s_sphere_cell_is_cut_in_the_presenters_copy_and_no_exercise_is(tmp_path):
+    """06's picture of the three paths and the whole great circle (21 lines of code, 30 as
+    they wrap beside the picture) made a live slide 760 px tall on a 720 px screen."""
+    from quatlesson.course import presenting
+
+    presenting.stage_source(ROOT / "notebooks", tmp_path)
+    staged = json.loads((tmp_path / "06_animating_rotations.ipynb").read_text(encoding="utf-8"))
+    parts = [cell for cell in staged["cells"] if cell.get("id", "").startswith("37ee2017")]
+    assert len(parts) >= 2
+    assert not any(presenting.code_too_tall(part) for part in parts)
+    assert "great_circles=whole" in "".join(parts[-1]["source"])
+
+    def exercises(cells: list[dict]) -> list[str]:
+        texts = ["".join(cell["source"]) for cell in cells if cell["cell_type"] == "code"]
+        return [text for text in texts if "check(" in text]
+
+    for path in NOTEBOOKS:
+        notebook = json.loads(path.read_text(encoding="utf-8"))
+        built = json.loads((tmp_path / path.name).read_text(encoding="utf-8"))
+        assert exercises(built["cells"]) == exercises(notebook["cells"]), path.name

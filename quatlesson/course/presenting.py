@@ -26,6 +26,9 @@ nothing in ``notebooks/`` is touched):
   taller than the screen (:func:`estimated_lines`) starts one;
 - a markdown cell taller than the screen is cut at paragraph breaks, or between a list's
   items, until each part fits;
+- a code cell whose code, beside its picture, is taller than the screen
+  (:func:`code_too_tall`) is cut between top-level statements until each part fits, its
+  outputs with the last part (:func:`code_parts`);
 - an error shows its last line only (``%xmode Minimal`` in the set-up cell), as the
   stored notebooks do: a lecture's slide has no room for a traceback.
 
@@ -36,12 +39,14 @@ Usage::
 
 from __future__ import annotations
 
+import ast
 import json
 import sys
 import tempfile
+import textwrap
 from pathlib import Path
 
-from quatlesson.course.editions import build_learner_edition
+from quatlesson.course.editions import build_learner_edition, exercise_of, has_solution
 from quatlesson.course.slide_layout import (
     STARTS,
     is_set_up_cell,
@@ -340,16 +345,132 @@ def markdown_parts(cell: dict) -> list[dict]:
     return markdown_parts(cell) + markdown_parts(second)
 
 
+# Code beside its picture (BESIDE): 18 px, line height 1.4, in a column of 60 characters.
+BESIDE_CHARACTERS = 60
+BESIDE_LINE_PX = 25.2
+BESIDE_MARGIN_PX = 40  # the cell's padding, and room for the estimate's error
+
+
+def wrapped_lines(text: str, width: int) -> int:
+    """How many lines ``text`` takes on screen, each line wrapped at spaces to ``width``
+    characters (as the slides' code wraps: see :data:`CODE_STYLES`).
+
+    Example
+    -------
+    >>> wrapped_lines("x = 1\\nvalues = [1, 2, 3, 4]", 12)
+    3
+    """
+    return sum(
+        len(textwrap.wrap(line, width, break_on_hyphens=False)) or 1 for line in text.splitlines()
+    )
+
+
+def code_too_tall(cell: dict) -> bool:
+    """Is this a code cell with a picture whose code, set beside it (:data:`BESIDE`), is
+    taller than the screen?
+
+    Example
+    -------
+    >>> picture = {"output_type": "display_data", "data": {"image/png": ""}}
+    >>> code_too_tall({"cell_type": "code", "source": "x = 1\\n" * 30, "outputs": [picture]})
+    True
+    >>> code_too_tall({"cell_type": "code", "source": "x = 1\\n" * 30, "outputs": []})
+    False
+    """
+    if cell.get("cell_type") != "code" or not has_picture(cell):
+        return False
+    lines = wrapped_lines(_text_of(cell), BESIDE_CHARACTERS)
+    return lines * BESIDE_LINE_PX + BESIDE_MARGIN_PX > SCREEN_PX
+
+
+def _text_of(cell: dict) -> str:
+    source = cell.get("source", "")
+    return source if isinstance(source, str) else "".join(source)
+
+
+def _shows_a_value(statement: ast.stmt) -> bool:
+    """Would a cell ending with ``statement`` show its value? (``print(...)`` shows None: no.)"""
+    if not isinstance(statement, ast.Expr):
+        return False
+    call = statement.value
+    return not (
+        isinstance(call, ast.Call) and isinstance(call.func, ast.Name) and call.func.id == "print"
+    )
+
+
+def code_cut_points(text: str) -> list[int]:
+    """The line numbers after which code can be cut in two cells that run as it did: between
+    top-level statements, never after one whose value the cell would then show, nor in code
+    Python cannot parse (IPython's ``%`` and ``!`` lines).
+
+    Example
+    -------
+    >>> code_cut_points("a = 1\\nprint(a)\\nif a:\\n    a += 1\\na\\nb = 2")
+    [1, 2, 4]
+    """
+    try:
+        statements = ast.parse(text).body
+    except SyntaxError:
+        return []
+    return [
+        statement.end_lineno
+        for statement, following in zip(statements, statements[1:])
+        if following.lineno > statement.end_lineno and not _shows_a_value(statement)
+    ]
+
+
+def code_parts(cell: dict) -> list[dict]:
+    """A code cell too tall beside its picture (:func:`code_too_tall`) cut until each part
+    fits, or cannot be cut (:func:`code_cut_points`), at the cut that evens the parts'
+    heights. Each part after the first starts a sub-slide. Which statement printed what is
+    known only by running them, so the stored outputs go with the last part (the picture is
+    drawn at the end of such a cell); the teacher runs the deck's cells anyway, for its
+    widgets. An exercise's cell is never cut (the learner's edition rewrites it). Other
+    cells: themselves.
+
+    Example
+    -------
+    >>> picture = {"output_type": "display_data", "data": {"image/png": ""}}
+    >>> cell = {"cell_type": "code", "metadata": {}, "execution_count": 1,
+    ...         "source": "x = 1\\n" * 20 + "show(x)\\n" * 10, "outputs": [picture]}
+    >>> [(part["source"].count("\\n"), len(part["outputs"])) for part in code_parts(cell)]
+    [(15, 0), (15, 1)]
+    """
+    text = _text_of(cell)
+    if not code_too_tall(cell) or has_solution(text) or exercise_of(text):
+        return [cell]
+    lines = text.splitlines(keepends=True)
+    cuts = code_cut_points(text)
+    if not cuts:
+        return [cell]
+    cut = min(
+        cuts,
+        key=lambda end: abs(
+            wrapped_lines("".join(lines[:end]), BESIDE_CHARACTERS)
+            - wrapped_lines("".join(lines[end:]), BESIDE_CHARACTERS)
+        ),
+    )
+    first, second = json.loads(json.dumps(cell)), json.loads(json.dumps(cell))
+    first["source"], first["outputs"], first["execution_count"] = (
+        "".join(lines[:cut]).rstrip() + "\n",
+        [],
+        None,
+    )
+    second["source"] = "".join(lines[cut:]).lstrip("\n")
+    set_slide_type(second, "subslide")
+    return code_parts(first) + code_parts(second)
+
+
 def split_long_markdown(notebook: dict) -> int:
-    """Cut each markdown cell taller than a slide (:func:`markdown_parts`), each part after
-    the first a sub-slide.
+    """Cut each markdown cell taller than a slide (:func:`markdown_parts`) and each code cell
+    too tall beside its picture (:func:`code_parts`), each part after the first a sub-slide.
 
     Returns how many cuts were made. A part's id is its cell's, with ``-2``, ``-3``... after
     the first.
     """
     cells, cut = [], 0
     for cell in notebook.get("cells", []):
-        parts = markdown_parts(cell)
+        parts = code_parts(cell) if cell.get("cell_type") == "code" else markdown_parts(cell)
         for number, part in enumerate(parts[1:], start=2):
             if "id" in cell:
                 part["id"] = f"{cell['id']}-{number}"
