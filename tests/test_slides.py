@@ -523,3 +523,27 @@ def test_06s_sphere_cell_is_cut_in_the_presenters_copy_and_no_exercise_is(tmp_pa
         notebook = json.loads(path.read_text(encoding="utf-8"))
         built = json.loads((tmp_path / path.name).read_text(encoding="utf-8"))
         assert exercises(built["cells"]) == exercises(notebook["cells"]), path.name
+
+
+def test_a_widgets_picture_leaves_room_for_the_code_above_it():
+    """00's dot-product widget is called under its import (3 lines of code): its picture at
+    the height a one-line call leaves made a live slide 741 px tall on a 720 px screen."""
+    from quatlesson.course import presenting
+
+    def picture_room(source: str) -> int:
+        """The px the widget cell's picture leaves for the rest of its slide."""
+        cell = nbformat.v4.new_code_cell(source)
+        cell.outputs = [nbformat.v4.new_output("display_data", data={presenting.WIDGET_VIEW: {}})]
+        notebook = nbformat.v4.new_notebook(cells=[cell])
+        presenting.set_for_presenting(notebook)
+        styles = cell.metadata[presenting.STYLES_KEY]["styles"]
+        height = styles[f"{presenting.WIDGET_BOX} > .widget-image"]["max-height"]
+        return int(re.fullmatch(r"calc\(100vh - (\d+)px\)", height).group(1))
+
+    one_line = picture_room("sphere_widget()")
+    under_its_import = picture_room(
+        "from quatlesson.widgets.vectors import dot_cross_frame, dot_cross_widget\n\n"
+        "dot_cross_widget()"
+    )
+    assert one_line == 80  # as before: the slides of 03 and 06 measured to fit with it
+    assert under_its_import >= one_line + 2 * presenting.LINE_PX

@@ -18,7 +18,7 @@ nothing in ``notebooks/`` is touched):
   (:func:`quatlesson.course.slide_layout.skip_set_up_cells`);
 - each widget cell starts a sub-slide of its own, its controls and readout in a column on
   the left and its picture on the right, as wide as that column allows and never taller
-  than the screen (:data:`WIDGET_STYLES`, applied by jupyterlab-fonts, which
+  than the screen less its code (:func:`widget_styles`, applied by jupyterlab-fonts, which
   jupyterlab-slideshow installs);
 - long code lines wrap instead of running off the slide, and no picture is taller than
   the screen (:data:`CODE_STYLES`);
@@ -112,6 +112,25 @@ WIDGET_STYLES = {
     },
     f"{WIDGET_BOX} .widget-slider, {WIDGET_BOX} .widget-hbox": {"max-width": "100%"},
 }
+
+
+WIDGET_MARGIN_PX = 48  # the slide's and the cell's padding around a widget and its code
+
+
+def widget_styles(cell: dict) -> dict:
+    """:data:`WIDGET_STYLES`, the picture never taller than the screen less the cell's code
+    above it (:data:`LINE_PX` a line: 80 px for a one-line call like ``sphere_widget()``).
+
+    Example
+    -------
+    >>> cell = {"cell_type": "code", "source": "from a import w\\n\\nw()", "outputs": []}
+    >>> widget_styles(cell)[f"{WIDGET_BOX} > .widget-image"]["max-height"]
+    'calc(100vh - 144px)'
+    """
+    code_px = estimated_lines({**cell, "outputs": []}) * LINE_PX
+    picture = f"{WIDGET_BOX} > .widget-image"
+    room = {"max-height": f"calc(100vh - {WIDGET_MARGIN_PX + code_px}px)"}
+    return {**WIDGET_STYLES, picture: {**WIDGET_STYLES[picture], **room}}
 
 
 def shows_a_widget(cell: dict) -> bool:
@@ -221,7 +240,7 @@ def set_for_presenting(notebook: dict) -> dict[str, int]:
     """Set a notebook's slide metadata for the live deck, in place; say what was done.
 
     Set-up cells become ``skip``; tall slides are split (:func:`split_tall_slides`); each
-    widget cell starts a sub-slide laid out by :data:`WIDGET_STYLES`; every code cell gets
+    widget cell starts a sub-slide laid out by :func:`widget_styles`; every code cell gets
     :data:`CODE_STYLES`.
 
     Returns
@@ -255,7 +274,7 @@ def set_for_presenting(notebook: dict) -> dict[str, int]:
         if shows_a_widget(cell):
             if slide_type_of(cell) not in STARTS:
                 set_slide_type(cell, "subslide")
-            add_styles(cell["metadata"], WIDGET_STYLES)
+            add_styles(cell["metadata"], widget_styles(cell))
             widgets += 1
     return {"skipped": skipped, "split": split, "widgets": widgets}
 
