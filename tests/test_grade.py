@@ -28,7 +28,7 @@ from quatlesson.exercises import check
 
 NOTEBOOK = "04_composing_rotations.ipynb"
 EXERCISES = ["compose", "undo-composition", "body-axes", "composed-axis-angle"]
-RIGHT_ORDER, WRONG_ORDER = "combined = q_y * q_x", "combined = q_x * q_y"
+RIGHT_ORDER, WRONG_ORDER = "combined = second * first", "combined = first * second"
 # One worker runs this module (make test runs pytest-xdist): the class is graded once,
 # not once on each worker that takes one of its tests.
 pytestmark = pytest.mark.xdist_group("test_grade")

@@ -94,7 +94,7 @@ def test_the_student_line_is_read_never_run():
 
 
 def lesson_answers(student: str) -> dict[str, str]:
-    """The teacher's solutions of 01-05's generated exercises run on ``student``'s numbers,
+    """The teacher's solutions of 01-05's and 07's generated exercises run on ``student``'s numbers,
     each answer as the kernel's probe sends it."""
     from quatlesson.course.grade_probe import answer_json as probe_json
     from tests.test_lesson_variants_notebooks import run_solution, teachers_solutions
@@ -106,13 +106,13 @@ def lesson_answers(student: str) -> dict[str, str]:
 
 
 def test_the_lessons_teachers_solutions_get_full_marks_and_a_copy_is_reported():
-    """The grader's path for 01-05 (probe JSON, each judged on the submitter's own
+    """The grader's path for 01-05 and 07 (probe JSON, each judged on the submitter's own
     variant): the teacher's solution code is right for ann and for bob; carol hands in
     bob's answers, which are wrong for her numbers and reported as bob's."""
     owners = {"ann": "ann", "bob": "bob", "carol": "bob"}
     answers = {student: lesson_answers(owner) for student, owner in owners.items()}
     exercises = list(answers["ann"])
-    assert len(exercises) == 16
+    assert len(exercises) == 22
     graded_ones = []
     for student, theirs in answers.items():
         one = Graded(student, f"{student}.ipynb", "03_rotating_a_point.ipynb")
@@ -121,7 +121,7 @@ def test_the_lessons_teachers_solutions_get_full_marks_and_a_copy_is_reported():
     ann, bob, carol = graded_ones
     assert all(ann.verdicts[e].correct and bob.verdicts[e].correct for e in exercises)
     wrong = [e for e in exercises if not carol.verdicts[e].correct]
-    assert len(wrong) >= 12
+    assert len(wrong) >= 16
     sheet = class_sheet(graded_ones, {"03_rotating_a_point.ipynb": exercises})
     assert {copy.student for copy in sheet.copies} == {"carol"}
     copied = {copy.exercise_id for copy in sheet.copies if copy.matches == "bob"}

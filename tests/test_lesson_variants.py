@@ -1,4 +1,4 @@
-"""Variants of the lesson notebooks' exercises (issue 24): 01, 02, 03 and 05.
+"""Variants of the lesson notebooks' exercises (issue 24): 01-05 and 07.
 
 At least half of the exercises of notebooks 01-08 whose task is numbers have generators;
 seed 0 is each notebook's own problem (its text is the registered task, and its judge
@@ -36,7 +36,7 @@ NUMBER_TASKS = {
     "02": ["ijk-product", "q1-plus-q2", "inverse-q1"],
     "03": ["axis-angle-quaternion", "rotate-point", "half-turn-x", "rotate-diagonal",
            "other-quaternion"],
-    "04": ["compose", "composed-axis-angle", "undo-composition"],
+    "04": ["compose", "undo-composition", "body-axes", "composed-axis-angle"],
     "05": ["sample-question", "read-identity", "read-half-turn", "read-minus-q",
            "read-third-turn", "read-not-unit"],
     "06": ["anim-sphere-point", "anim-nlerp-angle", "alt-constant-speed"],
@@ -49,10 +49,10 @@ NUMBER_TASKS = {
 def test_half_of_the_lessons_number_exercises_have_generators():
     every = [exercise for ids in NUMBER_TASKS.values() for exercise in ids]
     registered = {found.id for found in all_exercises()}
-    assert len(every) == 32 and set(every) <= registered
+    assert len(every) == 33 and set(every) <= registered
     with_variants = [exercise for exercise in every if exercise in generators()]
     assert with_variants == LESSON_IDS
-    assert len(with_variants) == 16 and 2 * len(with_variants) >= len(every)
+    assert len(with_variants) == 22 and 3 * len(with_variants) >= 2 * len(every)
     assert set(LESSON_IDS) <= set(variant_judges())
     assert "sample-question" not in generators()  # the lesson's own example stays fixed
 
@@ -132,7 +132,34 @@ DEGENERATE = {
         ("of norm 1", abs(np.linalg.norm(n["q"]) - 1) < 1e-3),
         ("no vector part", not any(n["q"][1:])),
     ],
+    "compose": lambda n: _two_turns_degenerate(n),
+    "undo-composition": lambda n: _two_turns_degenerate(n),
+    "composed-axis-angle": lambda n: [
+        *_two_turns_degenerate(n),
+        ("not two quarter turns", tuple(n["degrees"]) != (90, 90)),
+    ],
+    "body-axes": lambda n: [
+        ("a turn by 0° or 180°", n["yaw"] % 180 == 0 or n["pitch"] % 180 == 0),
+    ],
+    "alt-euler-to-quaternion": lambda n: [
+        ("a pitch (more than two turns)", n["pitch"] != 0),
+        ("a yaw or roll of 0° or 180°", n["yaw"] % 180 == 0 or n["roll"] % 180 == 0),
+    ],
+    "alt-repair-quaternion": lambda n: [
+        ("not drifted (of norm 1)", abs(np.linalg.norm(n["q"]) - 1) < 5e-3),
+        ("no vector part", not any(n["q"][1:])),
+        ("w ≤ 0", n["q"][0] <= 0),
+    ],
 }
+
+
+def _two_turns_degenerate(n) -> list[tuple[str, bool]]:
+    first, second = n["axes"]
+    return [
+        ("the two axes along one line (the turns commute)",
+         np.linalg.norm(np.cross(first, second)) < 1e-9),
+        ("a turn by 0° or 180°", any(d % 180 == 0 for d in n["degrees"])),
+    ]  # fmt: skip
 
 
 def test_every_lesson_generator_has_its_degenerate_cases_listed():
@@ -176,6 +203,19 @@ BY_SCIPY = {
     ),
     "half-turn-x": lambda n: Rotation.from_rotvec(math.pi * _unit(n["axis"])),
     "other-quaternion": lambda n: _scipy_rotation(Quaternion(*n["q"])),
+    # "first q1, then q2" about fixed axes: scipy's r2 * r1
+    "compose": lambda n: (
+        _scipy_turn(n["axes"][1], n["degrees"][1]) * _scipy_turn(n["axes"][0], n["degrees"][0])
+    ),
+    "undo-composition": lambda n: (
+        _scipy_turn(n["axes"][1], n["degrees"][1]) * _scipy_turn(n["axes"][0], n["degrees"][0])
+    ).inv(),
+    # scipy's upper-case axes turn about the body's own axes
+    "body-axes": lambda n: Rotation.from_euler("ZY", [n["yaw"], n["pitch"]], degrees=True),
+    "alt-euler-to-quaternion": lambda n: Rotation.from_euler(
+        "ZYX", [n["yaw"], n["pitch"], n["roll"]], degrees=True
+    ),
+    "alt-repair-quaternion": lambda n: _scipy_rotation(Quaternion(*n["q"])),
 }
 POINTS_BY_SCIPY = {
     "rotate-point": lambda n: Rotation.from_rotvec(
@@ -186,9 +226,17 @@ POINTS_BY_SCIPY = {
     ).apply(n["point"]),
 }
 READINGS = ["read-half-turn", "read-minus-q", "read-third-turn", "read-not-unit"]
+#: The (axis, degrees) answers, worked out by scipy from the numbers.
+AXIS_ANGLES_BY_SCIPY = {"composed-axis-angle": BY_SCIPY["compose"]}
 
 
-@pytest.mark.parametrize("exercise_id", [*BY_SCIPY, *POINTS_BY_SCIPY, *READINGS])
+def _scipy_turn(axis, degrees) -> Rotation:
+    return Rotation.from_rotvec(math.radians(degrees) * _unit(axis))
+
+
+@pytest.mark.parametrize(
+    "exercise_id", [*BY_SCIPY, *POINTS_BY_SCIPY, *READINGS, *AXIS_ANGLES_BY_SCIPY]
+)
 def test_the_right_answers_agree_with_scipy(exercise_id):
     judge = variant_judges()[exercise_id]
     for seed in range(0, 200):
@@ -199,6 +247,10 @@ def test_the_right_answers_agree_with_scipy(exercise_id):
             assert _scipy_rotation(right).approx_equal(theirs, atol=1e-9), numbers
         elif exercise_id in POINTS_BY_SCIPY:
             assert close(right, POINTS_BY_SCIPY[exercise_id](numbers)), numbers
+        elif exercise_id in AXIS_ANGLES_BY_SCIPY:
+            axis, degrees = right
+            read = Rotation.from_rotvec(math.radians(degrees) * np.asarray(axis))
+            assert read.approx_equal(AXIS_ANGLES_BY_SCIPY[exercise_id](numbers), atol=1e-9)
         else:
             axis, degrees = right
             read = Rotation.from_rotvec(math.radians(degrees) * np.asarray(axis))

@@ -1,4 +1,4 @@
-"""Notebooks 01, 02, 03 and 05 with variants (issue 24), without a kernel: each exercise
+"""Notebooks 01-05 and 07 with variants (issue 24), without a kernel: each exercise
 that has a generator prints its numbers in the cell above its answer cell (``numbers =
 problem(id)``), the teacher's edition stores the fixed variant there, the student's edition
 gets the student line and shows two students different numbers in most exercises, and the
@@ -38,9 +38,14 @@ LESSONS = [
     "01_complex_numbers.ipynb",
     "02_ijk_rules.ipynb",
     "03_rotating_a_point.ipynb",
+    "04_composing_rotations.ipynb",
     "05_sample_question.ipynb",
+    "07_the_alternatives.ipynb",
 ]
 ROTATING = "03_rotating_a_point.ipynb"
+#: 04 poses its exercises from variants but does not declare them yet: make grade's tests
+#: (test_grade, test_grade_sandbox) grade a class on 04's fixed numbers.
+DECLARING = [name for name in LESSONS if not name.startswith("04_")]
 
 
 def read(name: str) -> dict:
@@ -63,7 +68,7 @@ def test_the_lessons_declare_variants_and_pose_every_generated_exercise():
     posed = []
     for name in LESSONS:
         notebook = read(name)
-        assert declares_variants(notebook), name
+        assert declares_variants(notebook) == (name in DECLARING), name
         exercises = [exercise for exercise in exercise_cells(notebook) if has_variants(exercise)]
         posed += exercises
         code = code_cells(notebook)
@@ -78,10 +83,10 @@ def test_the_lessons_declare_variants_and_pose_every_generated_exercise():
 
 def test_the_students_edition_has_the_student_line(tmp_path):
     (tmp_path / "notebooks").mkdir()
-    for name in LESSONS:
+    for name in DECLARING:
         shutil.copy(ROOT / "notebooks" / name, tmp_path / "notebooks" / name)
     write_student_edition(tmp_path / "notebooks", tmp_path / "student")
-    for name in LESSONS:
+    for name in DECLARING:
         students = json.loads((tmp_path / "student" / name).read_text(encoding="utf-8"))
         first = source(code_cells(students)[0])
         assert first.endswith("\n".join(STUDENT_LINES)), name
@@ -106,7 +111,7 @@ def test_two_students_see_different_numbers_in_most_exercises():
     for exercise in LESSON_IDS:
         assert alice[exercise].strip() == variant_of(exercise, "alice").text
     differ = [exercise for exercise in LESSON_IDS if alice[exercise] != bob[exercise]]
-    assert len(differ) >= 10, differ
+    assert len(differ) >= 16, differ
 
 
 def teachers_solutions() -> list[tuple[str, str, str]]:

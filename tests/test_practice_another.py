@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import random
 
 import pytest
 
@@ -98,9 +99,11 @@ def test_a_graded_hand_out_judges_no_variant_in_the_students_kernel(monkeypatch)
 
 @pytest.mark.parametrize("exercise_id", LESSON_IDS)
 def test_another_works_on_the_lessons_exercises(tmp_path, monkeypatch, exercise_id):
-    """01-05's exercises with variants: a new one, judged, with its hints, worked solution
-    and the count of variants solved."""
+    """01-05's and 07's exercises with variants: a new one, judged, with its hints, worked
+    solution and the count of variants solved. The new variant is drawn from a seeded
+    generator (not the system's): some variants share the fixed one's answer (j k i = i j k)."""
     monkeypatch.chdir(edition_folder(tmp_path, "learner"))
+    monkeypatch.setattr(practice_variants, "_draw", random.Random(f"{exercise_id}:1"))
     fixed = practice_variants.current_variant(exercise_id)
     variant = another(exercise_id)
     assert variant.seed != 0 and variant.numbers != fixed.numbers

@@ -97,7 +97,7 @@ HINTS: dict[str, tuple[str, ...]] = {
     ),
     # ----- 04 composing rotations
     "compose": (
-        "Write q_x and q_y, the quaternions of 90° about x and of 90° about y.",
+        "Write q1 and q2, the quaternions of the first turn and of the second (half angles).",
         "'First q1, then q2' is the single quaternion q2 q1: the one applied first stands "
         "on the right.",
         "Multiply them in that order.",
@@ -108,16 +108,16 @@ HINTS: dict[str, tuple[str, ...]] = {
         "The conjugate of a product reverses the order: (q2 q1)* = q1* q2*.",
     ),
     "composed-axis-angle": (
-        "Turning about z first, then about x, is the single quaternion q_x q_z (the first "
-        "one on the right).",
+        "Turning by q1 first, then by q2, is the single quaternion q2 q1 (the first one on "
+        "the right).",
         "Read the rotation off q: θ = 2·atan2(|v|, w) and the axis is v / |v|.",
         "Or ask q itself: q.to_axis_angle(degrees=True).",
     ),
     "body-axes": (
         "After the yaw q1, the drone's own y axis no longer points along the world's y: "
         "it points along q1 y q1* (rotate (0, 1, 0) by q1).",
-        "The pitch is 60° about that direction, done after q1, so it stands on the left: "
-        "(60° about q1 y q1*) q1.",
+        "The pitch is a turn about that direction, done after q1, so it stands on the left: "
+        "(the pitch about q1 y q1*) q1.",
         "That product simplifies to q1 and q2 in the order the turns are made: about the "
         "object's own axes, 'first q1, then q2' is q1 q2, not q2 q1.",
     ),

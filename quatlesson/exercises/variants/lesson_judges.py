@@ -1,4 +1,4 @@
-"""The judges of the lesson notebooks' variants (01, 02, 03 and 05): each computes, from a
+"""The judges of the lesson notebooks' variants (01-05 and 07): each computes, from a
 variant's numbers, the right answer and the answers of the same named mistakes as the
 notebook's own checker (which judges the fixed variant, seed 0), each slip computed the
 way a student makes it. An answer key: it stays with the teacher and the grader.
@@ -26,16 +26,18 @@ from quatlesson.exercises.answers import (
     verdict,
 )
 from quatlesson.exercises.basics import DEGREES_AS_RADIANS
+from quatlesson.exercises.composing import judge_axis_angle
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.reading import _reading_mistakes, judge_read_identity, judge_reading
 from quatlesson.exercises.rotating import (
     Mistake,
     judge_point,
+    judge_quaternion,
     judge_second_quaternion,
     named_mistakes,
 )
 from quatlesson.exercises.variants.judging import VariantJudge, per_variant, register_judge
-from quatlesson.exercises.variants.lessons import PART_NAMES, UNIT_NAMES, turn_text
+from quatlesson.exercises.variants.lessons import PART_NAMES, UNIT_NAMES, turn_phrase, turn_text
 from quatlesson.exercises.variants.seeds import Numbers, axis_name, number_text, point_text
 from quatlesson.quaternion import Quaternion
 
@@ -804,4 +806,342 @@ _register(
     lambda numbers: [(((0, 0, 1), 180), "a turn by something")],
     'q = Quaternion(numbers["q"])\n'
     "answer = (None, 2 * math.degrees(math.atan2(np.linalg.norm(q.vector), abs(q.w))))\n",
+)
+
+
+# ----- 04: compose, undo-composition, composed-axis-angle, body-axes --------------------------
+
+
+def _two_turns(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
+    """q1 and q2, the first turn and the second, of a variant's axes and degrees."""
+    (first, second), (d1, d2) = numbers["axes"], numbers["degrees"]
+    return _turn(first, d1), _turn(second, d2)
+
+
+_ADDED = (
+    "the two quaternions added",
+    "Rotations combine by multiplying quaternions, not adding them (a sum is not even a unit "
+    "quaternion, and normalising it does not fix that).",
+)
+_FULL_ANGLES = ("the full angles", "Each q uses half its angle, θ/2.")
+
+
+@per_variant
+def compose_mistakes(numbers: Numbers) -> list[Mistake]:
+    q1, q2 = _two_turns(numbers)
+    (a1, a2), (d1, d2) = numbers["axes"], numbers["degrees"]
+    full1, full2 = _turn(a1, 2 * d1), _turn(a2, 2 * d2)
+    return [
+        (q1 * q2, "the reversed order",
+         "Quaternion products do not commute. In q p q*, the factor next to p acts first: "
+         "which of the two rotations should sit next to p? (Multiplying with ij = -k, the "
+         "JPL convention, reverses every product and gives this too.)"),
+        (q1 + q2, *_ADDED),
+        ((q1 + q2).normalized(), *_ADDED),
+        (full2 * full1, *_FULL_ANGLES),
+        (full1 * full2, *_FULL_ANGLES),
+    ]  # fmt: skip
+
+
+def right_compose(numbers: Numbers) -> Quaternion:
+    q1, q2 = _two_turns(numbers)
+    return q2 * q1
+
+
+def judge_compose_turns(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the single quaternion of "first q1, then q2": ``q2 q1``.
+
+    Examples
+    --------
+    >>> judge_compose_turns((0.5, 0.5, 0.5, -0.5),
+    ...                     {"axes": ((1, 0, 0), (0, 1, 0)), "degrees": (90, 90)}).correct
+    True
+    """
+    q = read_quaternion(answer)
+    if isinstance(q, Feedback):
+        return q
+    first, second = (turn_phrase(a, d) for a, d in zip(numbers["axes"], numbers["degrees"]))
+    return rotation_verdict(
+        q,
+        right_compose(numbers),
+        f"First {first}, then {second}: the product q2 q1, the first turn next to p in q p q*.",
+        named_mistakes(compose_mistakes(numbers)),
+        "Not this rotation. Build the two quaternions (half angles) and multiply them, in the "
+        "order that makes the first rotation act first in q p q*.",
+    )
+
+
+_TWO_TURNS_CODE = (
+    '(axis_1, axis_2), (degrees_1, degrees_2) = numbers["axes"], numbers["degrees"]\n'
+    "first = Quaternion.from_axis_angle(axis_1, degrees_1, degrees=True)\n"
+    "second = Quaternion.from_axis_angle(axis_2, degrees_2, degrees=True)\n"
+)
+
+_register(
+    "compose",
+    judge_compose_turns,
+    right_compose,
+    lambda numbers: _slips_of(compose_mistakes(numbers)),
+    _TWO_TURNS_CODE + "answer = second * first\n",
+)
+
+
+@per_variant
+def undo_composition_mistakes(numbers: Numbers) -> list[Mistake]:
+    q1, q2 = _two_turns(numbers)
+    return [
+        (q2.conjugate() * q1.conjugate(), "q2* q1*",
+         "That undoes q1 first, but q2 was done last, so it must be undone first: the "
+         "conjugate of a product reverses the order, (q2 q1)* = q1* q2*."),
+        (q2 * q1, "q2 q1 itself", "That does the combination again. Undo it: conjugate."),
+        (q1 * q2, "q1 q2", "That is first q2, then q1, forwards. To undo q2 q1, conjugate it."),
+        (Quaternion(1), "the identity",
+         "The identity does nothing; it undoes nothing. Conjugate q2 q1."),
+    ]  # fmt: skip
+
+
+def right_undo_composition(numbers: Numbers) -> Quaternion:
+    return right_compose(numbers).conjugate()
+
+
+def judge_undo_turns(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the inverse of "first q1, then q2": ``(q2 q1)* = q1* q2*``.
+
+    Examples
+    --------
+    >>> judge_undo_turns((0.5, -0.5, -0.5, 0.5),
+    ...                  {"axes": ((1, 0, 0), (0, 1, 0)), "degrees": (90, 90)}).correct
+    True
+    """
+    return judge_quaternion(
+        answer,
+        right_undo_composition(numbers),
+        "(q2 q1)* = q1* q2*: to undo, turn back q2 first, then q1, like taking off shoes "
+        f"after socks. It is {right_undo_composition(numbers)}.",
+        undo_composition_mistakes(numbers),
+    )
+
+
+_register(
+    "undo-composition",
+    judge_undo_turns,
+    right_undo_composition,
+    lambda numbers: _slips_of(undo_composition_mistakes(numbers)),
+    _TWO_TURNS_CODE + "answer = first.conjugate() * second.conjugate()\n",
+)
+
+
+@per_variant
+def composed_axis_angle_mistakes(numbers: Numbers) -> list[Mistake]:
+    q1, q2 = _two_turns(numbers)
+    combined = q2 * q1
+    return [
+        (q1 * q2, "the order reversed",
+         "q1 q2 is the second turn first. 'First q1, then q2' is q2 q1: the first rotation "
+         "stands next to p."),
+        (Quaternion.from_axis_angle(combined.vector, 60, degrees=True),
+         "half the angle (the factor 2 forgotten)",
+         "w = cos(θ/2): the angle is twice the one whose cosine is w."),
+    ]  # fmt: skip
+
+
+def right_composed_axis_angle(numbers: Numbers) -> tuple[tuple[float, ...], float]:
+    return _reading(right_compose(numbers))
+
+
+def judge_composed_turns(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the axis and angle of two quarter turns in a row: 120° about a diagonal.
+
+    Examples
+    --------
+    >>> s = 3 ** -0.5
+    >>> judge_composed_turns(((s, -s, s), 120),
+    ...                      {"axes": ((0, 0, 1), (1, 0, 0)), "degrees": (90, 90)}).correct
+    True
+    """
+    combined = right_compose(numbers)
+    axis, degrees = _reading(combined)
+    return judge_axis_angle(
+        answer,
+        combined,
+        f"q = q2 q1 = {combined}: w = {number_text(combined.w)} = cos "
+        f"{number_text(degrees / 2)}°, so θ = {number_text(degrees)}°, about the direction of "
+        f"its vector part, {point_text([round(c, 3) for c in axis])}. Two quarter turns make a "
+        "third of a turn.",
+        composed_axis_angle_mistakes(numbers),
+    )
+
+
+_COMBINED_AXIS_ANGLE_CODE = (
+    "combined = second * first\n"
+    "w, v = combined.scalar, combined.vector\n"
+    "theta = 2 * math.atan2(np.linalg.norm(v), w)\n"
+    "answer = (v / np.linalg.norm(v), math.degrees(theta))\n"
+)
+
+_register(
+    "composed-axis-angle",
+    judge_composed_turns,
+    right_composed_axis_angle,
+    lambda numbers: [
+        (_reading(q), looks_like) for q, looks_like, _ in composed_axis_angle_mistakes(numbers)
+    ],
+    _TWO_TURNS_CODE + _COMBINED_AXIS_ANGLE_CODE,
+)
+
+
+def _drone_turns(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
+    return _turn((0, 0, 1), numbers["yaw"]), _turn((0, 1, 0), numbers["pitch"])
+
+
+@per_variant
+def body_axes_mistakes(numbers: Numbers) -> list[Mistake]:
+    yaw, pitch = _drone_turns(numbers)
+    about_own_y = _turn(yaw.rotate((0, 1, 0)), numbers["pitch"])
+    full = _turn((0, 0, 1), 2 * numbers["yaw"]) * _turn((0, 1, 0), 2 * numbers["pitch"])
+    return [
+        (pitch * yaw, "q2 q1, the world's y",
+         "q2 q1 pitches about the world's y axis, which the yaw has not moved. About the "
+         "drone's own y, the turns compose in the order they are made: q1 q2."),
+        (full, "the full angles", "Each quaternion uses half its angle: cos(θ/2) + sin(θ/2) a."),
+        (yaw * about_own_y, "the turn about its own y on the wrong side",
+         "The pitch about its own y (along q1 y q1*) is a turn about a world direction, done "
+         "after q1: it goes on the left, (turn about own y) q1, which is q1 q2."),
+    ]  # fmt: skip
+
+
+def right_body_axes(numbers: Numbers) -> Quaternion:
+    yaw, pitch = _drone_turns(numbers)
+    return yaw * pitch
+
+
+def judge_drone_turns(answer: object, numbers: Numbers) -> Feedback:
+    """Judge "yaw about the world's z, then pitch about the drone's own y": ``q1 q2``.
+
+    Examples
+    --------
+    >>> judge_drone_turns((0.612, -0.354, 0.354, 0.612), {"yaw": 90, "pitch": 60}).correct
+    True
+    """
+    return judge_quaternion(
+        answer,
+        right_body_axes(numbers),
+        "About the drone's own axes the product keeps the order of the turns: q1 q2. (The "
+        "same as the pitch about its own y, q1 y q1*, times q1.)",
+        body_axes_mistakes(numbers),
+    )
+
+
+_register(
+    "body-axes",
+    judge_drone_turns,
+    right_body_axes,
+    lambda numbers: _slips_of(body_axes_mistakes(numbers)),
+    'yaw = Quaternion.from_axis_angle((0, 0, 1), numbers["yaw"], degrees=True)\n'
+    'pitch = Quaternion.from_axis_angle((0, 1, 0), numbers["pitch"], degrees=True)\n'
+    "answer = yaw * pitch\n",
+)
+
+
+# ----- 07: alt-euler-to-quaternion, alt-repair-quaternion -------------------------------------
+
+
+def _euler_turns(numbers: Numbers) -> tuple[Quaternion, Quaternion, Quaternion]:
+    """q_z(yaw), q_y(pitch), q_x(roll)."""
+    return (
+        _turn((0, 0, 1), numbers["yaw"]),
+        _turn((0, 1, 0), numbers["pitch"]),
+        _turn((1, 0, 0), numbers["roll"]),
+    )
+
+
+@per_variant
+def euler_mistakes(numbers: Numbers) -> list[Mistake]:
+    q_z, q_y, q_x = _euler_turns(numbers)
+    full = [_turn(axis, 2 * numbers[name]) for axis, name in
+            (((0, 0, 1), "yaw"), ((0, 1, 0), "pitch"), ((1, 0, 0), "roll"))]  # fmt: skip
+    return [
+        (q_x * q_y * q_z, "q_x q_z, the order reversed",
+         "Intrinsic z-y'-x'' turns about z first and then about the object's new x; in fixed "
+         "axes that is first x, then z, which is q_z q_y q_x."),
+        ((q_x + q_y + q_z - 1).normalized(), "adding the quaternions",
+         "Rotations combine by multiplying: q = q_z q_y q_x."),
+        (full[0] * full[1] * full[2], "the full angle in each quaternion",
+         "Each turn is cos(θ/2) + sin(θ/2) (axis): half the angle."),
+    ]  # fmt: skip
+
+
+def right_euler(numbers: Numbers) -> Quaternion:
+    q_z, q_y, q_x = _euler_turns(numbers)
+    return q_z * q_y * q_x
+
+
+def judge_euler(answer: object, numbers: Numbers) -> Feedback:
+    """Judge ``q_z(yaw) q_y(pitch) q_x(roll)``.
+
+    Examples
+    --------
+    >>> judge_euler((0.5, 0.5, 0.5, 0.5), {"yaw": 90, "pitch": 0, "roll": 90}).correct
+    True
+    """
+    return judge_quaternion(
+        answer,
+        right_euler(numbers),
+        f"q = q_z({numbers['yaw']}°) q_y({numbers['pitch']}°) q_x({numbers['roll']}°) = "
+        f"{right_euler(numbers)}: roll first, then pitch, then yaw, about the fixed axes.",
+        euler_mistakes(numbers),
+    )
+
+
+_register(
+    "alt-euler-to-quaternion",
+    judge_euler,
+    right_euler,
+    lambda numbers: _slips_of(euler_mistakes(numbers)),
+    'q_yaw = Quaternion.from_axis_angle((0, 0, 1), numbers["yaw"], degrees=True)\n'
+    'q_pitch = Quaternion.from_axis_angle((0, 1, 0), numbers["pitch"], degrees=True)\n'
+    'q_roll = Quaternion.from_axis_angle((1, 0, 0), numbers["roll"], degrees=True)\n'
+    "answer = q_yaw * q_pitch * q_roll\n",
+)
+
+
+@per_variant
+def repair_mistakes(numbers: Numbers) -> list[Mistake]:
+    drifted = Quaternion(*numbers["q"])
+    return [
+        (drifted / drifted.norm_squared(), "dividing by |q|² instead of |q|",
+         "q / |q|² has norm 1/|q|; to get norm 1, divide by |q| itself."),
+        (drifted.conjugate() / drifted.norm(), "the conjugate",
+         "The conjugate turns the other way. Keep the direction of q: divide it by |q|."),
+    ]  # fmt: skip
+
+
+def right_repair(numbers: Numbers) -> Quaternion:
+    return Quaternion(*numbers["q"]).normalized()
+
+
+def judge_repair(answer: object, numbers: Numbers) -> Feedback:
+    """Judge the drifted quaternion repaired: ``q / |q|``.
+
+    Examples
+    --------
+    >>> judge_repair((0.6, 0, 0, 0.8), {"q": (0.606, 0, 0, 0.808)}).correct
+    True
+    """
+    drifted = Quaternion(*numbers["q"])
+    return judge_quaternion(
+        answer,
+        right_repair(numbers),
+        f"|q| = {drifted.norm():.4g}, so q / |q| = {right_repair(numbers)}. Any non-zero "
+        "quaternion divided by its norm is a rotation: four numbers, one obvious repair.",
+        repair_mistakes(numbers),
+    )
+
+
+_register(
+    "alt-repair-quaternion",
+    judge_repair,
+    right_repair,
+    lambda numbers: _slips_of(repair_mistakes(numbers)),
+    'q = Quaternion(*numbers["q"])\nanswer = q / q.norm()\n',
 )

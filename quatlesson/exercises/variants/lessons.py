@@ -1,4 +1,4 @@
-"""The generators of the lesson notebooks' exercises (01, 02, 03 and 05): each exercise's
+"""The generators of the lesson notebooks' exercises (01-05 and 07): each exercise's
 numbers, drawn so the work can be done by hand (small whole numbers, angles in steps of 15°
 or 30°, axes such as z or (1, 1, 1)/√3), and its task text built from them. Seed 0 gives
 the numbers each notebook has always had, and its text is the exercise's registered task.
@@ -388,9 +388,161 @@ LESSON_IDS = [
     "half-turn-x",
     "rotate-diagonal",
     "other-quaternion",
+    "compose",
+    "undo-composition",
+    "body-axes",
+    "composed-axis-angle",
     "read-identity",
     "read-half-turn",
     "read-minus-q",
     "read-third-turn",
     "read-not-unit",
+    "alt-euler-to-quaternion",
+    "alt-repair-quaternion",
 ]
+
+
+# ----- 04: compose, undo-composition, composed-axis-angle, body-axes --------------------------
+
+#: Two turns about different coordinate axes, each by an angle a student works by hand (a
+#: quarter turn, or a third or a sixth of one more): the two orders differ.
+TURN_DEGREES = [60, 90, 120]
+#: The coordinate axes with their signs (about -y is the turn the other way about y).
+SIGNED_AXES = [tuple(sign * c for c in axis) for axis in COORDINATE_AXES for sign in (1, -1)]
+
+
+def _draw_two_turns(rng: random.Random) -> dict:
+    first, second = rng.sample(COORDINATE_AXES, 2)
+    return {
+        "axes": (first, second),
+        "degrees": (rng.choice(TURN_DEGREES), rng.choice(TURN_DEGREES)),
+    }
+
+
+def turn_phrase(axis: object, degrees: int) -> str:
+    """A turn as a task writes it.
+
+    Examples
+    --------
+    >>> turn_phrase((0, -1, 0), 90)
+    '90° about -y'
+    """
+    return f"{degrees}° about {axis_name(axis)}"
+
+
+def _turns(numbers: Numbers) -> tuple[str, str]:
+    return tuple(turn_phrase(a, d) for a, d in zip(numbers["axes"], numbers["degrees"]))
+
+
+def _task_compose(numbers: Numbers) -> str:
+    first, second = _turns(numbers)
+    return f"Give one quaternion for: first {first}, then {second}."
+
+
+_QUARTERS_X_Y = {"axes": (X, Y), "degrees": (90, 90)}
+_lesson("compose", _QUARTERS_X_Y, _draw_two_turns, _task_compose)
+
+
+def _task_undo_composition(numbers: Numbers) -> str:
+    first, second = _turns(numbers)
+    return (
+        f"q1 = {first}, q2 = {second}. Give the single unit quaternion that undoes 'first q1, "
+        "then q2', i.e. brings every point back."
+    )
+
+
+_lesson("undo-composition", _QUARTERS_X_Y, _draw_two_turns, _task_undo_composition)
+
+
+def _draw_quarter_turns(rng: random.Random) -> dict:
+    """Two quarter turns about signed coordinate axes at right angles: one turn by 120°
+    about a diagonal, read off by hand."""
+    first = rng.choice(SIGNED_AXES)
+    second = rng.choice([a for a in SIGNED_AXES if sum(x * y for x, y in zip(a, first)) == 0])
+    return {"axes": (first, second), "degrees": (90, 90)}
+
+
+def _task_composed_axis_angle(numbers: Numbers) -> str:
+    first, second = _turns(numbers)
+    return (
+        f"Turn {first}, then {second}. As one rotation, what are its axis (a unit vector) "
+        "and its angle? Answer (axis, angle in degrees)."
+    )
+
+
+_lesson(
+    "composed-axis-angle",
+    {"axes": (Z, X), "degrees": (90, 90)},
+    _draw_quarter_turns,
+    _task_composed_axis_angle,
+)
+
+#: The drone's yaw about the world's z and its pitch about its own y, in steps of 30° or
+#: 45°, neither a half turn.
+YAW_DEGREES = [30, 45, 60, 90, 120, -90]
+PITCH_DEGREES = [30, 45, 60, 90, -30, -60]
+
+
+def _draw_body_axes(rng: random.Random) -> dict:
+    return {"yaw": rng.choice(YAW_DEGREES), "pitch": rng.choice(PITCH_DEGREES)}
+
+
+def _task_body_axes(numbers: Numbers) -> str:
+    pitch = numbers["pitch"]
+    return (
+        f"A drone first yaws {numbers['yaw']}° about the world's z axis (q1), then pitches "
+        f"{pitch}° about its own y axis, as that axis points after the yaw (q2 = {pitch}° "
+        "about y). Give the single quaternion of both turns."
+    )
+
+
+_lesson(
+    "body-axes",
+    {"yaw": 90, "pitch": 60},
+    _draw_body_axes,
+    _task_body_axes,
+)
+
+
+# ----- 07: alt-euler-to-quaternion, alt-repair-quaternion -------------------------------------
+
+#: Yaw and roll in steps of 30° (pitch 0: two turns to build by hand), none a half turn.
+EULER_DEGREES = [30, 60, 90, 120, -30, -60, -90]
+
+
+def _draw_euler(rng: random.Random) -> dict:
+    return {"yaw": rng.choice(EULER_DEGREES), "pitch": 0, "roll": rng.choice(EULER_DEGREES)}
+
+
+def _task_euler(numbers: Numbers) -> str:
+    return (
+        f"Give the unit quaternion of yaw = {numbers['yaw']}°, pitch = {numbers['pitch']}, "
+        f"roll = {numbers['roll']}° (intrinsic z-y'-x'')."
+    )
+
+
+_lesson("alt-euler-to-quaternion", {"yaw": 90, "pitch": 0, "roll": 90}, _draw_euler, _task_euler)
+
+#: Unit quaternions with parts 0.6 and 0.8 (a 3-4-5 triangle: |q| by hand), w > 0.
+PYTHAGOREAN_QS = [
+    tuple(w if n == 0 else (v if n == unit else 0) for n in range(4))
+    for w, v in ((0.6, 0.8), (0.8, 0.6), (0.6, -0.8), (0.8, -0.6))
+    for unit in (1, 2, 3)
+]
+#: How much a quaternion's length has drifted: 1% or 2% either way.
+DRIFTS = [1.01, 1.02, 0.99, 0.98]
+
+
+def _draw_drifted(rng: random.Random) -> dict:
+    drift = rng.choice(DRIFTS)
+    return {"q": tuple(round(drift * c, 3) + 0.0 for c in rng.choice(PYTHAGOREAN_QS))}
+
+
+def _task_drifted(numbers: Numbers) -> str:
+    return (
+        f"After many products in 32-bit floats, q = {quaternion_text(numbers['q'])} has "
+        "drifted. Give the rotation it stands for as a unit quaternion."
+    )
+
+
+_lesson("alt-repair-quaternion", {"q": (0.606, 0, 0, 0.808)}, _draw_drifted, _task_drifted)
