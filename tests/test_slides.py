@@ -547,3 +547,123 @@ def test_a_widgets_picture_leaves_room_for_the_code_above_it():
     )
     assert one_line == 80  # as before: the slides of 03 and 06 measured to fit with it
     assert under_its_import >= one_line + 2 * presenting.LINE_PX
+
+
+# --- the presenter's copy: a code cell too tall with its outputs --------------------------
+
+
+def printing_cell(source: str, printed_lines: int, picture: bool) -> nbformat.NotebookNode:
+    """A code cell that printed ``printed_lines`` lines, and then showed a picture or not."""
+    cell = nbformat.v4.new_code_cell(source, execution_count=3)
+    cell.outputs = [
+        nbformat.v4.new_output("stream", name="stdout", text="a line\n" * printed_lines)
+    ]
+    if picture:
+        cell.outputs.append(
+            nbformat.v4.new_output("display_data", data={"image/png": "", "text/plain": "<Figure>"})
+        )
+    return cell
+
+
+def test_a_picture_drawn_after_much_printing_goes_on_a_sub_slide_of_its_own():
+    """07's four path readouts then a picture: a live slide 1356 px tall on 720. The cell is
+    cut before the statement that draws the picture; the printing stays on the slide, the
+    picture (and its statement) start the next sub-slide, and the two print what it did."""
+    from quatlesson.course import presenting
+
+    source = "for n in range(4):\n    print('readout', n)\n    print('more')\nshow = 'picture'"
+    cell = printing_cell(source, printed_lines=14, picture=True)
+    cell.id = "paths"
+    notebook = nbformat.v4.new_notebook(cells=[cell])
+    assert presenting.output_too_tall(cell) and not presenting.code_too_tall(cell)
+    assert presenting.split_long_markdown(notebook) == 1
+    printing, picture = notebook.cells
+    assert printing["source"].startswith("for n") and picture["source"] == "show = 'picture'"
+    assert [o["output_type"] for o in printing["outputs"]] == ["stream"]
+    assert [o["output_type"] for o in picture["outputs"]] == ["display_data"]
+    assert presenting.slide_type_of(printing) is None
+    assert presenting.slide_type_of(picture) == "subslide"
+    assert picture["id"] == "paths-2"
+    assert printed_by(printing["source"], picture["source"]) == printed_by(source)
+    assert not any(presenting.output_too_tall(part) for part in notebook.cells)
+
+
+def test_a_long_table_building_cell_prints_its_table_on_the_next_sub_slide():
+    """07's 25-line cell building a table and printing it: a live slide 1027 px tall. It is
+    cut between statements until each part fits, the print (and the stored table) last."""
+    from quatlesson.course import presenting
+
+    rows = "rows = [\n" + "".join(f"    ['row {n}', {n}],\n" for n in range(14)) + "]\n"
+    source = "header = ['name', 'value']\nwidth = 8\n" + rows + "print(header, rows)"
+    cell = printing_cell(source, printed_lines=6, picture=False)
+    assert presenting.output_too_tall(cell)
+    parts = presenting.output_parts(cell)
+    assert len(parts) >= 2
+    assert parts[-1]["source"] == "print(header, rows)"
+    assert [len(part["outputs"]) for part in parts] == [0] * (len(parts) - 1) + [1]
+    assert [presenting.slide_type_of(part) for part in parts[1:]] == ["subslide"] * (len(parts) - 1)
+    assert printed_by(*(part["source"] for part in parts)) == printed_by(source)
+    assert not any(presenting.output_too_tall(part) for part in parts)
+
+
+def test_code_alone_taller_than_the_screen_is_set_at_18_px():
+    """07's table of 24 lines in one statement: no cut shortens it, so its code is set at
+    18 px (25.2 px a line: it fits); shorter code stays at the deck's 20 px."""
+    from quatlesson.course import presenting
+
+    rows = "rows = [\n" + "".join(f"    ['row {n}', {n}],\n" for n in range(22)) + "]\n"
+    tall, short = nbformat.v4.new_code_cell(rows), nbformat.v4.new_code_cell("rows = []")
+    notebook = nbformat.v4.new_notebook(cells=[tall, short])
+    presenting.set_for_presenting(notebook)
+
+    def code_font(cell) -> str | None:
+        styles = cell.metadata[presenting.STYLES_KEY]["styles"]
+        return styles[".jp-InputArea .cm-content"].get("font-size")
+
+    assert (code_font(tall), code_font(short)) == ("18px", None)
+    lines = presenting.wrapped_lines(rows, presenting.SLIDE_CHARACTERS)
+    assert lines * presenting.BESIDE_LINE_PX + presenting.SLIDE_MARGIN_PX <= presenting.SCREEN_PX
+
+
+@pytest.mark.parametrize(
+    "cell",
+    [
+        # an exercise: the learner's edition rewrites it
+        printing_cell("x = 1\nprint(x)\nanswer = x\ncheck('an-id', answer)", 30, picture=False),
+        # a set-up cell is no slide
+        printing_cell("import math\nimport cmath", 30, picture=False),
+        # a short cell fits as it is
+        printing_cell("x = 1\nprint(x)", 3, picture=True),
+        # one statement: nowhere to cut
+        printing_cell("print('\\n'.join(map(str, range(30))))", 30, picture=False),
+    ],
+)
+def test_a_cell_that_fits_or_cannot_be_cut_stays_whole(cell):
+    from quatlesson.course import presenting
+
+    assert presenting.output_parts(cell) == [cell]
+
+
+def test_07s_tall_cells_are_cut_in_the_presenters_copy(tmp_path):
+    """In the staged 07 no code cell is taller than the screen with its outputs (code alone
+    is set at 18 px), and its
+    pictures drawn after the readouts (the paths, the gimbal) are on sub-slides of their own."""
+    from quatlesson.course import presenting
+
+    presenting.stage_source(ROOT / "notebooks", tmp_path)
+    staged = json.loads((tmp_path / "07_the_alternatives.ipynb").read_text(encoding="utf-8"))
+    source = json.loads((ROOT / "notebooks" / "07_the_alternatives.ipynb").read_text())
+    tall = [cell for cell in source["cells"] if presenting.output_too_tall(cell)]
+    assert tall, "07 has no tall cell any more: this test checks nothing"
+    still = [cell for cell in staged["cells"] if presenting.output_too_tall(cell)]
+    # what no cut shortens is code alone, set at 18 px
+    assert all(presenting.code_alone_too_tall(c) and not c["outputs"] for c in still), still
+    pictures_alone = [
+        cell
+        for cell in staged["cells"]
+        if presenting.has_picture(cell)
+        and presenting.slide_type_of(cell) == "subslide"
+        and all("image/png" in o.get("data", {}) for o in cell["outputs"])
+        and "-" in cell.get("id", "")
+    ]
+    assert len(pictures_alone) >= 2

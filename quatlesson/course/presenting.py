@@ -29,6 +29,9 @@ nothing in ``notebooks/`` is touched):
 - a code cell whose code, beside its picture, is taller than the screen
   (:func:`code_too_tall`) is cut between top-level statements until each part fits, its
   outputs with the last part (:func:`code_parts`);
+- a code cell too tall with its outputs (:func:`output_too_tall`) is cut between top-level
+  statements, a picture drawn last on a sub-slide of its own (:func:`output_parts`), and
+  code alone taller than the screen is set at 18 px (:func:`code_alone_too_tall`);
 - an error shows its last line only (``%xmode Minimal`` in the set-up cell), as the
   stored notebooks do: a lecture's slide has no room for a traceback.
 
@@ -271,6 +274,8 @@ def set_for_presenting(notebook: dict) -> dict[str, int]:
             continue
         add_styles(cell.setdefault("metadata", {}), CODE_STYLES)
         add_styles(cell["metadata"], picture_fits(cell))
+        if code_alone_too_tall(cell):
+            add_styles(cell["metadata"], SMALL_CODE)
         if shows_a_widget(cell):
             if slide_type_of(cell) not in STARTS:
                 set_slide_type(cell, "subslide")
@@ -438,6 +443,15 @@ def code_cut_points(text: str) -> list[int]:
     ]
 
 
+def _cut_points_if(cell: dict, too_tall) -> list[int]:
+    """The cell's :func:`code_cut_points` if ``too_tall(cell)`` and it is no exercise's (the
+    learner's edition rewrites those); else none."""
+    text = _text_of(cell)
+    if not too_tall(cell) or has_solution(text) or exercise_of(text):
+        return []
+    return code_cut_points(text)
+
+
 def code_parts(cell: dict) -> list[dict]:
     """A code cell too tall beside its picture (:func:`code_too_tall`) cut until each part
     fits, or cannot be cut (:func:`code_cut_points`), at the cut that evens the parts'
@@ -455,13 +469,11 @@ def code_parts(cell: dict) -> list[dict]:
     >>> [(part["source"].count("\\n"), len(part["outputs"])) for part in code_parts(cell)]
     [(15, 0), (15, 1)]
     """
-    text = _text_of(cell)
-    if not code_too_tall(cell) or has_solution(text) or exercise_of(text):
-        return [cell]
-    lines = text.splitlines(keepends=True)
-    cuts = code_cut_points(text)
+    cuts = _cut_points_if(cell, code_too_tall)
     if not cuts:
         return [cell]
+    text = _text_of(cell)
+    lines = text.splitlines(keepends=True)
     cut = min(
         cuts,
         key=lambda end: abs(
@@ -480,16 +492,191 @@ def code_parts(cell: dict) -> list[dict]:
     return code_parts(first) + code_parts(second)
 
 
+SLIDE_MARGIN_PX = 80  # the slide's and the cell's padding around a code cell
+SLIDE_CHARACTERS = 96  # a line of 20 px code or printed text across a 1280 px slide
+
+
+def _prints(code: str) -> int:
+    """How many ``print(...)`` calls ``code`` holds (0 when Python cannot parse it)."""
+    try:
+        tree = ast.parse(code)
+    except SyntaxError:
+        return 0
+    return sum(
+        isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "print"
+        for node in ast.walk(tree)
+    )
+
+
+def printed_lines(cell: dict) -> int:
+    """How many lines the cell's stored printed output (and text values) takes on a slide,
+    each wrapped at :data:`SLIDE_CHARACTERS` (an error: its one line; pictures: none).
+
+    Example
+    -------
+    >>> printed_lines({"outputs": [{"output_type": "stream", "text": "a\\n" + "b" * 120}]})
+    3
+    """
+    lines = 0
+    for output in cell.get("outputs", []):
+        data = output.get("data", {})
+        if "image/png" in data or WIDGET_VIEW in data:
+            continue
+        if output.get("output_type") == "error":
+            lines += 1
+            continue
+        shown = output.get("text", data.get("text/plain", ""))
+        lines += wrapped_lines(
+            shown if isinstance(shown, str) else "".join(shown), SLIDE_CHARACTERS
+        )
+    return lines
+
+
+def slide_px(code: str, printed: int, picture: bool) -> float:
+    """Roughly how tall a code cell is on a live slide, in px: its code and ``printed`` lines
+    of output (:data:`LINE_PX` a line) and a picture at its smallest.
+
+    Example
+    -------
+    >>> slide_px("x = 1\\nprint(x)", 1, picture=False)
+    176
+    """
+    lines = wrapped_lines(code, SLIDE_CHARACTERS) + printed
+    return lines * LINE_PX + (SMALLEST_PICTURE_PX if picture else 0) + SLIDE_MARGIN_PX
+
+
+def output_too_tall(cell: dict) -> bool:
+    """Is this a code cell that, with its stored outputs, is taller than the screen
+    (:func:`slide_px`)? A cell whose code is cut beside its picture (:func:`code_too_tall`)
+    is :func:`code_parts`'s, a widget's cell has its own layout and a set-up cell is no
+    slide: no.
+
+    Example
+    -------
+    >>> printing = {"output_type": "stream", "text": "a line\\n" * 20}
+    >>> output_too_tall({"cell_type": "code", "source": "print(x)", "outputs": [printing]})
+    True
+    >>> output_too_tall({"cell_type": "code", "source": "print(x)", "outputs": []})
+    False
+    """
+    if cell.get("cell_type") != "code" or code_too_tall(cell) or shows_a_widget(cell):
+        return False
+    if is_set_up_cell(cell):
+        return False  # not on a slide
+    return slide_px(_text_of(cell), printed_lines(cell), has_picture(cell)) > SCREEN_PX
+
+
+# Code that, alone, is taller than the screen at the deck's 20 px: set at 18 px, the least a
+# hall can read (as beside a picture, :data:`BESIDE`), where its lines take BESIDE_LINE_PX.
+SMALL_CODE = {".jp-InputArea .cm-content": {"font-size": "18px"}}
+
+
+def code_alone_too_tall(cell: dict) -> bool:
+    """Is this a code cell whose code alone is taller than the screen at the deck's 20 px
+    (:func:`slide_px`), as a list of a table's rows that no cut between statements shortens?
+    Such a cell's code is set at 18 px (:data:`SMALL_CODE`).
+
+    Example
+    -------
+    >>> rows = "rows = [\\n" + "    [1, 2],\\n" * 22 + "]\\n"
+    >>> code_alone_too_tall({"cell_type": "code", "source": rows, "outputs": []})
+    True
+    >>> code_alone_too_tall({"cell_type": "code", "source": "rows = []", "outputs": []})
+    False
+    """
+    if cell.get("cell_type") != "code" or is_set_up_cell(cell):
+        return False
+    return slide_px(_text_of(cell), 0, picture=False) > SCREEN_PX
+
+
+def _is_picture(output: dict) -> bool:
+    return "image/png" in output.get("data", {})
+
+
+def _part(cell: dict, source: str, outputs: list[dict], starts: bool) -> dict:
+    part = json.loads(json.dumps(cell))
+    part["source"], part["outputs"] = source, outputs
+    if not outputs:
+        part["execution_count"] = None
+    if starts:
+        set_slide_type(part, "subslide")
+    return part
+
+
+def _taller_part_px(lines: list[str], cut: int, printed: int) -> float:
+    """The taller of the two parts cut after line ``cut``, the printed lines shared between
+    them as their ``print(...)`` calls are (all with the second, if it has none)."""
+    first, second = "".join(lines[:cut]), "".join(lines[cut:])
+    prints = _prints(first) + _prints(second)
+    to_first = round(printed * _prints(first) / prints) if prints else 0
+    return max(
+        slide_px(first, to_first, picture=False), slide_px(second, printed - to_first, False)
+    )
+
+
+def output_parts(cell: dict) -> list[dict]:
+    """A code cell too tall with its outputs (:func:`output_too_tall`) cut between top-level
+    statements (:func:`code_cut_points`) until each part fits, or cannot be cut. A cell that
+    ends by drawing its picture is first cut before that last statement: the picture on the
+    next sub-slide, drawn live when the teacher runs it, what was printed before it on the
+    first; a cell with a picture is cut nowhere else (its picture shrinks to fit,
+    :func:`picture_fits`). Otherwise the cut is the one that leaves the taller part least
+    tall, the printed lines shared between the parts as their ``print(...)`` calls are; a
+    part's stored outputs are a guess that the live run replaces. Each part after the first
+    starts a sub-slide. An exercise's cell is never cut. Other cells: themselves.
+
+    Example
+    -------
+    >>> printing = {"output_type": "stream", "name": "stdout", "text": "a line\\n" * 14}
+    >>> picture = {"output_type": "display_data", "data": {"image/png": ""}}
+    >>> cell = {"cell_type": "code", "metadata": {}, "execution_count": 1,
+    ...         "source": "print(x)\\nshow(x)", "outputs": [printing, picture]}
+    >>> [(part["source"], len(part["outputs"])) for part in output_parts(cell)]
+    [('print(x)\\n', 1), ('show(x)', 1)]
+    """
+    cuts = _cut_points_if(cell, output_too_tall)
+    if not cuts:
+        return [cell]
+    text = _text_of(cell)
+    lines = text.splitlines(keepends=True)
+    outputs = cell.get("outputs", [])
+    last = ast.parse(text).body[-1]
+    if has_picture(cell) and _is_picture(outputs[-1]) and last.lineno - 1 in cuts:
+        cut, kept = last.lineno - 1, [o for o in outputs if not _is_picture(o)]
+        first = _part(cell, "".join(lines[:cut]).rstrip() + "\n", kept, starts=False)
+        second = _part(
+            cell, "".join(lines[cut:]).lstrip("\n"), [o for o in outputs if _is_picture(o)], True
+        )
+        return output_parts(first) + output_parts(second)
+    if has_picture(cell):
+        return [cell]  # its picture shrinks to fit instead (:func:`picture_fits`)
+    printed = printed_lines(cell)
+    cut = min(cuts, key=lambda end: _taller_part_px(lines, end, printed))
+    first_code, second_code = "".join(lines[:cut]), "".join(lines[cut:])
+    if _prints(first_code) and not _prints(second_code):
+        first_outputs, second_outputs = outputs, []
+    else:
+        first_outputs, second_outputs = [], outputs
+    first = _part(cell, first_code.rstrip() + "\n", first_outputs, starts=False)
+    second = _part(cell, second_code.lstrip("\n"), second_outputs, starts=True)
+    return output_parts(first) + output_parts(second)
+
+
 def split_long_markdown(notebook: dict) -> int:
-    """Cut each markdown cell taller than a slide (:func:`markdown_parts`) and each code cell
-    too tall beside its picture (:func:`code_parts`), each part after the first a sub-slide.
+    """Cut each markdown cell taller than a slide (:func:`markdown_parts`), each code cell
+    too tall beside its picture (:func:`code_parts`), and each other code cell too tall with
+    its outputs (:func:`output_parts`), each part after the first a sub-slide.
 
     Returns how many cuts were made. A part's id is its cell's, with ``-2``, ``-3``... after
     the first.
     """
     cells, cut = [], 0
     for cell in notebook.get("cells", []):
-        parts = code_parts(cell) if cell.get("cell_type") == "code" else markdown_parts(cell)
+        if cell.get("cell_type") == "code":
+            parts = code_parts(cell)  # cut to fit beside its picture, else cut to fit
+            parts = output_parts(cell) if parts == [cell] else parts
+        else:
+            parts = markdown_parts(cell)
         for number, part in enumerate(parts[1:], start=2):
             if "id" in cell:
                 part["id"] = f"{cell['id']}-{number}"
