@@ -3,17 +3,16 @@ described, the widgets announce what changes, quaternions can be read aloud."""
 
 from __future__ import annotations
 
-import importlib
-
 import html
+import importlib
 import itertools
 import os
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
+import ipywidgets as widgets  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import ipywidgets as widgets  # noqa: E402
 import pytest  # noqa: E402
 from colour_vision import VISIONS, delta_e_2000, delta_e_lab  # noqa: E402
 
