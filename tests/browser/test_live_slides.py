@@ -87,6 +87,9 @@ ON_SCREEN = """(args) => {
     fit: {top: Math.round(top), bottom: Math.round(bottom), right: Math.round(right), sideways,
           width: window.innerWidth, height: window.innerHeight},
     text: shown.map(([cell]) => cell.innerText).join(' | '),
+    // What the cells printed or showed (a checker's verdict), not the prose about them.
+    printed: shown.flatMap(([cell]) => Array.from(cell.querySelectorAll('.jp-OutputArea-output'))
+      .map((output) => output.innerText)).join(' | '),
   };
 }"""
 # What a slide shows (for its fit): lines of code and text, outputs, pictures, widgets.
@@ -271,7 +274,16 @@ def test_only_make_teach_presents(command, presents, made_lab):
 
 # --- the lecture: the presenter's copy (make present) ---------------------------------
 
-PRESENTED = ["03_rotating_a_point.ipynb", "06_animating_rotations.ipynb"]
+# Run All and the walk through a deck cost 10 to 100 s a notebook (measured, as loaded as
+# the machine was: 00 10-15 s, 03 42 s, 06 66 s, 07 32-97 s; 247 s for all ten): all ten
+# would add minutes of CI, so these four; 00, 06 and 07 are the decks the layout's rules for
+# tall cells were made for (all ten fit, checked once by hand).
+PRESENTED = [
+    "00_start_here.ipynb",
+    "03_rotating_a_point.ipynb",
+    "06_animating_rotations.ipynb",
+    "07_the_alternatives.ipynb",
+]
 CORRECT = "✓ Correct"
 HALL_FONT_PX = 18  # the least a hall can read (a cell of much code is set at 18 px)
 SLACK = 2  # px: rounding of the layout
@@ -339,7 +351,7 @@ def test_the_presenters_deck_poses_the_exercises_fits_and_its_sliders_move(
         exercise: [line for line in lines if line in said] for exercise, lines in solutions.items()
     }
     assert solutions and not any(seen.values()), f"{name}: solutions on the slides: {seen}"
-    assert CORRECT not in said
+    assert CORRECT not in "\n".join(slide["printed"] for slide in shown)  # 00's prose names it
     small = [f for slide in shown for f in slide["fonts"] if f["size"] < HALL_FONT_PX]
     assert small == [], f"{name}: text smaller than {HALL_FONT_PX} px: {small[:5]}"
     exercise, lines = next((e, lines) for e, lines in solutions.items() if lines)
