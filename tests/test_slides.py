@@ -667,3 +667,18 @@ def test_07s_tall_cells_are_cut_in_the_presenters_copy(tmp_path):
         and "-" in cell.get("id", "")
     ]
     assert len(pictures_alone) >= 2
+
+
+def test_the_students_first_cell_with_its_student_line_is_skipped_in_the_decks():
+    """07's student's edition's first cell (imports and the student line) was 845 px tall
+    on a posted deck's 720: a set-up cell, with the student line, is not a slide."""
+    from quatlesson.course.editions import STUDENT_LINES
+    from quatlesson.course.slide_layout import is_set_up_cell
+
+    imports = "%matplotlib inline\nimport numpy as np\nfrom quatlesson import Quaternion\n"
+    first = {"cell_type": "code", "metadata": {}, "source": imports + "\n".join(STUDENT_LINES)}
+    assert is_set_up_cell(first)
+    only_student = {"cell_type": "code", "metadata": {}, "source": "\n".join(STUDENT_LINES)}
+    assert not is_set_up_cell(only_student)  # no import: not a set-up cell
+    work = {"cell_type": "code", "metadata": {}, "source": imports + "student = None\nq = 1"}
+    assert not is_set_up_cell(work)

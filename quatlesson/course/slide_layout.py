@@ -38,13 +38,31 @@ def _code_text(cell: dict) -> str:
     return source if isinstance(source, str) else "".join(source)
 
 
+def is_student_line(statement: ast.stmt) -> bool:
+    """Is this the student's edition's own set-up: ``student = ...`` or ``use_student(student)``?
+
+    Example
+    -------
+    >>> [is_student_line(ast.parse(code).body[0])
+    ...  for code in ("student = None", "use_student(student)", "x = 1")]
+    [True, True, False]
+    """
+    if isinstance(statement, ast.Assign):
+        return [ast.unparse(target) for target in statement.targets] == ["student"]
+    return isinstance(statement, ast.Expr) and ast.unparse(statement) == "use_student(student)"
+
+
 def is_set_up_cell(cell: dict) -> bool:
-    """Is this a set-up cell: tagged ``set-up``, or code of nothing but imports and magics?
+    """Is this a set-up cell: tagged ``set-up``, or code of nothing but imports and magics
+    (and, in the student's edition, the line naming the student)?
 
     Example
     -------
     >>> is_set_up_cell({"cell_type": "code", "metadata": {},
     ...                 "source": "%matplotlib inline\\nimport numpy as np\\n"})
+    True
+    >>> is_set_up_cell({"cell_type": "code", "metadata": {},
+    ...                 "source": "import numpy as np\\nstudent = None\\nuse_student(student)"})
     True
     >>> is_set_up_cell({"cell_type": "code", "metadata": {}, "source": "print(1)"})
     False
@@ -60,8 +78,11 @@ def is_set_up_cell(cell: dict) -> bool:
         statements = ast.parse(python).body
     except SyntaxError:
         return False
-    return bool(statements) and all(
+    return any(
         isinstance(statement, (ast.Import, ast.ImportFrom)) for statement in statements
+    ) and all(
+        isinstance(statement, (ast.Import, ast.ImportFrom)) or is_student_line(statement)
+        for statement in statements
     )
 
 
