@@ -9,11 +9,23 @@ to any worker, except that the tests of one group always run together, in order,
   JupyterLab if its tests need one, for all the groups it runs.
 
 A test module can keep its own tests together with ``pytest.mark.xdist_group("name")``.
+
+Every kernel the tests start in this process (nbval's, nbclient's) talks over Unix
+sockets (:mod:`quatlesson.course.kernels`): with kernels starting side by side on four
+workers, one could lose its TCP port to another process and never start.
 """
 
 from __future__ import annotations
 
+import nbval.kernel
 import pytest
+
+from quatlesson.course.kernels import UnixSocketKernelManager
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """nbval starts its kernels with ``nbval.kernel.KernelManager``: make it ours."""
+    nbval.kernel.KernelManager = UnixSocketKernelManager
 
 
 def notebook_of(item: pytest.Item) -> str:

@@ -19,6 +19,7 @@ import nbformat
 from nbclient import NotebookClient
 
 from quatlesson.course.editions import exercise_cells, read_edition
+from quatlesson.course.kernels import UnixSocketKernelManager
 
 ROOT = Path(__file__).resolve().parent.parent
 # The course's notebooks. 00_start_here is always expected, so that an empty folder fails
@@ -55,15 +56,22 @@ def run_notebook(notebook: dict, folder: Path) -> dict:
     exercises = list(exercise_cells(node))
     if exercises:
         node.cells.append(help_cell(exercises, read_edition(folder).kind))
+    run_every_cell(node, folder)
+    return node
+
+
+def run_every_cell(node: nbformat.NotebookNode, folder: Path) -> None:
+    """Run every cell of ``node`` in a fresh kernel working in ``folder``, in place; an
+    error is recorded in its cell's outputs, not raised."""
     NotebookClient(
         node,
         timeout=300,
         kernel_name="python3",
+        kernel_manager_class=UnixSocketKernelManager,
         allow_errors=True,
         record_timing=False,
         resources={"metadata": {"path": str(folder)}},
     ).execute()
-    return node
 
 
 def tagged(cell: dict, tag: str) -> bool:

@@ -21,7 +21,7 @@ from pathlib import Path
 import grading_helpers
 import nbformat
 import pytest
-from nbclient import NotebookClient
+from notebook_runs import run_every_cell
 
 from quatlesson.course.editions import (
     declares_variants,
@@ -88,10 +88,7 @@ def for_student(notebook: dict, student: str) -> dict:
 
 def run(notebook: dict, folder: Path) -> dict:
     node = nbformat.reads(json.dumps(notebook), as_version=4)
-    NotebookClient(
-        node, timeout=300, kernel_name="python3", allow_errors=True, record_timing=False,
-        resources={"metadata": {"path": str(folder)}},
-    ).execute()  # fmt: skip
+    run_every_cell(node, folder)
     return json.loads(nbformat.writes(node))
 
 

@@ -28,6 +28,8 @@ from pathlib import Path
 import nbformat
 from nbclient import NotebookClient
 
+from quatlesson.course.kernels import UnixSocketKernelManager
+
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 MODEL_REFERENCE = re.compile(r"IPY_MODEL_([0-9a-f]{32})")
@@ -40,6 +42,7 @@ def execute(path: Path) -> None:
         notebook,
         timeout=300,
         kernel_name="python3",
+        kernel_manager_class=UnixSocketKernelManager,
         record_timing=False,
         resources={"metadata": {"path": str(path.parent)}},
     )

@@ -183,6 +183,8 @@ def student_notebook(notebook: Path, student: str) -> nbformat.NotebookNode:
     """
     from nbclient import NotebookClient
 
+    from quatlesson.course.kernels import UnixSocketKernelManager
+
     node = nbformat.read(notebook, as_version=4)
     first = next(cell for cell in node.cells if cell.cell_type == "code")
     first.source += (
@@ -194,6 +196,7 @@ def student_notebook(notebook: Path, student: str) -> nbformat.NotebookNode:
         node,
         timeout=TIMEOUT,
         kernel_name="python3",
+        kernel_manager_class=UnixSocketKernelManager,
         resources={"metadata": {"path": str(notebook.parent)}},
     )
     client.execute()

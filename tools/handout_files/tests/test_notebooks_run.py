@@ -29,6 +29,7 @@ import pytest
 from nbclient import NotebookClient
 
 from quatlesson.course.editions import UNREADABLE_MARK, UPDATE_MARK
+from quatlesson.course.kernels import UnixSocketKernelManager
 
 LEARN = Path(__file__).resolve().parents[1] / "learn"
 STUB = "# YOUR CODE HERE"
@@ -106,6 +107,7 @@ def test_your_notebook_runs_up_to_unanswered_exercises(path):
         notebook,
         timeout=300,
         kernel_name="python3",
+        kernel_manager_class=UnixSocketKernelManager,
         allow_errors=True,
         resources={"metadata": {"path": str(path.parent)}},
     )
