@@ -23,6 +23,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.error
 import urllib.request
@@ -147,7 +148,8 @@ class JupyterLab:
     """A running JupyterLab server (see :func:`start_jupyter_lab`).
 
     ``url`` ends with a slash, e.g. ``http://127.0.0.1:41235/``; ``root_dir`` is the folder it
-    serves; ``log_path`` receives the server's output (read it when something fails).
+    serves; ``log_path`` receives the server's output (read it when something fails);
+    ``runtime_dir`` holds its kernels' connection files and sockets, removed by :meth:`stop`.
     """
 
     url: str
@@ -155,6 +157,7 @@ class JupyterLab:
     root_dir: Path
     log_path: Path
     process: subprocess.Popen = field(repr=False)
+    runtime_dir: Path | None = None
 
     def url_for(self, url_path: str) -> str:
         """Full URL of a page of this server, with the token, e.g. ``url_for("rise/a.ipynb")``."""
@@ -199,6 +202,8 @@ class JupyterLab:
             except subprocess.TimeoutExpired:
                 self.process.kill()
                 self.process.wait(timeout=5)
+        if self.runtime_dir is not None:
+            shutil.rmtree(self.runtime_dir, ignore_errors=True)
 
 
 def start_jupyter_lab(
@@ -213,50 +218,71 @@ def start_jupyter_lab(
 
     The server uses the Python running the tests (the project's venv), a random token, a
     free port on 127.0.0.1, ``--allow-root`` when run as root, and fresh Jupyter and IPython
-    directories, so the user's own configuration and kernels do not leak in.
+    directories, so the user's own configuration and kernels do not leak in. Its kernels
+    talk over Unix sockets, so that none loses a TCP port to another test while starting
+    (see quatlesson/course/kernels.py); and if another process takes the server's own port
+    before it listens, it starts again on another.
     ``settings`` replaces :data:`LAB_SETTINGS` (merge into a copy to add a plugin's).
     """
     work_dir.mkdir(parents=True, exist_ok=True)
     settings_dir = work_dir / "user-settings"
     write_lab_settings(settings_dir, LAB_SETTINGS if settings is None else settings)
-    port = free_port()
-    token = os.urandom(16).hex()
     env = dict(os.environ)
     env.pop("MPLBACKEND", None)
     env.setdefault("PYTHONHASHSEED", "0")
     env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env.get("PATH", "")
-    for name in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "JUPYTER_RUNTIME_DIR", "IPYTHONDIR"):
+    for name in ("JUPYTER_CONFIG_DIR", "JUPYTER_DATA_DIR", "IPYTHONDIR"):
         env[name] = str(work_dir / name.lower())
+    # A short path: a Unix socket's path has at most 107 characters, and a kernel's socket
+    # is named like /tmp/lab-runtime-abcd1234/kernel-<its 36-character id>-ipc-1.
+    runtime_dir = Path(tempfile.mkdtemp(prefix="lab-runtime-"))
+    env["JUPYTER_RUNTIME_DIR"] = str(runtime_dir)
     write_server_config(work_dir / "jupyter_config_dir")
-    command = [
-        sys.executable,
-        "-m",
-        "jupyterlab",
-        "--ServerApp.ip=127.0.0.1",
-        f"--ServerApp.port={port}",
-        "--ServerApp.port_retries=0",
-        "--ServerApp.open_browser=False",
-        f"--IdentityProvider.token={token}",
-        f"--ServerApp.root_dir={root_dir}",
-        f"--LabApp.user_settings_dir={settings_dir}",
-        f"--LabApp.workspaces_dir={work_dir / 'workspaces'}",
-        "--LabApp.expose_app_in_browser=True",
-        *(["--allow-root"] if os.geteuid() == 0 else []),
-        *extra_args,
-    ]
-    log_path = work_dir / "jupyterlab.log"
-    with log_path.open("wb") as log:
-        process = subprocess.Popen(
-            command, cwd=root_dir, env=env, stdout=log, stderr=subprocess.STDOUT
+    for attempt in range(3):
+        port = free_port()
+        token = os.urandom(16).hex()
+        command = [
+            sys.executable,
+            "-m",
+            "jupyterlab",
+            "--ServerApp.ip=127.0.0.1",
+            f"--ServerApp.port={port}",
+            "--ServerApp.port_retries=0",
+            "--ServerApp.open_browser=False",
+            f"--IdentityProvider.token={token}",
+            f"--ServerApp.root_dir={root_dir}",
+            f"--LabApp.user_settings_dir={settings_dir}",
+            f"--LabApp.workspaces_dir={work_dir / 'workspaces'}",
+            "--LabApp.expose_app_in_browser=True",
+            "--KernelManager.transport=ipc",
+            *(["--allow-root"] if os.geteuid() == 0 else []),
+            *extra_args,
+        ]
+        log_path = work_dir / "jupyterlab.log"
+        with log_path.open("wb") as log:
+            process = subprocess.Popen(
+                command, cwd=root_dir, env=env, stdout=log, stderr=subprocess.STDOUT
+            )
+        lab = JupyterLab(
+            f"http://127.0.0.1:{port}/", token, root_dir, log_path, process, runtime_dir
         )
-    lab = JupyterLab(f"http://127.0.0.1:{port}/", token, root_dir, log_path, process)
+        if wait_until_ready(lab, timeout):
+            return lab
+        if "already in use" not in lab.log_tail() or attempt == 2:
+            raise RuntimeError(f"JupyterLab exited with {process.returncode}:\n{lab.log_tail()}")
+    raise AssertionError("not reached")
+
+
+def wait_until_ready(lab: JupyterLab, timeout: float) -> bool:
+    """Wait until ``lab`` answers (True), or its server exits (False); raise after
+    ``timeout`` seconds."""
     deadline = time.monotonic() + timeout
     while True:
-        if process.poll() is not None:
-            raise RuntimeError(f"JupyterLab exited with {process.returncode}:\n{lab.log_tail()}")
+        if lab.process.poll() is not None:
+            return False
         try:
             lab.api("GET", "api/status")
-            return lab
+            return True
         except (urllib.error.URLError, ConnectionError, TimeoutError):
             if time.monotonic() > deadline:
                 lab.stop()
