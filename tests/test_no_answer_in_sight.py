@@ -334,7 +334,6 @@ NOT_THE_ANSWER: dict[tuple[str, str, str], str] = {
         "three different units"
     ),
     ("alt-constant-speed", "4", "06_animating_rotations.ipynb"): "'as 4-vectors'",
-    ("ps-gimbal-lock", "320", "02_ijk_rules.ipynb"): "a size in a figure's description",
     **{
         ("axis-angle-quaternion", shown, "00_start_here.ipynb"): (
             "00's example of the storage order, 90° about z written scalar first; 03's "
