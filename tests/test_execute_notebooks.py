@@ -139,3 +139,16 @@ def test_the_executor_cuts_tracebacks_and_paths():
     tool.hide_install_paths(notebook)
     assert cell.outputs[0].traceback == ["ValueError: no"]
     assert cell.outputs[1].text == "y.py:3: Warning"
+
+
+@pytest.mark.parametrize("arguments", [["--help"], []])
+def test_the_executor_says_how_to_call_it(arguments, capsys):
+    with pytest.raises(SystemExit) as stopped:
+        load_tool().main(arguments)
+    assert "Usage: python tools/execute_notebooks.py notebooks/*.ipynb" in capsys.readouterr().out
+    assert stopped.value.code == (0 if arguments else 2)
+
+
+def test_the_executor_names_what_is_no_notebook_before_running_any(tmp_path):
+    with pytest.raises(SystemExit, match=r"not a notebook file: .*missing\.ipynb"):
+        load_tool().main([str(NOTEBOOKS[0]), str(tmp_path / "missing.ipynb")])

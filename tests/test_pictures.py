@@ -151,8 +151,8 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 
 def stored_figure_descriptions(notebook: Path) -> list[str]:
     """The described text (the image's alt text) of each figure stored in the notebook,
-    leaving out a live widget's stored first frame (a frame cell below it draws it again,
-    by design, for a reader who has no kernel)."""
+    leaving out a live widget's stored first frame (tests/test_no_picture_twice.py sees
+    that the cell below a widget does not draw it again)."""
     found = []
     for cell in json.loads(notebook.read_text())["cells"]:
         outputs = cell.get("outputs", [])

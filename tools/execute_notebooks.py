@@ -223,6 +223,14 @@ def renumber_widget_ids(text: str, order: list[str], prefix: str) -> str:
 
 
 def main(paths: list[str]) -> None:
+    """Execute each notebook named in ``paths``; say how to call it when none is named,
+    and which name is no notebook, before running any."""
+    if not paths or paths[0] in {"-h", "--help"}:
+        print(__doc__.strip().splitlines()[-1])
+        raise SystemExit(0 if paths else 2)
+    missing = [name for name in paths if not (name.endswith(".ipynb") and Path(name).is_file())]
+    if missing:
+        raise SystemExit(f"not a notebook file: {', '.join(missing)} (give .ipynb files)")
     for name in paths:
         print(f"executing {name}", flush=True)
         execute(Path(name))
