@@ -20,11 +20,17 @@ from scipy.spatial.transform import Rotation
 import quatlesson.exercises  # noqa: F401  (registers the checkers)
 from quatlesson.exercises.answers import close
 from quatlesson.exercises.hints import HINTS
-from quatlesson.exercises.registry import all_exercises, check
+from quatlesson.exercises.registry import all_exercises
 from quatlesson.exercises.variants import generators, variant_from_seed, variant_of
-from quatlesson.exercises.variants.judging import check_variant, solve, variant_judges
+from quatlesson.exercises.variants.judging import check_variant, variant_judges
 from quatlesson.exercises.variants.lessons import LESSON_IDS
 from quatlesson.quaternion import Quaternion
+from tests.variant_fairness import (
+    assert_fair,
+    assert_seed_0_is_the_notebooks_problem,
+    turn_degrees,
+    unfair,
+)
 
 SEEDS = range(1, 1001)
 
@@ -59,27 +65,12 @@ def test_half_of_the_lessons_number_exercises_have_generators():
 
 @pytest.mark.parametrize("exercise_id", LESSON_IDS)
 def test_seed_0_is_the_notebooks_problem(exercise_id):
-    variant = variant_from_seed(exercise_id, 0)
-    task = {found.id: found.task for found in all_exercises()}[exercise_id]
-    assert variant.text == task
-    judge = variant_judges()[exercise_id]
-    answers = [judge.right(variant.numbers), solve(variant)]
-    answers += [answer for answer, _ in judge.slips(variant.numbers)]
-    for answer in answers:
-        ours, theirs = check_variant(exercise_id, answer, variant), check(exercise_id, answer)
-        assert (ours.correct, ours.mistake) == (theirs.correct, theirs.mistake), answer
-    assert check(exercise_id, judge.right(variant.numbers)).correct
+    assert_seed_0_is_the_notebooks_problem(exercise_id)
 
 
 def _unit(v) -> np.ndarray:
     v = np.asarray(v, dtype=float)
     return v / np.linalg.norm(v)
-
-
-def _degrees_of(q) -> float:
-    """How far q turns, 0° to 180°."""
-    q = Quaternion(*q).normalized()
-    return math.degrees(2 * math.acos(min(1.0, abs(q.w))))
 
 
 #: For each exercise: the degenerate cases it is not about, as (what, is it so?).
@@ -122,12 +113,12 @@ DEGENERATE = {
         ("no turn", abs(abs(n["q"][0]) - 1) < 1e-9),
     ],
     "read-identity": lambda n: [("not a real number", not isinstance(n["q"], (int, float)))],
-    "read-half-turn": lambda n: [("not a half turn", abs(_degrees_of(n["q"]) - 180) > 1e-6)],
+    "read-half-turn": lambda n: [("not a half turn", abs(turn_degrees(n["q"]) - 180) > 1e-6)],
     "read-minus-q": lambda n: [
         ("w ≥ 0 (nothing to mind about its sign)", n["q"][0] >= 0),
-        ("a half turn or none", _degrees_of(n["q"]) in (0, 180)),
+        ("a half turn or none", turn_degrees(n["q"]) in (0, 180)),
     ],
-    "read-third-turn": lambda n: [("not a third of a turn", abs(_degrees_of(n["q"]) - 120) > 0.1)],
+    "read-third-turn": lambda n: [("not a third of a turn", abs(turn_degrees(n["q"]) - 120) > 0.1)],
     "read-not-unit": lambda n: [
         ("of norm 1", abs(np.linalg.norm(n["q"]) - 1) < 1e-3),
         ("no vector part", not any(n["q"][1:])),
@@ -166,29 +157,9 @@ def test_every_lesson_generator_has_its_degenerate_cases_listed():
     assert sorted(DEGENERATE) == sorted(LESSON_IDS)
 
 
-def _unfair(exercise_id: str, seed: int) -> list[str]:
-    variant = variant_from_seed(exercise_id, seed)
-    judge = variant_judges()[exercise_id]
-    problems = [what for what, so in DEGENERATE[exercise_id](variant.numbers) if so]
-    if not check_variant(exercise_id, judge.right(variant.numbers), variant).correct:
-        problems.append("its right answer is not judged correct")
-    if not check_variant(exercise_id, solve(variant), variant).correct:
-        problems.append("the worked solution's answer is not judged correct")
-    for answer, name in judge.slips(variant.numbers):
-        named = check_variant(exercise_id, answer, variant).mistake
-        if named != name:
-            problems.append(f"the answer of {name!r} is judged {named!r}")
-    return problems
-
-
 @pytest.mark.parametrize("exercise_id", LESSON_IDS)
 def test_a_thousand_variants_are_fair(exercise_id):
-    unfair = {}
-    for seed in SEEDS:
-        problems = _unfair(exercise_id, seed)
-        if problems:
-            unfair[seed] = (variant_from_seed(exercise_id, seed).numbers, problems)
-    assert not unfair, f"{len(unfair)} unfair variants, e.g. {next(iter(unfair.items()))}"
+    assert_fair(exercise_id, SEEDS, lambda variant: unfair(variant, DEGENERATE[exercise_id]))
 
 
 def _scipy_rotation(q: Quaternion) -> Rotation:

@@ -20,14 +20,21 @@ from quatlesson.exercises import problem_set
 from quatlesson.exercises.answers import TOLERANCE, close
 from quatlesson.exercises.registry import all_exercises, check
 from quatlesson.exercises.variants import (
+    Variant,
     generators,
     seed_of,
     student_key,
     variant_from_seed,
     variant_of,
 )
-from quatlesson.exercises.variants.judging import check_variant, solve, variant_judges
+from quatlesson.exercises.variants.judging import check_variant, variant_judges
 from quatlesson.quaternion import Quaternion
+from tests.variant_fairness import (
+    assert_fair,
+    assert_seed_0_is_the_notebooks_problem,
+    turn_degrees,
+    unfair,
+)
 
 SEEDS = range(1, 1001)
 PROBLEM_SET_IDS = [found.id for found in all_exercises() if found.id.startswith("ps-")]
@@ -44,11 +51,6 @@ def _angle(a, b) -> float:
 
 def _not_a_multiple_of(degrees: float, step: float) -> bool:
     return abs(math.remainder(degrees, step)) > 1e-6
-
-
-def _turn_degrees(q) -> float:
-    """How far the unit quaternion q turns, 0 to 180°."""
-    return math.degrees(2 * math.acos(min(1.0, abs(Quaternion(*q).normalized().w))))
 
 
 #: For each exercise: the degenerate cases it is not about, as (what, is it so?).
@@ -85,7 +87,7 @@ DEGENERATE = {
         ("a half turn (the order may not matter)", 180 in n["degrees"]),
     ],
     "ps-read-rotation": lambda n: [
-        ("no turn, or a half turn", _turn_degrees(n["q"]) in (0, 180)),
+        ("no turn, or a half turn", turn_degrees(n["q"]) in (0, 180)),
         ("w ≥ 0 (nothing to mind about its sign)", n["q"][0] >= 0),
         (
             "240° (half of it is the turn back)",
@@ -95,7 +97,7 @@ DEGENERATE = {
     "ps-undo-rotation": lambda n: [
         (
             "no turn, or a half turn",
-            _turn_degrees(n["q"]) < 1e-6 or abs(_turn_degrees(n["q"]) - 180) < 1e-6,
+            turn_degrees(n["q"]) < 1e-6 or abs(turn_degrees(n["q"]) - 180) < 1e-6,
         ),
         ("the point on the axis", _angle(n["q"][1:], n["seen"]) in (0, 180)),
     ],  # fmt: skip
@@ -163,16 +165,7 @@ def test_the_seed_rule_is_stable_across_runs():
 def test_seed_0_is_the_notebooks_problem(exercise_id):
     """The fixed variant's text is the registered task's, and its judge agrees with the
     problem set's checker on the right answer and on each named mistake's answer."""
-    variant = variant_from_seed(exercise_id, 0)
-    task = {found.id: found.task for found in all_exercises()}[exercise_id]
-    assert variant.text == task
-    judge = variant_judges()[exercise_id]
-    answers = [judge.right(variant.numbers), solve(variant)]
-    answers += [answer for answer, _ in judge.slips(variant.numbers)]
-    for answer in answers:
-        ours, theirs = check_variant(exercise_id, answer, variant), check(exercise_id, answer)
-        assert (ours.correct, ours.mistake) == (theirs.correct, theirs.mistake), answer
-    assert check(exercise_id, judge.right(variant.numbers)).correct
+    assert_seed_0_is_the_notebooks_problem(exercise_id)
 
 
 def test_seed_0_keeps_the_constants_of_the_problem_set():
@@ -198,20 +191,14 @@ def test_the_fixed_reading_cannot_tell_half_the_angle_from_the_turn_back():
     assert check("ps-read-rotation", half[0]).mistake == "the rotation the other way"
 
 
-def _unfair(exercise_id: str, seed: int) -> list[str]:
-    """What is unfair about the variant of ``seed``: [] when nothing is."""
-    variant = variant_from_seed(exercise_id, seed)
+def _unfair(variant: Variant) -> list[str]:
+    """What is unfair about ``variant`` (see ``variant_fairness.unfair``), and a named
+    mistake's answer within the tolerance of the right one."""
+    exercise_id = variant.exercise_id
+    problems = unfair(variant, DEGENERATE[exercise_id])
     judge = variant_judges()[exercise_id]
-    problems = [what for what, so in DEGENERATE[exercise_id](variant.numbers) if so]
     right = judge.right(variant.numbers)
-    if not check_variant(exercise_id, right, variant).correct:
-        problems.append("its right answer is not judged correct")
-    if not check_variant(exercise_id, solve(variant), variant).correct:
-        problems.append("the worked solution's answer is not judged correct")
     for answer, name in judge.slips(variant.numbers):
-        named = check_variant(exercise_id, answer, variant).mistake
-        if named != name:
-            problems.append(f"the answer of {name!r} is judged {named!r}")
         if _too_close(answer, right, either_sign=exercise_id not in SIGN_MATTERS):
             problems.append(f"the answer of {name!r} is within {TOLERANCE} of the right one")
     return problems
@@ -235,12 +222,7 @@ def _too_close(answer: object, right: object, either_sign: bool) -> bool:
 
 @pytest.mark.parametrize("exercise_id", PROBLEM_SET_IDS)
 def test_a_thousand_variants_are_fair(exercise_id):
-    unfair = {}
-    for seed in SEEDS:
-        problems = _unfair(exercise_id, seed)
-        if problems:
-            unfair[seed] = (variant_from_seed(exercise_id, seed).numbers, problems)
-    assert not unfair, f"{len(unfair)} unfair variants, e.g. {next(iter(unfair.items()))}"
+    assert_fair(exercise_id, SEEDS, _unfair)
 
 
 @pytest.mark.parametrize("exercise_id", PROBLEM_SET_IDS)

@@ -1,14 +1,16 @@
 """The judges of the lesson notebooks' variants (01-05 and 07): each computes, from a
 variant's numbers, the right answer and the answers of the same named mistakes as the
 notebook's own checker (which judges the fixed variant, seed 0), each slip computed the
-way a student makes it. An answer key: it stays with the teacher and the grader.
+way a student makes it. What every judge does alike (reading the answer, the verdict,
+registering) is in ``judge_parts``, so each judge here shows only its own exercise's
+right answer, mistakes, words and worked solution. An answer key: it stays with the
+teacher and the grader.
 """
 
 from __future__ import annotations
 
 import cmath
 import math
-from collections.abc import Callable
 
 import numpy as np
 
@@ -21,9 +23,7 @@ from quatlesson.exercises.answers import (
     read_point2d,
     read_quaternion,
     read_vector3,
-    rotation_verdict,
     same_up_to_sign,
-    verdict,
 )
 from quatlesson.exercises.basics import DEGREES_AS_RADIANS
 from quatlesson.exercises.composing import judge_axis_angle
@@ -34,37 +34,17 @@ from quatlesson.exercises.rotating import (
     judge_point,
     judge_quaternion,
     judge_second_quaternion,
-    named_mistakes,
+)
+from quatlesson.exercises.variants.judge_parts import (
+    add_judge,
+    slip_quaternion,
+    turn_quaternion,
+    verdict_on,
 )
 from quatlesson.exercises.variants.judging import VariantJudge, per_variant, register_judge
 from quatlesson.exercises.variants.lessons import PART_NAMES, UNIT_NAMES, turn_phrase, turn_text
 from quatlesson.exercises.variants.seeds import Numbers, axis_name, number_text, point_text
 from quatlesson.quaternion import Quaternion
-
-
-def _slips_of(mistakes: list[Mistake]) -> list[tuple[object, str]]:
-    return [(value, looks_like) for value, looks_like, _ in mistakes]
-
-
-def _register(
-    exercise_id: str,
-    judge: Callable[[object, Numbers], Feedback],
-    right: Callable[[Numbers], object],
-    slips: Callable[[Numbers], list[tuple[object, str]]],
-    solution: str,
-) -> None:
-    register_judge(VariantJudge(exercise_id, judge, right, slips, solution))
-
-
-def _turn(axis: object, degrees: float) -> Quaternion:
-    return Quaternion.from_axis_angle(axis, degrees, degrees=True)
-
-
-def _raw_turn(axis: object, half_angle: float) -> Quaternion:
-    """``cos(h) + sin(h)(axis)`` with the axis used exactly as given (a slip may leave it
-    unnormalised, or pass degrees, or the full angle, as ``h``)."""
-    return Quaternion(math.cos(half_angle), *(math.sin(half_angle) * np.asarray(axis, float)))
-
 
 # ----- rotate-2d ------------------------------------------------------------------------------
 
@@ -98,26 +78,23 @@ def judge_rotate_2d(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_rotate_2d((-2, 1), {"point": (1, 2), "degrees": 90}).correct
     True
     """
-    z = read_point2d(answer)
-    if isinstance(z, Feedback):
-        return z
     right = right_rotate_2d(numbers)
-    return verdict(
-        z,
+    return verdict_on(
+        read_point2d(answer),
         right,
         f"{point_text(numbers['point'])} as a complex number times e^(i·{numbers['degrees']}°) "
         f"is the point ({number_text(right.real)}, {number_text(right.imag)}).",
-        named_mistakes(rotate_2d_mistakes(numbers)),
+        rotate_2d_mistakes(numbers),
         "Not the rotated point. Write the point as x + yi, multiply by e^(iθ) with θ in "
         "radians, and read the point off as (real part, imaginary part).",
     )
 
 
-_register(
+add_judge(
     "rotate-2d",
     judge_rotate_2d,
     right_rotate_2d,
-    lambda numbers: _slips_of(rotate_2d_mistakes(numbers)),
+    rotate_2d_mistakes,
     'point = complex(*numbers["point"])\n'
     'answer = point * cmath.exp(1j * math.radians(numbers["degrees"]))\n',
 )
@@ -175,24 +152,21 @@ def judge_turn(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_turn(0.5 + 0.866j, {"degrees": 60}).correct
     True
     """
-    z = read_point2d(answer)
-    if isinstance(z, Feedback):
-        return z
     degrees = numbers["degrees"]
-    return verdict(
-        z,
+    return verdict_on(
+        read_point2d(answer),
         right_turn(numbers),
         f"e^(i·{degrees}°) = cos {degrees}° + i sin {degrees}°: length 1, angle {degrees}°.",
-        named_mistakes(turn_mistakes(numbers)),
+        turn_mistakes(numbers),
         "Not this turn. The number that turns by θ is e^(iθ) = cos θ + i sin θ, with θ in radians.",
     )
 
 
-_register(
+add_judge(
     "turn-by-45",
     judge_turn,
     right_turn,
-    lambda numbers: _slips_of(turn_mistakes(numbers)),
+    turn_mistakes,
     'theta = math.radians(numbers["degrees"])\nanswer = math.cos(theta) + 1j * math.sin(theta)\n',
 )
 
@@ -225,25 +199,22 @@ def judge_undo(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_undo(-1j, {"degrees": 90}).correct
     True
     """
-    z = read_point2d(answer)
-    if isinstance(z, Feedback):
-        return z
     degrees = numbers["degrees"]
-    return verdict(
-        z,
+    return verdict_on(
+        read_point2d(answer),
         right_undo(numbers),
         f"e^(-i·{degrees}°) turns by -{degrees}°, back: it is the conjugate of "
         f"{turn_text(degrees)}, and for a number of length 1 the conjugate is the inverse.",
-        named_mistakes(undo_mistakes(numbers)),
+        undo_mistakes(numbers),
         "Not the undoing turn. Look for the number w with (the turn)·w = 1, or the turn by -θ.",
     )
 
 
-_register(
+add_judge(
     "undo-quarter-turn",
     judge_undo,
     right_undo,
-    lambda numbers: _slips_of(undo_mistakes(numbers)),
+    undo_mistakes,
     'turn = cmath.exp(1j * math.radians(numbers["degrees"]))\nanswer = 1 / turn\n',
 )
 
@@ -287,26 +258,23 @@ def judge_ijk(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_ijk(1, {"units": ((0, 0, 0, 1), (0, 0, 1, 0), (0, 1, 0, 0))}).correct
     True
     """
-    q = read_quaternion(answer, "the product")
-    if isinstance(q, Feedback):
-        return q
     a, b, c = _names(numbers["units"])
     first = _product(numbers["units"][:2])
-    return verdict(
-        q,
+    return verdict_on(
+        read_quaternion(answer, "the product"),
         _product(numbers["units"]),
         f"({a} {b}) {c} = ({first}) {c} = {_product(numbers['units'])}, two factors at a time.",
-        named_mistakes(ijk_mistakes(numbers)),
+        ijk_mistakes(numbers),
         "Not this product. Multiply two at a time: first the first two (a unit, with a "
         "sign), then that times the third.",
     )
 
 
-_register(
+add_judge(
     "ijk-product",
     judge_ijk,
     lambda numbers: _product(numbers["units"]),
-    lambda numbers: _slips_of(ijk_mistakes(numbers)),
+    ijk_mistakes,
     "answer = Quaternion(1)\n"
     'for unit in numbers["units"]:\n'
     "    answer = answer * Quaternion(*unit)\n",
@@ -352,24 +320,21 @@ def judge_sum(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_sum((4, 2, 4, 0), {"q1": (1, 2, 0, 0), "q2": (3, 0, 4, 0)}).correct
     True
     """
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
-    return verdict(
-        q,
+    return verdict_on(
+        read_quaternion(answer),
         right_sum(numbers),
         f"Part by part: {point_text(numbers['q1'])} + {point_text(numbers['q2'])} = "
         f"{point_text(right_sum(numbers))}.",
-        named_mistakes(sum_mistakes(numbers)),
+        sum_mistakes(numbers),
         "Not the sum. Add the four parts separately: w to w, x to x, y to y, z to z.",
     )
 
 
-_register(
+add_judge(
     "q1-plus-q2",
     judge_sum,
     right_sum,
-    lambda numbers: _slips_of(sum_mistakes(numbers)),
+    sum_mistakes,
     'q1, q2 = Quaternion(*numbers["q1"]), Quaternion(*numbers["q2"])\nanswer = q1 + q2\n',
 )
 
@@ -409,25 +374,22 @@ def judge_inverse_of_q1(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_inverse_of_q1((0.2, -0.4, 0, 0), {"q": (1, 2, 0, 0)}).correct
     True
     """
-    q = read_quaternion(answer, "the inverse of q1")
-    if isinstance(q, Feedback):
-        return q
     square = Quaternion(*numbers["q"]).norm_squared()
-    return verdict(
-        q,
+    return verdict_on(
+        read_quaternion(answer, "the inverse of q1"),
         right_inverse_of_q1(numbers),
         f"q1⁻¹ = q1* / |q1|² = q1*/{square} = {right_inverse_of_q1(numbers)}, and q1 q1⁻¹ = 1.",
-        named_mistakes(inverse_mistakes(numbers)),
+        inverse_mistakes(numbers),
         "Not the inverse. Check your answer: q1 times it should give 1. Start from the "
         "conjugate q1* and think about what q1 q1* is.",
     )
 
 
-_register(
+add_judge(
     "inverse-q1",
     judge_inverse_of_q1,
     right_inverse_of_q1,
-    lambda numbers: _slips_of(inverse_mistakes(numbers)),
+    inverse_mistakes,
     'q1 = Quaternion(*numbers["q"])\nanswer = q1.conjugate() / q1.norm_squared()\n',
 )
 
@@ -450,22 +412,22 @@ def _unit_of(axis: object) -> tuple[float, ...]:
 def axis_angle_mistakes(numbers: Numbers) -> list[Mistake]:
     given, degrees = numbers["axis"], numbers["degrees"]
     unit = _unit_of(given)
-    right = _turn(unit, degrees)
+    right = turn_quaternion(unit, degrees)
     theta = math.radians(degrees)
     others = [axis for axis in ((1, 0, 0), (0, 1, 0), (0, 0, 1)) if abs(np.dot(axis, unit)) < 0.5]
     return [
-        (_raw_turn(unit, theta), "the full angle",
+        (slip_quaternion(unit, theta), "the full angle",
          "q uses half the angle: q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k), because q "
          "acts twice in q p q*."),
-        (_raw_turn(given, theta / 2), *_NOT_NORMALISED),
-        (_raw_turn(given, theta / 2).normalized(), *_NOT_NORMALISED),
-        (_raw_turn(unit, degrees / 2), "degrees used as radians", DEGREES_AS_RADIANS),
-        (_raw_turn(unit, degrees), "degrees used as radians", DEGREES_AS_RADIANS),
+        (slip_quaternion(given, theta / 2), *_NOT_NORMALISED),
+        (slip_quaternion(given, theta / 2).normalized(), *_NOT_NORMALISED),
+        (slip_quaternion(unit, degrees / 2), "degrees used as radians", DEGREES_AS_RADIANS),
+        (slip_quaternion(unit, degrees), "degrees used as radians", DEGREES_AS_RADIANS),
         (Quaternion(*right.vector, right.w), "the scalar written last (x, y, z, w)",
          "In this course a quaternion is (w, x, y, z): the scalar part comes first."),
         (right.conjugate(), "q*, the rotation the other way",
          "With a positive angle, sin(θ/2) multiplies the axis with a plus sign."),
-        *[(_turn(axis, degrees), f"a rotation about {axis_name(axis)}",
+        *[(turn_quaternion(axis, degrees), f"a rotation about {axis_name(axis)}",
            f"The axis part goes with the unit of that axis: {_unit_letter(unit)} for "
            f"{axis_name(_rounded(unit))}.") for axis in others],
     ]  # fmt: skip
@@ -480,7 +442,7 @@ def _unit_letter(axis: object) -> str:
 
 
 def right_axis_angle(numbers: Numbers) -> Quaternion:
-    return _turn(_unit_of(numbers["axis"]), numbers["degrees"])
+    return turn_quaternion(_unit_of(numbers["axis"]), numbers["degrees"])
 
 
 def judge_axis_angle_quaternion(answer: object, numbers: Numbers) -> Feedback:
@@ -492,26 +454,24 @@ def judge_axis_angle_quaternion(answer: object, numbers: Numbers) -> Feedback:
     ...                             {"axis": (0, 0, 2), "degrees": 90}).correct
     True
     """
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
     half = number_text(numbers["degrees"] / 2)
-    return rotation_verdict(
-        q,
+    return verdict_on(
+        read_quaternion(answer),
         right_axis_angle(numbers),
         f"cos {half}° + sin {half}° times the unit axis: the half angle, about the axis "
         f"{point_text(numbers['axis'])} divided by its length.",
-        named_mistakes(axis_angle_mistakes(numbers)),
+        axis_angle_mistakes(numbers),
         "Not this rotation. Normalise the axis, halve the angle, and use "
         "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k).",
+        rotation=True,
     )
 
 
-_register(
+add_judge(
     "axis-angle-quaternion",
     judge_axis_angle_quaternion,
     right_axis_angle,
-    lambda numbers: _slips_of(axis_angle_mistakes(numbers)),
+    axis_angle_mistakes,
     'axis = np.array(numbers["axis"], dtype=float)\n'
     "a_x, a_y, a_z = axis / np.linalg.norm(axis)\n"
     'half = math.radians(numbers["degrees"]) / 2\n'
@@ -529,7 +489,8 @@ _ONE_SIDED = (
 
 
 def _point_parts(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
-    return _turn(numbers["axis"], numbers["degrees"]), Quaternion.from_point(numbers["point"])
+    q = turn_quaternion(numbers["axis"], numbers["degrees"])
+    return q, Quaternion.from_point(numbers["point"])
 
 
 def _one_sided(numbers: Numbers) -> list[Quaternion]:
@@ -541,7 +502,8 @@ def _one_sided(numbers: Numbers) -> list[Quaternion]:
 def rotate_point_mistakes(numbers: Numbers) -> list[Mistake]:
     q, p = _point_parts(numbers)
     axis, degrees = numbers["axis"], numbers["degrees"]
-    full, raw_degrees = _raw_turn(axis, math.radians(degrees)), _raw_turn(axis, degrees / 2)
+    full = slip_quaternion(axis, math.radians(degrees))
+    raw_degrees = slip_quaternion(axis, degrees / 2)
     return [
         ((q.conjugate() * p * q).vector, "the inverse rotation q* p q",
          "q* p q turns the other way (a passive rotation: it turns the axes, not the point). "
@@ -577,27 +539,24 @@ def judge_rotate_point(answer: object, numbers: Numbers) -> Feedback:
         if any(close(q, wrong) for wrong in _one_sided(numbers)):
             return mistake(*_ONE_SIDED)
         answer = q
-    point = read_vector3(answer, "the rotated point (x, y, z)", "(1, 0, 2) or i + 2k")
-    if isinstance(point, Feedback):
-        return point
-    return verdict(
-        point,
+    return verdict_on(
+        read_vector3(answer, "the rotated point (x, y, z)", "(1, 0, 2) or i + 2k"),
         right_rotate_point(numbers),
         f"q p q* turns {point_text(numbers['point'])} by {numbers['degrees']}° about "
         f"{axis_name(numbers['axis'])}: the coordinate along the axis stays."
         + pure_quaternion_note(answer),
-        named_mistakes(rotate_point_mistakes(numbers)),
+        rotate_point_mistakes(numbers),
         "Not the rotated point. Build q (half angle, unit axis), write the point as the "
         "pure quaternion p = p_x i + p_y j + p_z k, and compute q p q*.",
-        close_point,
+        same=close_point,
     )
 
 
-_register(
+add_judge(
     "rotate-point",
     judge_rotate_point,
     right_rotate_point,
-    lambda numbers: _slips_of(rotate_point_mistakes(numbers)),
+    rotate_point_mistakes,
     'q = Quaternion.from_axis_angle(numbers["axis"], numbers["degrees"], degrees=True)\n'
     'point = Quaternion.from_point(numbers["point"])\n'
     "answer = (q * point * q.conjugate()).vector\n",
@@ -616,9 +575,9 @@ def half_turn_mistakes(numbers: Numbers) -> list[Mistake]:
         (Quaternion(-1, 0, 0, 0), "the full angle",
          f"cos 180° + sin 180° {_unit_letter(axis)} = -1, which does not rotate at all (-1 is "
          "-(1), the identity). " + halving),
-        (_raw_turn(axis, 90), "degrees given to cos and sin",
+        (slip_quaternion(axis, 90), "degrees given to cos and sin",
          "math.cos and math.sin take radians: use math.radians(90) or math.pi / 2."),
-        (_raw_turn(axis, 180), "degrees given to cos and sin, and the full angle",
+        (slip_quaternion(axis, 180), "degrees given to cos and sin, and the full angle",
          "math.cos and math.sin take radians, and q needs half the angle."),
         *[(Quaternion(0, *other), f"a half turn about {axis_name(other)}",
            f"The axis is {axis_name(axis)}: the {_unit_letter(axis)} part.") for other in others],
@@ -633,25 +592,23 @@ def judge_half_turn(answer: object, numbers: Numbers) -> Feedback:
     >>> judge_half_turn((0, 0, -1, 0), {"axis": (0, 1, 0)}).correct
     True
     """
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
     letter = _unit_letter(numbers["axis"])
-    return rotation_verdict(
-        q,
+    return verdict_on(
+        read_quaternion(answer),
         Quaternion(0, *numbers["axis"]),
         f"cos 90° + sin 90° {letter} = {letter}: a half turn is a pure quaternion, its scalar "
         f"part cos(θ/2) is 0. (-{letter} is the same rotation.)",
-        named_mistakes(half_turn_mistakes(numbers)),
+        half_turn_mistakes(numbers),
         "Not this rotation. Build it as cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k).",
+        rotation=True,
     )
 
 
-_register(
+add_judge(
     "half-turn-x",
     judge_half_turn,
     lambda numbers: Quaternion(0, *numbers["axis"]),
-    lambda numbers: _slips_of(half_turn_mistakes(numbers)),
+    half_turn_mistakes,
     "half = math.radians(180) / 2\n"
     'answer = Quaternion(math.cos(half), *(math.sin(half) * np.array(numbers["axis"])))\n',
 )
@@ -661,7 +618,7 @@ _register(
 
 
 def _turned(axis: object, half_angle: float, point: object) -> np.ndarray:
-    q = _raw_turn(axis, half_angle)
+    q = slip_quaternion(axis, half_angle)
     return (q * Quaternion.from_point(point) * q.conjugate()).vector
 
 
@@ -685,7 +642,7 @@ def diagonal_mistakes(numbers: Numbers) -> list[Mistake]:
 
 
 def right_diagonal(numbers: Numbers) -> np.ndarray:
-    return _turn(numbers["axis"], numbers["degrees"]).rotate(numbers["point"])
+    return turn_quaternion(numbers["axis"], numbers["degrees"]).rotate(numbers["point"])
 
 
 def judge_rotate_diagonal(answer: object, numbers: Numbers) -> Feedback:
@@ -706,11 +663,11 @@ def judge_rotate_diagonal(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-_register(
+add_judge(
     "rotate-diagonal",
     judge_rotate_diagonal,
     right_diagonal,
-    lambda numbers: _slips_of(diagonal_mistakes(numbers)),
+    diagonal_mistakes,
     'axis = np.array(numbers["axis"], dtype=float)\n'
     "a_x, a_y, a_z = axis / np.linalg.norm(axis)\n"
     'half = math.radians(numbers["degrees"]) / 2\n'
@@ -733,16 +690,18 @@ def judge_other(answer: object, numbers: Numbers) -> Feedback:
     return judge_second_quaternion(answer, Quaternion(*numbers["q"]))
 
 
-_register(
-    "other-quaternion",
-    judge_other,
-    lambda numbers: -Quaternion(*numbers["q"]),
-    lambda numbers: [
-        (Quaternion(*numbers["q"]), "q itself"),
-        (Quaternion(*numbers["q"]).conjugate(), "q* (the conjugate)"),
-        (2 * Quaternion(*numbers["q"]), "a multiple of q"),
-    ],
-    'answer = -Quaternion(*numbers["q"])\n',
+register_judge(
+    VariantJudge(
+        "other-quaternion",
+        judge_other,
+        lambda numbers: -Quaternion(*numbers["q"]),
+        lambda numbers: [
+            (Quaternion(*numbers["q"]), "q itself"),
+            (Quaternion(*numbers["q"]).conjugate(), "q* (the conjugate)"),
+            (2 * Quaternion(*numbers["q"]), "a multiple of q"),
+        ],
+        'answer = -Quaternion(*numbers["q"])\n',
+    )
 )
 
 
@@ -791,21 +750,25 @@ _QUIZ_SOLUTION = (
 )
 
 for _id in ("read-half-turn", "read-minus-q", "read-third-turn", "read-not-unit"):
-    _register(
-        _id,
-        judge_quiz,
-        lambda numbers: _reading(Quaternion(*numbers["q"])),
-        reading_slips,
-        _QUIZ_SOLUTION,
+    register_judge(
+        VariantJudge(
+            _id,
+            judge_quiz,
+            lambda numbers: _reading(Quaternion(*numbers["q"])),
+            reading_slips,
+            _QUIZ_SOLUTION,
+        )
     )
 
-_register(
-    "read-identity",
-    lambda answer, numbers: judge_read_identity(answer),
-    lambda numbers: (None, 0),
-    lambda numbers: [(((0, 0, 1), 180), "a turn by something")],
-    'q = Quaternion(numbers["q"])\n'
-    "answer = (None, 2 * math.degrees(math.atan2(np.linalg.norm(q.vector), abs(q.w))))\n",
+register_judge(
+    VariantJudge(
+        "read-identity",
+        lambda answer, numbers: judge_read_identity(answer),
+        lambda numbers: (None, 0),
+        lambda numbers: [(((0, 0, 1), 180), "a turn by something")],
+        'q = Quaternion(numbers["q"])\n'
+        "answer = (None, 2 * math.degrees(math.atan2(np.linalg.norm(q.vector), abs(q.w))))\n",
+    )
 )
 
 
@@ -815,7 +778,7 @@ _register(
 def _two_turns(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
     """q1 and q2, the first turn and the second, of a variant's axes and degrees."""
     (first, second), (d1, d2) = numbers["axes"], numbers["degrees"]
-    return _turn(first, d1), _turn(second, d2)
+    return turn_quaternion(first, d1), turn_quaternion(second, d2)
 
 
 _ADDED = (
@@ -830,7 +793,7 @@ _FULL_ANGLES = ("the full angles", "Each q uses half its angle, θ/2.")
 def compose_mistakes(numbers: Numbers) -> list[Mistake]:
     q1, q2 = _two_turns(numbers)
     (a1, a2), (d1, d2) = numbers["axes"], numbers["degrees"]
-    full1, full2 = _turn(a1, 2 * d1), _turn(a2, 2 * d2)
+    full1, full2 = turn_quaternion(a1, 2 * d1), turn_quaternion(a2, 2 * d2)
     return [
         (q1 * q2, "the reversed order",
          "Quaternion products do not commute. In q p q*, the factor next to p acts first: "
@@ -857,17 +820,15 @@ def judge_compose_turns(answer: object, numbers: Numbers) -> Feedback:
     ...                     {"axes": ((1, 0, 0), (0, 1, 0)), "degrees": (90, 90)}).correct
     True
     """
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
     first, second = (turn_phrase(a, d) for a, d in zip(numbers["axes"], numbers["degrees"]))
-    return rotation_verdict(
-        q,
+    return verdict_on(
+        read_quaternion(answer),
         right_compose(numbers),
         f"First {first}, then {second}: the product q2 q1, the first turn next to p in q p q*.",
-        named_mistakes(compose_mistakes(numbers)),
+        compose_mistakes(numbers),
         "Not this rotation. Build the two quaternions (half angles) and multiply them, in the "
         "order that makes the first rotation act first in q p q*.",
+        rotation=True,
     )
 
 
@@ -877,11 +838,11 @@ _TWO_TURNS_CODE = (
     "second = Quaternion.from_axis_angle(axis_2, degrees_2, degrees=True)\n"
 )
 
-_register(
+add_judge(
     "compose",
     judge_compose_turns,
     right_compose,
-    lambda numbers: _slips_of(compose_mistakes(numbers)),
+    compose_mistakes,
     _TWO_TURNS_CODE + "answer = second * first\n",
 )
 
@@ -922,11 +883,11 @@ def judge_undo_turns(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-_register(
+add_judge(
     "undo-composition",
     judge_undo_turns,
     right_undo_composition,
-    lambda numbers: _slips_of(undo_composition_mistakes(numbers)),
+    undo_composition_mistakes,
     _TWO_TURNS_CODE + "answer = first.conjugate() * second.conjugate()\n",
 )
 
@@ -979,26 +940,29 @@ _COMBINED_AXIS_ANGLE_CODE = (
     "answer = (v / np.linalg.norm(v), math.degrees(theta))\n"
 )
 
-_register(
-    "composed-axis-angle",
-    judge_composed_turns,
-    right_composed_axis_angle,
-    lambda numbers: [
-        (_reading(q), looks_like) for q, looks_like, _ in composed_axis_angle_mistakes(numbers)
-    ],
-    _TWO_TURNS_CODE + _COMBINED_AXIS_ANGLE_CODE,
+register_judge(
+    VariantJudge(
+        "composed-axis-angle",
+        judge_composed_turns,
+        right_composed_axis_angle,
+        lambda numbers: [
+            (_reading(q), looks_like) for q, looks_like, _ in composed_axis_angle_mistakes(numbers)
+        ],
+        _TWO_TURNS_CODE + _COMBINED_AXIS_ANGLE_CODE,
+    )
 )
 
 
 def _drone_turns(numbers: Numbers) -> tuple[Quaternion, Quaternion]:
-    return _turn((0, 0, 1), numbers["yaw"]), _turn((0, 1, 0), numbers["pitch"])
+    return turn_quaternion((0, 0, 1), numbers["yaw"]), turn_quaternion((0, 1, 0), numbers["pitch"])
 
 
 @per_variant
 def body_axes_mistakes(numbers: Numbers) -> list[Mistake]:
     yaw, pitch = _drone_turns(numbers)
-    about_own_y = _turn(yaw.rotate((0, 1, 0)), numbers["pitch"])
-    full = _turn((0, 0, 1), 2 * numbers["yaw"]) * _turn((0, 1, 0), 2 * numbers["pitch"])
+    about_own_y = turn_quaternion(yaw.rotate((0, 1, 0)), numbers["pitch"])
+    full_yaw = turn_quaternion((0, 0, 1), 2 * numbers["yaw"])
+    full = full_yaw * turn_quaternion((0, 1, 0), 2 * numbers["pitch"])
     return [
         (pitch * yaw, "q2 q1, the world's y",
          "q2 q1 pitches about the world's y axis, which the yaw has not moved. About the "
@@ -1032,11 +996,11 @@ def judge_drone_turns(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-_register(
+add_judge(
     "body-axes",
     judge_drone_turns,
     right_body_axes,
-    lambda numbers: _slips_of(body_axes_mistakes(numbers)),
+    body_axes_mistakes,
     'yaw = Quaternion.from_axis_angle((0, 0, 1), numbers["yaw"], degrees=True)\n'
     'pitch = Quaternion.from_axis_angle((0, 1, 0), numbers["pitch"], degrees=True)\n'
     "answer = yaw * pitch\n",
@@ -1049,16 +1013,16 @@ _register(
 def _euler_turns(numbers: Numbers) -> tuple[Quaternion, Quaternion, Quaternion]:
     """q_z(yaw), q_y(pitch), q_x(roll)."""
     return (
-        _turn((0, 0, 1), numbers["yaw"]),
-        _turn((0, 1, 0), numbers["pitch"]),
-        _turn((1, 0, 0), numbers["roll"]),
+        turn_quaternion((0, 0, 1), numbers["yaw"]),
+        turn_quaternion((0, 1, 0), numbers["pitch"]),
+        turn_quaternion((1, 0, 0), numbers["roll"]),
     )
 
 
 @per_variant
 def euler_mistakes(numbers: Numbers) -> list[Mistake]:
     q_z, q_y, q_x = _euler_turns(numbers)
-    full = [_turn(axis, 2 * numbers[name]) for axis, name in
+    full = [turn_quaternion(axis, 2 * numbers[name]) for axis, name in
             (((0, 0, 1), "yaw"), ((0, 1, 0), "pitch"), ((1, 0, 0), "roll"))]  # fmt: skip
     return [
         (q_x * q_y * q_z, "q_x q_z, the order reversed",
@@ -1093,11 +1057,11 @@ def judge_euler(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-_register(
+add_judge(
     "alt-euler-to-quaternion",
     judge_euler,
     right_euler,
-    lambda numbers: _slips_of(euler_mistakes(numbers)),
+    euler_mistakes,
     'q_yaw = Quaternion.from_axis_angle((0, 0, 1), numbers["yaw"], degrees=True)\n'
     'q_pitch = Quaternion.from_axis_angle((0, 1, 0), numbers["pitch"], degrees=True)\n'
     'q_roll = Quaternion.from_axis_angle((1, 0, 0), numbers["roll"], degrees=True)\n'
@@ -1138,10 +1102,10 @@ def judge_repair(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-_register(
+add_judge(
     "alt-repair-quaternion",
     judge_repair,
     right_repair,
-    lambda numbers: _slips_of(repair_mistakes(numbers)),
+    repair_mistakes,
     'q = Quaternion(*numbers["q"])\nanswer = q / q.norm()\n',
 )

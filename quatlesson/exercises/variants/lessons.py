@@ -3,7 +3,10 @@ numbers, drawn so the work can be done by hand (small whole numbers, angles in s
 or 30°, axes such as z or (1, 1, 1)/√3), and its task text built from them. Seed 0 gives
 the numbers each notebook has always had, and its text is the exercise's registered task.
 
-Nothing here judges an answer: the judges are in ``lesson_judges``.
+What the generators draw from (the coordinate axes, the diagonals, the plane's angles) and
+how they draw and register (``choose_each``, ``add_generator``) are shared with the problem
+set's generators, in ``drawing``. Nothing here judges an answer: the judges are in
+``lesson_judges``.
 """
 
 from __future__ import annotations
@@ -12,28 +15,40 @@ import itertools
 import random
 
 from quatlesson.exercises.answers import ROUNDED_NOTE
+from quatlesson.exercises.variants.drawing import (
+    COORDINATE_AXES,
+    DIAGONALS,
+    PLANE_ANGLES,
+    SCRAMBLED_POINTS,
+    X,
+    Y,
+    Z,
+    add_generator,
+    choose_each,
+)
 from quatlesson.exercises.variants.seeds import (
-    Generator,
     Numbers,
     axis_name,
     number_text,
     point_text,
     quaternion_text,
-    register,
 )
 
-X, Y, Z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
-COORDINATE_AXES = [X, Y, Z]
-#: The eight diagonals (±1, ±1, ±1), as written (not normalised).
-DIAGONALS = list(itertools.product((1, -1), repeat=3))
 #: √2/2 rounded as the lecture page rounds it.
 ROUNDED_HALF_ROOT_2 = 0.707
-#: Angles of the plane, multiples of 30° or 45° that are no multiple of 90°.
-PLANE_ANGLES = [30, 45, 60, 120, 135, 150, 210, 225, 240, 300, 315, 330]
+#: The coordinate axes with their signs (about -y is the turn the other way about y).
+SIGNED_AXES = [tuple(sign * c for c in axis) for axis in COORDINATE_AXES for sign in (1, -1)]
 
 
-def _lesson(exercise_id: str, fixed: Numbers, draw, task) -> None:
-    register(Generator(exercise_id, fixed, draw, task))
+def rotation_task(numbers: Numbers, how: str) -> str:
+    """The task of turning a variant's point by its degrees, ``how`` saying about what.
+
+    Examples
+    --------
+    >>> rotation_task({"point": (1, 2), "degrees": 90}, "counterclockwise")
+    'Rotate the point (1, 2) by 90° counterclockwise.'
+    """
+    return f"Rotate the point {point_text(numbers['point'])} by {numbers['degrees']}° {how}."
 
 
 # ----- 01: rotate-2d, turn-by-45, undo-quarter-turn -------------------------------------------
@@ -45,23 +60,16 @@ ROTATE_2D_POINTS = [
 ]
 
 
-def _draw_rotate_2d(rng: random.Random) -> dict:
-    return {"point": rng.choice(ROTATE_2D_POINTS), "degrees": rng.choice((90, 270))}
+add_generator(
+    "rotate-2d",
+    {"point": (1, 2), "degrees": 90},
+    choose_each(point=ROTATE_2D_POINTS, degrees=(90, 270)),
+    lambda numbers: rotation_task(numbers, "counterclockwise, using complex numbers"),
+)
 
-
-def _task_rotate_2d(numbers: Numbers) -> str:
-    return (
-        f"Rotate the point {point_text(numbers['point'])} by {numbers['degrees']}° "
-        "counterclockwise, using complex numbers."
-    )
-
-
-_lesson("rotate-2d", {"point": (1, 2), "degrees": 90}, _draw_rotate_2d, _task_rotate_2d)
-
-
-def _draw_turn_by(rng: random.Random) -> dict:
-    """Not 240°: half of it, 120°, is also the turn clockwise."""
-    return {"degrees": rng.choice([d for d in PLANE_ANGLES if d not in (45, 240)])}
+#: The plane's angles but the fixed 45° and 240° (half of it, 120°, is also the turn
+#: clockwise).
+TURN_BY_DEGREES = [d for d in PLANE_ANGLES if d not in (45, 240)]
 
 
 def _task_turn_by(numbers: Numbers) -> str:
@@ -71,7 +79,7 @@ def _task_turn_by(numbers: Numbers) -> str:
     )
 
 
-_lesson("turn-by-45", {"degrees": 45}, _draw_turn_by, _task_turn_by)
+add_generator("turn-by-45", {"degrees": 45}, choose_each(degrees=TURN_BY_DEGREES), _task_turn_by)
 
 
 def turn_text(degrees: int) -> str:
@@ -85,10 +93,6 @@ def turn_text(degrees: int) -> str:
     return "i" if degrees == 90 else f"e^(i·{degrees}°)"
 
 
-def _draw_undo_turn(rng: random.Random) -> dict:
-    return {"degrees": rng.choice([30, 45, 60, 120, 135, 150])}
-
-
 def _task_undo_turn(numbers: Numbers) -> str:
     degrees = numbers["degrees"]
     return (
@@ -97,7 +101,12 @@ def _task_undo_turn(numbers: Numbers) -> str:
     )
 
 
-_lesson("undo-quarter-turn", {"degrees": 90}, _draw_undo_turn, _task_undo_turn)
+add_generator(
+    "undo-quarter-turn",
+    {"degrees": 90},
+    choose_each(degrees=[30, 45, 60, 120, 135, 150]),
+    _task_undo_turn,
+)
 
 
 # ----- 02: ijk-product, q1-plus-q2, inverse-q1 ------------------------------------------------
@@ -117,7 +126,7 @@ def _task_ijk(numbers: Numbers) -> str:
     return f"Compute the product {names}{stone if names == 'i j k' else ''}."
 
 
-_lesson("ijk-product", {"units": tuple(UNIT_NAMES)}, _draw_ijk, _task_ijk)
+add_generator("ijk-product", {"units": tuple(UNIT_NAMES)}, _draw_ijk, _task_ijk)
 
 #: The parts of a quaternion, by position (w, x, y, z).
 PART_NAMES = ("w", "i", "j", "k")
@@ -138,7 +147,7 @@ def _task_sum(numbers: Numbers) -> str:
     return f"Add q1 = {point_text(numbers['q1'])} and q2 = {point_text(numbers['q2'])}."
 
 
-_lesson("q1-plus-q2", {"q1": (1, 2, 0, 0), "q2": (3, 0, 4, 0)}, _draw_sum, _task_sum)
+add_generator("q1-plus-q2", {"q1": (1, 2, 0, 0), "q2": (3, 0, 4, 0)}, _draw_sum, _task_sum)
 
 
 def _draw_inverse(rng: random.Random) -> dict:
@@ -156,7 +165,7 @@ def _task_inverse(numbers: Numbers) -> str:
     )
 
 
-_lesson("inverse-q1", {"q": (1, 2, 0, 0)}, _draw_inverse, _task_inverse)
+add_generator("inverse-q1", {"q": (1, 2, 0, 0)}, _draw_inverse, _task_inverse)
 
 
 # ----- 03: axis-angle-quaternion, rotate-point, half-turn-x, rotate-diagonal, other-quaternion
@@ -189,7 +198,7 @@ def _task_axis_angle(numbers: Numbers) -> str:
     )
 
 
-_lesson(
+add_generator(
     "axis-angle-quaternion",
     {"axis": (0, 0, 2), "degrees": 90},
     _draw_axis_angle,
@@ -200,31 +209,16 @@ _lesson(
 SMALL_POINTS = [p for p in itertools.product((-2, -1, 1, 2, 3), repeat=3) if len(set(p)) > 1]
 
 
-def _draw_rotate_point(rng: random.Random) -> dict:
-    return {
-        "point": rng.choice(SMALL_POINTS),
-        "axis": rng.choice(COORDINATE_AXES),
-        "degrees": rng.choice((90, 270)),
-    }
-
-
 def _task_rotate_point(numbers: Numbers) -> str:
-    return (
-        f"Rotate the point {point_text(numbers['point'])} by {numbers['degrees']}° about the "
-        f"{axis_name(numbers['axis'])} axis with p' = q p q*."
-    )
+    return rotation_task(numbers, f"about the {axis_name(numbers['axis'])} axis with p' = q p q*")
 
 
-_lesson(
+add_generator(
     "rotate-point",
     {"point": (1, 0, 2), "axis": (0, 0, 1), "degrees": 90},
-    _draw_rotate_point,
+    choose_each(point=SMALL_POINTS, axis=COORDINATE_AXES, degrees=(90, 270)),
     _task_rotate_point,
 )
-
-
-def _draw_half_turn(rng: random.Random) -> dict:
-    return {"axis": rng.choice([Y, Z])}
 
 
 def _task_half_turn(numbers: Numbers) -> str:
@@ -232,50 +226,25 @@ def _task_half_turn(numbers: Numbers) -> str:
     return f"Give the unit quaternion of a 180° rotation about the {axis} axis."
 
 
-_lesson("half-turn-x", {"axis": X}, _draw_half_turn, _task_half_turn)
+add_generator("half-turn-x", {"axis": X}, choose_each(axis=[Y, Z]), _task_half_turn)
 
-#: (1, 2, 3) in any order with any signs: no such point lies on a diagonal.
-SCRAMBLED_POINTS = [
-    tuple(sign * c for sign, c in zip(signs, order))
-    for order in itertools.permutations((1, 2, 3))
-    for signs in itertools.product((1, -1), repeat=3)
-]
-
-
-def _draw_rotate_diagonal(rng: random.Random) -> dict:
-    return {
-        "point": rng.choice(SCRAMBLED_POINTS),
-        "axis": rng.choice(DIAGONALS),
-        "degrees": rng.choice((120, 240)),
-    }
-
-
-def _task_rotate_diagonal(numbers: Numbers) -> str:
-    return (
-        f"Rotate the point {point_text(numbers['point'])} by {numbers['degrees']}° about the "
-        f"axis {point_text(numbers['axis'])}."
-    )
-
-
-_lesson(
+add_generator(
     "rotate-diagonal",
     {"point": (1, 2, 3), "axis": (1, 1, 1), "degrees": 120},
-    _draw_rotate_diagonal,
-    _task_rotate_diagonal,
+    choose_each(point=SCRAMBLED_POINTS, axis=DIAGONALS, degrees=(120, 240)),
+    lambda numbers: rotation_task(numbers, f"about the axis {point_text(numbers['axis'])}"),
 )
 
 _HALF = 0.5
+#: 0.5 + 0.5(±i ± j ± k): a third of a turn about a diagonal.
+THIRD_TURN_QS = [(_HALF, *(_HALF * s for s in signs)) for signs in DIAGONALS]
 #: Unit quaternions with w > 0 and a vector part: every part ±0.5 (120° about a
 #: diagonal), or √2/2 on w and one unit (90° about an axis).
-OTHER_QS = [(_HALF, *(_HALF * s for s in signs)) for signs in DIAGONALS] + [
+OTHER_QS = THIRD_TURN_QS + [
     tuple(2**-0.5 * c for c in (1, *(sign * a for a in axis)))
     for axis in COORDINATE_AXES
     for sign in (1, -1)
 ]
-
-
-def _draw_other(rng: random.Random) -> dict:
-    return {"q": rng.choice(OTHER_QS)}
 
 
 def _task_other(numbers: Numbers) -> str:
@@ -285,7 +254,7 @@ def _task_other(numbers: Numbers) -> str:
     )
 
 
-_lesson("other-quaternion", {"q": (0.5, 0.5, 0.5, 0.5)}, _draw_other, _task_other)
+add_generator("other-quaternion", {"q": (0.5, 0.5, 0.5, 0.5)}, choose_each(q=OTHER_QS), _task_other)
 
 
 # ----- 05: the reading quiz -----------------------------------------------------------------
@@ -310,10 +279,6 @@ def _task_reading(numbers: Numbers) -> str:
     return text + (f" {ROUNDED_NOTE}" if is_rounded(numbers["q"]) else "")
 
 
-def _signed_axes() -> list[tuple[int, int, int]]:
-    return [tuple(sign * c for c in axis) for axis in COORDINATE_AXES for sign in (1, -1)]
-
-
 def _face_diagonals() -> list[tuple[float, ...]]:
     """(±1, ±1, 0)/√2 and the like, rounded to 0.707 as the lecture page rounds."""
     return [
@@ -324,43 +289,37 @@ def _face_diagonals() -> list[tuple[float, ...]]:
 
 
 #: Half turns: w = 0, about a signed coordinate axis or a face diagonal.
-HALF_TURN_QS = [(0, *axis) for axis in _signed_axes() if axis != Z] + [
+HALF_TURN_QS = [(0, *axis) for axis in SIGNED_AXES if axis != Z] + [
     (0, *axis) for axis in _face_diagonals()
 ]
 #: -q of a quarter turn about a coordinate axis (rounded), or of a third of a turn about a
 #: diagonal: w < 0.
 MINUS_QS = [
-    (-ROUNDED_HALF_ROOT_2, *(-ROUNDED_HALF_ROOT_2 * c for c in axis)) for axis in _signed_axes()
+    (-ROUNDED_HALF_ROOT_2, *(-ROUNDED_HALF_ROOT_2 * c for c in axis)) for axis in SIGNED_AXES
 ] + [(-_HALF, *(-_HALF * s for s in signs)) for signs in DIAGONALS]
-#: 0.5 + 0.5(±i ± j ± k): a third of a turn about a diagonal.
-THIRD_TURN_QS = [(_HALF, *(_HALF * s for s in signs)) for signs in DIAGONALS]
 #: Not of norm 1: 1 + (a unit), 1 ± i ± j ± k, 2 + 2(a unit), and 3 + 3(a unit).
 NOT_UNIT_QS = (
-    [(1, *axis) for axis in _signed_axes()]
+    [(1, *axis) for axis in SIGNED_AXES]
     + [(1, *signs) for signs in DIAGONALS]
-    + [(scale, *(scale * c for c in axis)) for scale in (2, 3) for axis in _signed_axes()]
+    + [(scale, *(scale * c for c in axis)) for scale in (2, 3) for axis in SIGNED_AXES]
 )
 NOT_UNIT_QS.remove((1, 0, 0, 1))
 
 
-def _draw_from(choices: list) -> object:
-    return lambda rng: {"q": rng.choice(choices)}
-
-
-_lesson("read-half-turn", {"q": (0, 0, 0, 1)}, _draw_from(HALF_TURN_QS), _task_reading)
-_lesson(
+add_generator("read-half-turn", {"q": (0, 0, 0, 1)}, choose_each(q=HALF_TURN_QS), _task_reading)
+add_generator(
     "read-minus-q",
     {"q": (-ROUNDED_HALF_ROOT_2, -ROUNDED_HALF_ROOT_2, 0, 0)},
-    _draw_from([q for q in MINUS_QS if q[1] != -ROUNDED_HALF_ROOT_2]),
+    choose_each(q=[q for q in MINUS_QS if q[1] != -ROUNDED_HALF_ROOT_2]),
     _task_reading,
 )
-_lesson(
+add_generator(
     "read-third-turn",
     {"q": (_HALF, _HALF, _HALF, _HALF)},
-    _draw_from(THIRD_TURN_QS[1:]),
+    choose_each(q=THIRD_TURN_QS[1:]),
     _task_reading,
 )
-_lesson("read-not-unit", {"q": (1, 0, 0, 1)}, _draw_from(NOT_UNIT_QS), _task_reading)
+add_generator("read-not-unit", {"q": (1, 0, 0, 1)}, choose_each(q=NOT_UNIT_QS), _task_reading)
 
 #: Real quaternions: each is the identity (-1 and 2 once divided by their norm, and -1 = -(1)).
 IDENTITY_QS = [-1, 2, -2, 3, 0.5]
@@ -373,7 +332,7 @@ def _task_identity(numbers: Numbers) -> str:
     )
 
 
-_lesson("read-identity", {"q": 1}, lambda rng: {"q": rng.choice(IDENTITY_QS)}, _task_identity)
+add_generator("read-identity", {"q": 1}, choose_each(q=IDENTITY_QS), _task_identity)
 
 #: The exercises of the lesson notebooks that have generators, in the course's order.
 LESSON_IDS = [
@@ -407,8 +366,6 @@ LESSON_IDS = [
 #: Two turns about different coordinate axes, each by an angle a student works by hand (a
 #: quarter turn, or a third or a sixth of one more): the two orders differ.
 TURN_DEGREES = [60, 90, 120]
-#: The coordinate axes with their signs (about -y is the turn the other way about y).
-SIGNED_AXES = [tuple(sign * c for c in axis) for axis in COORDINATE_AXES for sign in (1, -1)]
 
 
 def _draw_two_turns(rng: random.Random) -> dict:
@@ -440,7 +397,7 @@ def _task_compose(numbers: Numbers) -> str:
 
 
 _QUARTERS_X_Y = {"axes": (X, Y), "degrees": (90, 90)}
-_lesson("compose", _QUARTERS_X_Y, _draw_two_turns, _task_compose)
+add_generator("compose", _QUARTERS_X_Y, _draw_two_turns, _task_compose)
 
 
 def _task_undo_composition(numbers: Numbers) -> str:
@@ -451,7 +408,7 @@ def _task_undo_composition(numbers: Numbers) -> str:
     )
 
 
-_lesson("undo-composition", _QUARTERS_X_Y, _draw_two_turns, _task_undo_composition)
+add_generator("undo-composition", _QUARTERS_X_Y, _draw_two_turns, _task_undo_composition)
 
 
 def _draw_quarter_turns(rng: random.Random) -> dict:
@@ -470,7 +427,7 @@ def _task_composed_axis_angle(numbers: Numbers) -> str:
     )
 
 
-_lesson(
+add_generator(
     "composed-axis-angle",
     {"axes": (Z, X), "degrees": (90, 90)},
     _draw_quarter_turns,
@@ -483,10 +440,6 @@ YAW_DEGREES = [30, 45, 60, 90, 120, -90]
 PITCH_DEGREES = [30, 45, 60, 90, -30, -60]
 
 
-def _draw_body_axes(rng: random.Random) -> dict:
-    return {"yaw": rng.choice(YAW_DEGREES), "pitch": rng.choice(PITCH_DEGREES)}
-
-
 def _task_body_axes(numbers: Numbers) -> str:
     pitch = numbers["pitch"]
     return (
@@ -496,10 +449,10 @@ def _task_body_axes(numbers: Numbers) -> str:
     )
 
 
-_lesson(
+add_generator(
     "body-axes",
     {"yaw": 90, "pitch": 60},
-    _draw_body_axes,
+    choose_each(yaw=YAW_DEGREES, pitch=PITCH_DEGREES),
     _task_body_axes,
 )
 
@@ -521,7 +474,9 @@ def _task_euler(numbers: Numbers) -> str:
     )
 
 
-_lesson("alt-euler-to-quaternion", {"yaw": 90, "pitch": 0, "roll": 90}, _draw_euler, _task_euler)
+add_generator(
+    "alt-euler-to-quaternion", {"yaw": 90, "pitch": 0, "roll": 90}, _draw_euler, _task_euler
+)
 
 #: Unit quaternions with parts 0.6 and 0.8 (a 3-4-5 triangle: |q| by hand), w > 0.
 PYTHAGOREAN_QS = [
@@ -545,4 +500,4 @@ def _task_drifted(numbers: Numbers) -> str:
     )
 
 
-_lesson("alt-repair-quaternion", {"q": (0.606, 0, 0, 0.808)}, _draw_drifted, _task_drifted)
+add_generator("alt-repair-quaternion", {"q": (0.606, 0, 0, 0.808)}, _draw_drifted, _task_drifted)

@@ -1,6 +1,7 @@
 """The problem set's generators: each problem's numbers, drawn so the work can be done by
 hand (small whole numbers, angles in steps of 15° or 30°, axes such as x or (1, 1, 1)/√3),
-and its task text built from them. Seed 0 gives the numbers notebook 09 prints.
+and its task text built from them (what they draw from and how: ``drawing``). Seed 0 gives
+the numbers notebook 09 prints.
 
 Nothing here judges an answer: the judges are in ``problem_set_judges``, so that this
 module may go to students without an answer key.
@@ -13,26 +14,27 @@ import math
 import random
 
 from quatlesson.exercises.answers import ROUNDED_NOTE
+from quatlesson.exercises.variants.drawing import (
+    PLANE_ANGLES,
+    SCRAMBLED_POINTS,
+    X,
+    Y,
+    Z,
+    add_generator,
+    choose_each,
+)
 from quatlesson.exercises.variants.seeds import (
-    Generator,
     Numbers,
     axis_name,
     number_text,
     point_text,
     quaternion_text,
-    register,
 )
 from quatlesson.quaternion import Quaternion
 
-X, Y, Z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
-#: The six signed coordinate axes.
+#: The six signed coordinate axes, x, y, z first (the lessons' SIGNED_AXES pair each axis
+#: with its opposite: each order is kept, so each seed keeps its numbers).
 SIGNED_AXES = [X, Y, Z, (-1, 0, 0), (0, -1, 0), (0, 0, -1)]
-#: Points with three different, non-zero whole parts: (1, 2, 3) in any order, any signs.
-SCRAMBLED_POINTS = [
-    tuple(sign * c for sign, c in zip(signs, order))
-    for order in itertools.permutations((1, 2, 3))
-    for signs in itertools.product((1, -1), repeat=3)
-]
 
 
 def _unit_quaternion(axis: tuple, degrees: float) -> tuple[float, ...]:
@@ -49,14 +51,8 @@ def _turn_text(degrees: float, axis: tuple) -> str:
 #: Both coordinates non-zero: on an axis at distance 1, adding e^{iθ} can land where
 #: turning the other way does.
 PLANE_POINTS = [(a, b) for a in range(-3, 4) for b in range(-3, 4) if a and b]
-#: Multiples of 30° and 45°, none a multiple of 90° (a quarter turn is one named mistake,
-#: and a half turn would make clockwise and counterclockwise the same).
-PLANE_ANGLES = [30, 45, 60, 120, 135, 150, 210, 225, 240, 300, 315, 330]
-
-
-def draw_complex_2d(rng: random.Random) -> dict:
-    """A point of the plane with small whole coordinates, and an angle."""
-    return {"point": rng.choice(PLANE_POINTS), "degrees": rng.choice(PLANE_ANGLES)}
+#: A point of the plane with small whole coordinates, and an angle.
+draw_complex_2d = choose_each(point=PLANE_POINTS, degrees=PLANE_ANGLES)
 
 
 def task_complex_2d(numbers: Numbers) -> str:
@@ -79,8 +75,7 @@ INVERSE_QS = [
 ]
 
 
-def draw_inverse(rng: random.Random) -> dict:
-    return {"q": rng.choice(INVERSE_QS)}
+draw_inverse = choose_each(q=INVERSE_QS)
 
 
 def task_inverse(numbers: Numbers) -> str:
@@ -199,8 +194,7 @@ def task_read_rotation(numbers: Numbers) -> str:
 UNDO_QS = [(w, *v) for w in (0.5, -0.5) for v in itertools.product((0.5, -0.5), repeat=3)]
 
 
-def draw_undo_rotation(rng: random.Random) -> dict:
-    return {"q": rng.choice(UNDO_QS), "seen": rng.choice(SCRAMBLED_POINTS)}
+draw_undo_rotation = choose_each(q=UNDO_QS, seen=SCRAMBLED_POINTS)
 
 
 def task_undo_rotation(numbers: Numbers) -> str:
@@ -236,8 +230,7 @@ def task_slerp_halfway(numbers: Numbers) -> str:
 GIMBAL_YAWS = [-150, -135, -120, -60, -45, -30, 30, 45, 60, 120, 135, 150]
 
 
-def draw_gimbal_lock(rng: random.Random) -> dict:
-    return {"yaw": rng.choice(GIMBAL_YAWS), "pitch": rng.choice((90, -90))}
+draw_gimbal_lock = choose_each(yaw=GIMBAL_YAWS, pitch=(90, -90))
 
 
 def task_gimbal_lock(numbers: Numbers) -> str:
@@ -252,12 +245,7 @@ def task_gimbal_lock(numbers: Numbers) -> str:
 # ----- 10. ps-small-step ---------------------------------------------------------------------
 
 
-def draw_small_step(rng: random.Random) -> dict:
-    return {
-        "axis": rng.choice([X, Y, Z]),
-        "degrees": rng.choice((60, 90, 120, 150)),
-        "steps": rng.choice((10, 15, 30, 60)),
-    }
+draw_small_step = choose_each(axis=[X, Y, Z], degrees=(60, 90, 120, 150), steps=(10, 15, 30, 60))
 
 
 def task_small_step(numbers: Numbers) -> str:
@@ -326,8 +314,7 @@ SPHERE_POINTS = (
 )
 
 
-def draw_sphere_opposite(rng: random.Random) -> dict:
-    return {"p": rng.choice(SPHERE_POINTS)}
+draw_sphere_opposite = choose_each(p=SPHERE_POINTS)
 
 
 def task_sphere_opposite(numbers: Numbers) -> str:
@@ -389,33 +376,33 @@ def task_gimbal_axes_angle(numbers: Numbers) -> str:
 
 # ----- the registry: seed 0 is notebook 09's numbers -----------------------------------------
 
-for _made in (
-    Generator("ps-complex-2d", {"point": (3, 1), "degrees": 120}, draw_complex_2d,
-              task_complex_2d),
-    Generator("ps-inverse", {"q": (1, 2, 2, 4)}, draw_inverse, task_inverse),
-    Generator("ps-vector-to-vector", {"u": (1, 1, 0), "v": (0, 1, 1)}, draw_vector_to_vector,
-              task_vector_to_vector),
-    Generator("ps-composition-order", {"point": (1, 2, 3), "first_axis": X, "second_axis": Y},
-              draw_composition_order, task_composition_order),
-    Generator("ps-sequence-of-turns", {"axes": (X, Y, Z), "degrees": (90, 90, 90)},
-              draw_sequence_of_turns, task_sequence_of_turns),
-    Generator("ps-read-rotation", {"q": (-0.5, 0.5, 0.5, 0.5)}, draw_read_rotation,
-              task_read_rotation),
-    Generator("ps-undo-rotation", {"q": (0.5, 0.5, 0.5, 0.5), "seen": (1, 2, 3)},
-              draw_undo_rotation, task_undo_rotation),
-    Generator("ps-slerp-halfway",
-              {"q0": _unit_quaternion(X, 90), "q1": tuple(-c for c in _unit_quaternion(Y, 90))},
-              draw_slerp_halfway, task_slerp_halfway),
-    Generator("ps-gimbal-lock", {"yaw": 40, "pitch": 90}, draw_gimbal_lock, task_gimbal_lock),
-    Generator("ps-small-step", {"axis": Z, "degrees": 120, "steps": 60}, draw_small_step,
-              task_small_step),
-    Generator("ps-slerp-closed-form", {"axis": X, "degrees": 90, "t": 1 / 3},
-              draw_slerp_closed_form, task_slerp_closed_form),
-    Generator("ps-sphere-opposite", {"p": (0, 0.5, 0)}, draw_sphere_opposite,
-              task_sphere_opposite),
-    Generator("ps-keyframe-sign", {"k1": (0.5, 0, 0, 0.866), "k2": (0.5, 0, 0, -0.866)},
-              draw_keyframe_sign, task_keyframe_sign),
-    Generator("ps-gimbal-axes-angle", {"yaw": 50, "pitch": 25, "roll": 10},
-              draw_gimbal_axes_angle, task_gimbal_axes_angle),
+for _generator in (
+    ("ps-complex-2d", {"point": (3, 1), "degrees": 120}, draw_complex_2d,
+     task_complex_2d),
+    ("ps-inverse", {"q": (1, 2, 2, 4)}, draw_inverse, task_inverse),
+    ("ps-vector-to-vector", {"u": (1, 1, 0), "v": (0, 1, 1)}, draw_vector_to_vector,
+     task_vector_to_vector),
+    ("ps-composition-order", {"point": (1, 2, 3), "first_axis": X, "second_axis": Y},
+     draw_composition_order, task_composition_order),
+    ("ps-sequence-of-turns", {"axes": (X, Y, Z), "degrees": (90, 90, 90)},
+     draw_sequence_of_turns, task_sequence_of_turns),
+    ("ps-read-rotation", {"q": (-0.5, 0.5, 0.5, 0.5)}, draw_read_rotation,
+     task_read_rotation),
+    ("ps-undo-rotation", {"q": (0.5, 0.5, 0.5, 0.5), "seen": (1, 2, 3)},
+     draw_undo_rotation, task_undo_rotation),
+    ("ps-slerp-halfway",
+     {"q0": _unit_quaternion(X, 90), "q1": tuple(-c for c in _unit_quaternion(Y, 90))},
+     draw_slerp_halfway, task_slerp_halfway),
+    ("ps-gimbal-lock", {"yaw": 40, "pitch": 90}, draw_gimbal_lock, task_gimbal_lock),
+    ("ps-small-step", {"axis": Z, "degrees": 120, "steps": 60}, draw_small_step,
+     task_small_step),
+    ("ps-slerp-closed-form", {"axis": X, "degrees": 90, "t": 1 / 3},
+     draw_slerp_closed_form, task_slerp_closed_form),
+    ("ps-sphere-opposite", {"p": (0, 0.5, 0)}, draw_sphere_opposite,
+     task_sphere_opposite),
+    ("ps-keyframe-sign", {"k1": (0.5, 0, 0, 0.866), "k2": (0.5, 0, 0, -0.866)},
+     draw_keyframe_sign, task_keyframe_sign),
+    ("ps-gimbal-axes-angle", {"yaw": 50, "pitch": 25, "roll": 10},
+     draw_gimbal_axes_angle, task_gimbal_axes_angle),
 ):  # fmt: skip
-    register(_made)
+    add_generator(*_generator)
