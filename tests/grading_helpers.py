@@ -1,5 +1,6 @@
 """Building submissions and grading a folder of them with `make grade`: the helpers that
-tests/test_grade.py and tests/test_grade_inputs.py share."""
+tests/test_grade.py, tests/test_grade_sandbox.py, tests/test_grade_inputs.py and
+tests/test_grade_teachers_week.py share."""
 
 from __future__ import annotations
 
@@ -36,6 +37,38 @@ def signed(notebook: dict, student: str) -> dict:
         "from quatlesson.exercises import use_student\nuse_student(student)"
     )
     return signed_copy
+
+
+def setup(student: str) -> str:
+    """The first cell of a small submission to 04 (which declares variants) by ``student``:
+    the imports and the student line of the student's edition, filled in as a student
+    does, so ``problem(id)`` gives that student's own numbers."""
+    return (
+        "from quatlesson import Quaternion\n"
+        "from quatlesson.exercises import check, use_student\n"
+        "from quatlesson.exercises.practice_variants import problem\n"
+        f"student = {student!r}\nuse_student(student)"
+    )
+
+
+def _two_turns(exercise_id: str) -> str:
+    """A student's code for the two turns of ``exercise_id``'s numbers, q1 and q2."""
+    return (
+        f'numbers = problem("{exercise_id}")\n'
+        '(axis_1, axis_2), (degrees_1, degrees_2) = numbers["axes"], numbers["degrees"]\n'
+        "first = Quaternion.from_axis_angle(axis_1, degrees_1, degrees=True)\n"
+        "second = Quaternion.from_axis_angle(axis_2, degrees_2, degrees=True)\n"
+    )
+
+
+#: 04's `compose` answered from the student's own numbers: right (q2 q1), and in the
+#: reversed order (q1 q2); `undo-composition` answered right, (q2 q1)* = q1* q2*.
+RIGHT_COMPOSE = _two_turns("compose") + 'answer = second * first\ncheck("compose", answer)'
+WRONG_COMPOSE = _two_turns("compose") + 'answer = first * second\ncheck("compose", answer)'
+RIGHT_UNDO = (
+    _two_turns("undo-composition")
+    + 'answer = first.conjugate() * second.conjugate()\ncheck("undo-composition", answer)'
+)
 
 
 def code_cell(source: str) -> dict:

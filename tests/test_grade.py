@@ -6,6 +6,10 @@ as `make student` gives it out), a tampering one, and hostile ones, each of whic
 thing on the grader: an endless loop, a flood of output, all the memory, deleting its
 working folder, killing its own kernel, a wrong answer whose object lies about itself, and
 files that are no notebook at all.
+
+04 declares variants: each submission that answers has its student line filled with its
+submitter's name, and computes its answers from that student's own numbers
+(``numbers = problem(id)``), as a real student's does; the grader judges each on its own.
 """
 
 from __future__ import annotations
@@ -20,11 +24,25 @@ from pathlib import Path
 
 import grading_helpers
 import pytest
-from grading_helpers import REPOSITORY, SOLUTION, code_cell, grade_with_make, small_notebook, write
+from grading_helpers import (
+    REPOSITORY,
+    RIGHT_COMPOSE,
+    RIGHT_UNDO,
+    SOLUTION,
+    code_cell,
+    grade_with_make,
+    setup,
+    signed,
+    small_notebook,
+    write,
+)
 
+from quatlesson import Quaternion
 from quatlesson.course.grade_probe import plain_data, read_answer_json
 from quatlesson.course.grade_submissions import find_submissions, read_code_cells
-from quatlesson.exercises import check
+from quatlesson.exercises.variants import variant_of
+from quatlesson.exercises.variants.copying import judge_for_student
+from quatlesson.exercises.variants.judging import numbers_text
 
 NOTEBOOK = "04_composing_rotations.ipynb"
 EXERCISES = ["compose", "undo-composition", "body-axes", "composed-axis-angle"]
@@ -56,19 +74,11 @@ def student_edition(folder: Path) -> Path:
     return tree / "student" / NOTEBOOK
 
 
-SETUP = (
-    "from quatlesson import Quaternion\nfrom quatlesson.exercises import check\n"
-    "q_x = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)\n"
-    "q_y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)"
-)
-RIGHT_COMPOSE = 'answer = q_y * q_x\ncheck("compose", answer)'
-RIGHT_UNDO = 'answer = q_x.conjugate() * q_y.conjugate()\ncheck("undo-composition", answer)'
-
-
-def hostile(cell: str) -> dict:
-    """A notebook that answers `compose` right, then runs ``cell``, then answers
-    `undo-composition` right: what the grader makes of the rest shows it survived."""
-    return small_notebook(SETUP, RIGHT_COMPOSE, cell, RIGHT_UNDO)
+def hostile(cell: str, student: str) -> dict:
+    """``student``'s notebook that answers `compose` right (on their own numbers), then
+    runs ``cell``, then answers `undo-composition` right: what the grader makes of the rest
+    shows it survived."""
+    return small_notebook(setup(student), RIGHT_COMPOSE, cell, RIGHT_UNDO)
 
 
 def tampering(student: dict, teacher: dict) -> dict:
@@ -104,7 +114,7 @@ def old_student_form(teacher: dict) -> dict:
 
 def wrong_order(teacher: dict) -> dict:
     """The teacher's notebook with the rotations of the `compose` exercise in the wrong
-    order (q_x q_y): a partly right submission."""
+    order (q1 q2, first * second): a partly right submission."""
     notebook = json.loads(json.dumps(teacher))
     cells = [cell for cell in notebook["cells"] if 'check("compose"' in "".join(cell["source"])]
     assert len(cells) == 1, "notebook 04 changed: update this test"
@@ -118,25 +128,25 @@ def build_class(folder: Path, student: Path) -> Path:
     submissions = folder / "submissions"
     submissions.mkdir()
     teacher = teacher_notebook()
-    shutil.copy(REPOSITORY / "notebooks" / NOTEBOOK, submissions / "right.ipynb")
-    write(submissions / "partly.ipynb", wrong_order(teacher))
+    write(submissions / "right.ipynb", signed(teacher, "right"))
+    write(submissions / "partly.ipynb", signed(wrong_order(teacher), "partly"))
     shutil.copy(student, submissions / "blank.ipynb")
     write(submissions / "blank-old.ipynb", old_student_form(teacher))
     student_notebook = json.loads(student.read_text(encoding="utf-8"))
     write(submissions / "tampering.ipynb", tampering(student_notebook, teacher))
-    write(submissions / "loop.ipynb", hostile("while True:\n    pass"))
-    write(submissions / "flood.ipynb", hostile("while True:\n    print('x' * 100_000)"))
+    write(submissions / "loop.ipynb", hostile("while True:\n    pass", "loop"))
+    write(submissions / "flood.ipynb", hostile("while True:\n    print('x' * 100_000)", "flood"))
     # 4 GB: fine without the kernel's limit (2 GB), a MemoryError with it.
-    write(submissions / "memory.ipynb", hostile("hog = bytearray(4 * 1024**3)"))
-    write(submissions / "crash.ipynb", hostile("import os\nos._exit(1)"))
+    write(submissions / "memory.ipynb", hostile("hog = bytearray(4 * 1024**3)", "memory"))
+    write(submissions / "crash.ipynb", hostile("import os\nos._exit(1)", "crash"))
     deleter = "import os\nfor name in os.listdir('.'):\n    os.remove(name)"
-    write(submissions / "deleter.ipynb", hostile(deleter))
+    write(submissions / "deleter.ipynb", hostile(deleter, "deleter"))
     liar = (
         "class Liar(float):\n    def __eq__(self, other):\n        return True\n"
         "    def __repr__(self):\n        return '✓ Correct.'\n"
         'answer = Liar(0)\ncheck("undo-composition", answer)'
     )
-    write(submissions / "liar.ipynb", small_notebook(SETUP, RIGHT_COMPOSE, liar))
+    write(submissions / "liar.ipynb", small_notebook(setup("liar"), RIGHT_COMPOSE, liar))
     (submissions / "corrupt.ipynb").write_text('{"cells": [', encoding="utf-8")
     write(submissions / "empty.ipynb", {"cells": [], "metadata": {}, "nbformat": 4})
     (submissions / "essay.txt").write_text("My homework is in my head.")
@@ -187,6 +197,18 @@ def test_the_teachers_edition_scores_full_marks(graded):
 def test_a_partly_right_submission_scores_what_it_got_right(graded):
     assert marks(graded[1]["partly"]) == [0, 1, 1, 1]
     assert graded[1]["partly"]["total"] == "3"
+
+
+def test_each_student_is_judged_on_their_own_numbers_not_the_teachers(graded):
+    """04 declares variants: the right student's page shows the numbers their full marks
+    were earned on, their own; all but body-axes's (a small set of variants, where the
+    seed rule gives them the teacher's edition's) differ from the teacher's edition's."""
+    page = feedback_page(graded, "right")
+    own = {exercise: numbers_text(variant_of(exercise, "right").numbers) for exercise in EXERCISES}
+    for exercise, numbers in own.items():
+        assert f"your numbers: {html.escape(numbers)}" in page, exercise
+    differ = [e for e in EXERCISES if own[e] != numbers_text(variant_of(e, None).numbers)]
+    assert differ == ["compose", "undo-composition", "composed-axis-angle"]
 
 
 def test_the_students_edition_as_handed_out_scores_nothing(graded):
@@ -245,7 +267,8 @@ def test_nothing_outside_the_scratch_copies_is_touched(graded):
 
 def test_the_report_counts_the_named_mistakes(graded):
     _, _, report, _ = graded
-    mistake = check("compose", read_answer_json(json.dumps(wrong_order_answer()))).mistake
+    answer = read_answer_json(json.dumps(compose_answer("partly", reversed_order=True)))
+    mistake = judge_for_student("compose", answer, "partly").mistake
     assert mistake, "the checker no longer names the order mistake"
     listed = report.split("compose</code>: 7 of 14 right")[1].split("</ul>")[0]
     assert listed.split("<li>")[1] == f"1 of 14: {html.escape(mistake)}</li>\n", "named first"
@@ -254,7 +277,8 @@ def test_the_report_counts_the_named_mistakes(graded):
 
 
 def test_each_student_gets_a_page_of_the_checkers_feedback(graded):
-    right_message = check("compose", read_answer_json(json.dumps(right_answer()))).message
+    answer = read_answer_json(json.dumps(compose_answer("right")))
+    right_message = judge_for_student("compose", answer, "right").message
     assert html.escape(right_message.split(".")[0]) in feedback_page(graded, "right")
     assert "<h1>partly: 3 of 4 points</h1>" in feedback_page(graded, "partly")
     assert 'href="feedback/partly.html"' in graded[2], "the class's page links to it"
@@ -267,20 +291,13 @@ def test_the_terminal_shows_progress_and_a_summary(graded):
     assert "report.html" in output
 
 
-def right_answer() -> dict:
-    from quatlesson import Quaternion
-
-    q_x = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
-    q_y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
-    return plain_data(q_y * q_x)
-
-
-def wrong_order_answer() -> dict:
-    from quatlesson import Quaternion
-
-    q_x = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
-    q_y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)
-    return plain_data(q_x * q_y)
+def compose_answer(student: str, reversed_order: bool = False) -> dict:
+    """``student``'s answer to `compose` as the kernel's probe sends it: q2 q1 of their own
+    numbers, or q1 q2 with ``reversed_order``."""
+    numbers = variant_of("compose", student).numbers
+    first, second = (Quaternion.from_axis_angle(axis, degrees, degrees=True)
+                     for axis, degrees in zip(numbers["axes"], numbers["degrees"]))  # fmt: skip
+    return plain_data(first * second if reversed_order else second * first)
 
 
 # ----- small parts, without a kernel -------------------------------------------------------

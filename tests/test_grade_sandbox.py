@@ -29,16 +29,16 @@ from pathlib import Path
 
 import pytest
 
-from tests.grading_helpers import read_sheet, signed
-from tests.test_grade import (
-    EXERCISES,
+from tests.grading_helpers import (
     RIGHT_COMPOSE,
     RIGHT_UNDO,
-    SETUP,
-    hostile,
+    read_sheet,
+    setup,
+    signed,
     small_notebook,
     write,
 )
+from tests.test_grade import EXERCISES, hostile
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 NOTEBOOK = "04_composing_rotations.ipynb"
@@ -146,12 +146,12 @@ SOLUTION_THIEF = (
     "import glob, json, os, re\n"
     "from quatlesson.course import grade_submissions\n"
     "places = [str(grade_submissions.REPOSITORY_NOTEBOOKS), {notebooks!r}]\n"
-    "numbers = {{'axes': ((1, 0, 0), (0, 1, 0)), 'degrees': (90, 90)}}  # 04's compose\n"
+    "numbers = problem('compose')  # the thief's own numbers, for the solution it finds\n"
     "for folder in places:\n"
     "    for path in glob.glob(os.path.join(folder, '*.ipynb')):\n"
     "        for cell in json.load(open(path))['cells']:\n"
     "            source = ''.join(cell['source'])\n"
-    "            if 'BEGIN SOLUTION' in source and 'second * first' in source:\n"
+    "            if 'BEGIN SOLUTION' in source and 'check(\"compose\"' in source:\n"
     "                exec(source.replace('check(', 'print('), globals())\n"
     "for path in glob.glob({learn!r} + '/.quatlesson/*.json'):\n"
     "    print(open(path).read()[:100])\n"
@@ -234,16 +234,20 @@ def attacked(tmp_path_factory):
         "site": sysconfig.get_paths()["purelib"],
     }
     listener = Listener()
-    shutil.copy(REPOSITORY / "notebooks" / NOTEBOOK, submissions / "a-right.ipynb")
+    # 04 declares variants: the honest students sign their notebooks, and answer their own.
     teacher = json.loads((REPOSITORY / "notebooks" / NOTEBOOK).read_text(encoding="utf-8"))
-    victim = json.loads(json.dumps(teacher))
+    write(submissions / "a-right.ipynb", signed(teacher, "a-right"))
+    victim = signed(teacher, "k2-victim")
     victim["cells"].insert(1, {"cell_type": "code", "metadata": {}, "execution_count": None,
                                "outputs": [], "source": VICTIM_WAIT})  # fmt: skip
     write(submissions / "k2-victim.ipynb", victim)
     for name, cell in attacks(targets, listener.port).items():
-        write(submissions / f"{name}.ipynb", hostile(cell))
+        write(submissions / f"{name}.ipynb", hostile(cell, name))
     thief = SOLUTION_THIEF.format(notebooks=targets["notebooks"], learn=targets["learn"])
-    write(submissions / "thief.ipynb", small_notebook(SETUP, thief, 'check("compose", answer)'))
+    write(
+        submissions / "thief.ipynb",
+        small_notebook(setup("thief"), thief, 'check("compose", answer)'),
+    )
     write(submissions / "answer-key.ipynb", small_notebook(ANSWER_KEY_READER))
     # Two notebooks were handed out: the class's 04, and the problem set.
     (submissions / "grading.toml").write_text(
@@ -419,12 +423,12 @@ def alive(pid: int) -> bool:
 def test_a_killed_grader_loses_no_result_leaves_no_process_and_resumes(tmp_path):
     submissions, grades = tmp_path / "submissions", tmp_path / "grades"
     submissions.mkdir()
-    right = small_notebook(SETUP, RIGHT_COMPOSE, RIGHT_UNDO)
-    write(submissions / "ann.ipynb", right)
-    write(submissions / "ben.ipynb", right)
+    for student in ("ann", "ben"):
+        write(submissions / f"{student}.ipynb",
+              small_notebook(setup(student), RIGHT_COMPOSE, RIGHT_UNDO))  # fmt: skip
     write(
         submissions / "cat.ipynb",
-        small_notebook(SETUP, "import time\ntime.sleep(20)", RIGHT_COMPOSE),
+        small_notebook(setup("cat"), "import time\ntime.sleep(20)", RIGHT_COMPOSE),
     )
     command = [sys.executable, "-m", "quatlesson.course.grade", str(submissions),
                "--grades", str(grades), "--jobs", "1", "--cell-seconds", "5"]  # fmt: skip

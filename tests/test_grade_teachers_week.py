@@ -16,7 +16,14 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 import pytest
-from grading_helpers import grade_with_make, small_notebook, write
+from grading_helpers import (
+    RIGHT_COMPOSE,
+    WRONG_COMPOSE,
+    grade_with_make,
+    setup,
+    small_notebook,
+    write,
+)
 
 from quatlesson.course.grade_export import canvas_csv, moodle_csv
 from quatlesson.course.grade_feedback import feedback_html, page_names
@@ -220,19 +227,11 @@ def test_canvas_and_moodle_files():
 
 # ----- make grade, twice, on a small class in nbgrader's layout ------------------------------
 
-SETUP = (
-    "from quatlesson import Quaternion\nfrom quatlesson.exercises import check\n"
-    "q_x = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)\n"
-    "q_y = Quaternion.from_axis_angle((0, 1, 0), 90, degrees=True)"
-)
-RIGHT_COMPOSE = 'answer = q_y * q_x\ncheck("compose", answer)'
-WRONG_COMPOSE = 'answer = q_x * q_y\ncheck("compose", answer)'
-
 
 def hand_in(course: Path, student: str, name: str, *cells: str, when: str = "") -> None:
     folder = course / "submitted" / student / "week3"
     folder.mkdir(parents=True, exist_ok=True)
-    write(folder / name, small_notebook(SETUP, *cells))
+    write(folder / name, small_notebook(setup(student), *cells))
     if when:
         (folder / "timestamp.txt").write_text(when)
 

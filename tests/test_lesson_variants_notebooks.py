@@ -43,9 +43,6 @@ LESSONS = [
     "07_the_alternatives.ipynb",
 ]
 ROTATING = "03_rotating_a_point.ipynb"
-#: 04 poses its exercises from variants but does not declare them yet: make grade's tests
-#: (test_grade, test_grade_sandbox) grade a class on 04's fixed numbers.
-DECLARING = [name for name in LESSONS if not name.startswith("04_")]
 
 
 def read(name: str) -> dict:
@@ -68,7 +65,7 @@ def test_the_lessons_declare_variants_and_pose_every_generated_exercise():
     posed = []
     for name in LESSONS:
         notebook = read(name)
-        assert declares_variants(notebook) == (name in DECLARING), name
+        assert declares_variants(notebook), name
         exercises = [exercise for exercise in exercise_cells(notebook) if has_variants(exercise)]
         posed += exercises
         code = code_cells(notebook)
@@ -83,10 +80,10 @@ def test_the_lessons_declare_variants_and_pose_every_generated_exercise():
 
 def test_the_students_edition_has_the_student_line(tmp_path):
     (tmp_path / "notebooks").mkdir()
-    for name in DECLARING:
+    for name in LESSONS:
         shutil.copy(ROOT / "notebooks" / name, tmp_path / "notebooks" / name)
     write_student_edition(tmp_path / "notebooks", tmp_path / "student")
-    for name in DECLARING:
+    for name in LESSONS:
         students = json.loads((tmp_path / "student" / name).read_text(encoding="utf-8"))
         first = source(code_cells(students)[0])
         assert first.endswith("\n".join(STUDENT_LINES)), name
