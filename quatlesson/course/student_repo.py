@@ -43,6 +43,9 @@ from quatlesson.course.handing_out import (
 )
 
 ROOT = Path(__file__).resolve().parents[2]
+#: Left out besides the teacher's parts: the hand-out's tests run notebooks with
+#: ``kernels``, and the class's repository has no tests.
+LEFT_OUT = (*TEACHERS_PARTS, "quatlesson/course/kernels.py")
 # What the notebooks import or need to be shown: pyproject.toml's own dependencies.
 NOTEBOOK_PACKAGES = ("numpy", "matplotlib", "ipywidgets", "ipympl", "ipykernel", "jupyterlab")
 # Held back as constraints.txt holds them, in every environment.yml, though the notebooks do
@@ -148,7 +151,7 @@ def write_student_repo(
     write_student_edition(source, target / "notebooks")
     names = [path.stem for path in sorted(Path(source).glob("*.ipynb"))]
     chosen = graded_notebooks(names, graded, practice)
-    package = students_package(target / "notebooks", chosen, root, leave_out=TEACHERS_PARTS)
+    package = students_package(target / "notebooks", chosen, root, leave_out=LEFT_OUT)
     for name, data in package.items():
         (target / name).parent.mkdir(parents=True, exist_ok=True)
         (target / name).write_bytes(data)
