@@ -453,3 +453,22 @@ def test_a_stored_tick_its_run_did_not_print_is_flagged(problem_set_class):
     assert row[first] == "0" and all(row[id] == "1" for id in others)
     flag = f"the file shows ✓ Correct. for {first}, which its run here did not print"
     assert flag in row["flags"]
+
+
+# ----- the kernel's environment: no compiled file written outside its scratch folder ------
+
+
+def test_a_grading_kernel_writes_no_compiled_file_beside_what_it_imports(tmp_path):
+    """Without the sandbox (--unsafe-no-sandbox) an import of a module with no up-to-date
+    .pyc would write one into the teacher's package; in the sandbox the write is refused
+    and flagged as a try at its walls, for an honest student."""
+    from quatlesson.course.grade_kernel import kernel_environment
+
+    package = tmp_path / "teachers_package"
+    package.mkdir()
+    (package / "module.py").write_text("VALUE = 1\n")
+    environment = kernel_environment(tmp_path / "scratch") | {"PYTHONPATH": str(package)}
+    command = [sys.executable, "-c", "import module; print(module.VALUE)"]
+    ran = subprocess.run(command, env=environment, capture_output=True, text=True, timeout=60)
+    assert ran.stdout == "1\n", ran.stderr
+    assert sorted(path.name for path in package.iterdir()) == ["module.py"]

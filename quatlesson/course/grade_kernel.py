@@ -141,19 +141,24 @@ def write_kernel_spec(
 
 def kernel_environment(scratch: Path) -> dict[str, str]:
     """The environment of a grading kernel: a few of the teacher's variables, one thread
-    for numpy (kernels run side by side), a fixed hash seed, and the scratch folder as its
-    home, for temporary files and for IPython's and matplotlib's settings.
+    for numpy (kernels run side by side), a fixed hash seed, no compiled files written
+    (an import of an out-of-date module would write its ``.pyc`` beside it, outside the
+    scratch folder: a write the sandbox refuses and flags, and without the sandbox a write
+    into the teacher's files), and the scratch folder as its home, for temporary files and
+    for IPython's and matplotlib's settings.
 
     Examples
     --------
-    >>> kernel_environment(Path("/tmp/s"))["HOME"]
-    '/tmp/s'
+    >>> environment = kernel_environment(Path("/tmp/s"))
+    >>> environment["HOME"], environment["PYTHONDONTWRITEBYTECODE"]
+    ('/tmp/s', '1')
     """
     kept = {name: os.environ[name] for name in KEPT_ENVIRONMENT if name in os.environ}
     threads = {name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")}
     folders = {"HOME": scratch, "TMPDIR": scratch, "MPLCONFIGDIR": scratch / MATPLOTLIB_FOLDER}
     folders |= {"IPYTHONDIR": scratch / ".ipython", "JUPYTER_RUNTIME_DIR": scratch}
-    return kept | threads | {"PYTHONHASHSEED": "0"} | {k: str(v) for k, v in folders.items()}
+    fixed = {"PYTHONHASHSEED": "0", "PYTHONDONTWRITEBYTECODE": "1"}
+    return kept | threads | fixed | {k: str(v) for k, v in folders.items()}
 
 
 #: The kernel's matplotlib folder, inside its scratch folder.
