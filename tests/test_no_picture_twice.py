@@ -32,14 +32,6 @@ SOURCE = Path(os.environ.get("QUATLESSON_NOTEBOOKS", ROOT / "notebooks"))
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 ALT = re.compile(r'<img\b[^>]*\balt="([^"]*)"')
 
-#: Notebooks whose cover still draws the widget's first frame again, each with why it is
-#: not fixed yet. A strict xfail: the test fails once the notebook is fixed, so that the
-#: entry is then removed.
-PENDING = {
-    "04_composing_rotations.ipynb": "cell 51 draws composition_frame('x', 90, 'y', 90), "
-    "the frame composition_widget() starts on: 04 is being edited by another engineer",
-}
-
 
 def pictures(cell: dict) -> set[str]:
     """What identifies each picture a code cell stores: its PNG data and its alt texts."""
@@ -121,17 +113,8 @@ def test_a_readout_or_another_frame_after_a_widget_passes():
 
 
 def notebook_cases() -> list:
-    """Each stored notebook, those still pending marked as expected to fail."""
-    return [
-        pytest.param(
-            path,
-            id=path.stem,
-            marks=[pytest.mark.xfail(strict=True, reason=PENDING[path.name])]
-            if path.name in PENDING
-            else [],
-        )
-        for path in sorted(SOURCE.glob("*.ipynb"))
-    ]
+    """Each stored notebook, by its name."""
+    return [pytest.param(path, id=path.stem) for path in sorted(SOURCE.glob("*.ipynb"))]
 
 
 @pytest.mark.parametrize("path", notebook_cases())
