@@ -477,3 +477,11 @@ def test_docs_exercises_md_is_the_table_of_the_registered_exercises():
 def test_the_table_has_one_row_per_exercise():
     rows = [line for line in exercise_table().splitlines() if line.startswith("| `")]
     assert [row.split("`")[1] for row in rows] == [found.id for found in all_exercises()]
+
+
+def test_the_table_says_which_exercises_give_each_student_their_own_numbers():
+    from quatlesson.exercises.variants import generators
+
+    rows = [line for line in exercise_table().splitlines() if line.startswith("| `")]
+    own = {row.split("`")[1] for row in rows if row.split(" | ")[3] == "yes"}
+    assert own == set(generators()) and len(own) == 36

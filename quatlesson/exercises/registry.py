@@ -134,14 +134,25 @@ def exercise_table() -> str:
             "then `check(exercise_id, answer)`."
         ),
         "",
+        (
+            "An exercise with *own numbers* has variants: the task below is the one of the "
+            "teacher's edition (the fixed variant); each student of a notebook that declares "
+            "variants gets their own numbers (the seed rule: docs/teaching.md), a learner "
+            "gets new ones with `another(exercise_id)`, and the checker names the same "
+            "mistakes of every variant."
+        ),
+        "",
         f"Generated from the registry: `{TABLE_COMMAND}` (do not edit by hand).",
         "",
-        "| id | module | task | accepts | mistakes it names |",
-        "|---|---|---|---|---|",
+        "| id | module | task | own numbers | accepts | mistakes it names |",
+        "|---|---|---|---|---|---|",
     ]
+    from quatlesson.exercises.variants import has_variants  # it registers with this module
+
     for found in all_exercises():
         module = found.judge.__module__.rsplit(".", 1)[-1]
-        cells = [f"`{found.id}`", module, found.task, found.accepts, found.mistakes]
+        own = "yes" if has_variants(found.id) else ""
+        cells = [f"`{found.id}`", module, found.task, own, found.accepts, found.mistakes]
         lines.append("| " + " | ".join(_table_cell(cell) for cell in cells) + " |")
     return "\n".join(lines) + "\n"
 
