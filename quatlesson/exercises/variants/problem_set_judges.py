@@ -27,6 +27,7 @@ from quatlesson.exercises.answers import (
 from quatlesson.exercises.composing import judge_axis_angle
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.rotating import Mistake, judge_point, judge_quaternion, named_mistakes
+from quatlesson.exercises.variants.judge_parts import add_judge, slip_quaternion, turn_quaternion
 from quatlesson.exercises.variants.judging import VariantJudge, per_variant, register_judge
 from quatlesson.exercises.variants.problem_set import fraction_text
 from quatlesson.exercises.variants.seeds import (
@@ -37,17 +38,6 @@ from quatlesson.exercises.variants.seeds import (
     quaternion_text,
 )
 from quatlesson.quaternion import Quaternion, slerp
-
-
-def _turn(axis: object, degrees: float) -> Quaternion:
-    return Quaternion.from_axis_angle(axis, degrees, degrees=True)
-
-
-def _slip_quaternion(axis: object, half_angle: float) -> Quaternion:
-    """``cos(h) + sin(h)(axis)`` with the axis used exactly as given (a slip may leave it
-    unnormalised, or pass degrees, or the full angle, as ``h``)."""
-    a = np.asarray(axis, dtype=float)
-    return Quaternion(math.cos(half_angle), *(math.sin(half_angle) * a))
 
 
 def root_text(square: float) -> str:
@@ -81,10 +71,6 @@ def direction_text(axis: object) -> str:
             square = float(whole @ whole)
             return axis_name(whole) if square == 1 else f"{point_text(whole)}/{root_text(square)}"
     return point_text(axis)
-
-
-def _slips_of(mistakes: list[Mistake]) -> list[tuple[object, str]]:
-    return [(value, looks_like) for value, looks_like, _ in mistakes]
 
 
 # ----- 1. ps-complex-2d ----------------------------------------------------------------------
@@ -176,15 +162,13 @@ def judge_complex_2d(answer: object, numbers: Numbers) -> Feedback:
     return Feedback(False, f"Right distance, wrong angle. Multiply by e^{{iθ}}, θ = {degrees}°.")
 
 
-register_judge(
-    VariantJudge(
-        "ps-complex-2d",
-        judge_complex_2d,
-        right_complex_2d,
-        lambda numbers: _slips_of(complex_mistakes(numbers)),
-        'point = complex(*numbers["point"])\n'
-        'answer = point * cmath.exp(1j * math.radians(numbers["degrees"]))\n',
-    )
+add_judge(
+    "ps-complex-2d",
+    judge_complex_2d,
+    right_complex_2d,
+    complex_mistakes,
+    'point = complex(*numbers["point"])\n'
+    'answer = point * cmath.exp(1j * math.radians(numbers["degrees"]))\n',
 )
 
 
@@ -240,14 +224,12 @@ def _close_exact(a: object, b: object) -> bool:
     return close(a, b, 1e-4)
 
 
-register_judge(
-    VariantJudge(
-        "ps-inverse",
-        judge_inverse,
-        lambda numbers: Quaternion(*numbers["q"]).inverse(),
-        lambda numbers: _slips_of(inverse_mistakes(numbers)),
-        'q = Quaternion(*numbers["q"])\nanswer = q.conjugate() / q.norm_squared()\n',
-    )
+add_judge(
+    "ps-inverse",
+    judge_inverse,
+    lambda numbers: Quaternion(*numbers["q"]).inverse(),
+    inverse_mistakes,
+    'q = Quaternion(*numbers["q"])\nanswer = q.conjugate() / q.norm_squared()\n',
 )
 
 
@@ -271,13 +253,13 @@ def vector_mistakes(numbers: Numbers) -> list[Mistake]:
         (Quaternion.from_axis_angle(-cross, angle), "the turn from v to u",
          "The axis v × u turns the other way; the axis of the turn from u to v is u × v "
          "(right-hand rule)."),
-        (_slip_quaternion(cross / length, angle), "the full angle in cos and sin",
+        (slip_quaternion(cross / length, angle), "the full angle in cos and sin",
          f"q = cos(θ/2) + sin(θ/2)(axis): half of {number_text(math.degrees(angle))}° goes "
          "into cos and sin."),
-        (_slip_quaternion(cross, angle / 2), "the axis not normalised",
+        (slip_quaternion(cross, angle / 2), "the axis not normalised",
          f"u × v = {point_text(cross)} has length {root_text(length ** 2)}: divide it by "
          "its length before using it in q."),
-        (_slip_quaternion(cross / length, math.degrees(angle) / 2),
+        (slip_quaternion(cross / length, math.degrees(angle) / 2),
          "degrees given to cos and sin",
          f"math.cos and math.sin take radians: use math.radians({half_degrees})."),
     ]  # fmt: skip
@@ -324,17 +306,15 @@ def judge_vector_to_vector(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-vector-to-vector",
-        judge_vector_to_vector,
-        right_vector_to_vector,
-        lambda numbers: _slips_of(vector_mistakes(numbers)),
-        'u, v = np.array(numbers["u"], dtype=float), np.array(numbers["v"], dtype=float)\n'
-        "axis = np.cross(u, v)\n"
-        "angle = math.acos(u @ v / (np.linalg.norm(u) * np.linalg.norm(v)))\n"
-        "answer = Quaternion.from_axis_angle(axis, angle)\n",
-    )
+add_judge(
+    "ps-vector-to-vector",
+    judge_vector_to_vector,
+    right_vector_to_vector,
+    vector_mistakes,
+    'u, v = np.array(numbers["u"], dtype=float), np.array(numbers["v"], dtype=float)\n'
+    "axis = np.cross(u, v)\n"
+    "angle = math.acos(u @ v / (np.linalg.norm(u) * np.linalg.norm(v)))\n"
+    "answer = Quaternion.from_axis_angle(axis, angle)\n",
 )
 
 
@@ -343,7 +323,12 @@ register_judge(
 
 def _two_turns(numbers: Numbers) -> tuple[Quaternion, Quaternion, str, str]:
     first, second = numbers["first_axis"], numbers["second_axis"]
-    return _turn(first, 90), _turn(second, 90), axis_name(first), axis_name(second)
+    return (
+        turn_quaternion(first, 90),
+        turn_quaternion(second, 90),
+        axis_name(first),
+        axis_name(second),
+    )
 
 
 @per_variant
@@ -392,16 +377,14 @@ def judge_composition_order(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-composition-order",
-        judge_composition_order,
-        right_composition_order,
-        lambda numbers: _slips_of(order_mistakes(numbers)),
-        'q1 = Quaternion.from_axis_angle(numbers["first_axis"], 90, degrees=True)\n'
-        'q2 = Quaternion.from_axis_angle(numbers["second_axis"], 90, degrees=True)\n'
-        'answer = (q2 * q1).rotate(numbers["point"])\n',
-    )
+add_judge(
+    "ps-composition-order",
+    judge_composition_order,
+    right_composition_order,
+    order_mistakes,
+    'q1 = Quaternion.from_axis_angle(numbers["first_axis"], 90, degrees=True)\n'
+    'q2 = Quaternion.from_axis_angle(numbers["second_axis"], 90, degrees=True)\n'
+    'answer = (q2 * q1).rotate(numbers["point"])\n',
 )
 
 
@@ -409,7 +392,9 @@ register_judge(
 
 
 def _three_turns(numbers: Numbers) -> list[Quaternion]:
-    return [_turn(axis, degrees) for axis, degrees in zip(numbers["axes"], numbers["degrees"])]
+    return [
+        turn_quaternion(axis, degrees) for axis, degrees in zip(numbers["axes"], numbers["degrees"])
+    ]
 
 
 @per_variant
@@ -417,7 +402,7 @@ def sequence_mistakes(numbers: Numbers) -> list[Mistake]:
     q1, q2, q3 = _three_turns(numbers)
     n1, n2, n3 = (axis_name(axis) for axis in numbers["axes"])
     f1, f2, f3 = (
-        _slip_quaternion(axis, math.radians(degrees))
+        slip_quaternion(axis, math.radians(degrees))
         for axis, degrees in zip(numbers["axes"], numbers["degrees"])
     )
     return [
@@ -476,18 +461,16 @@ def judge_sequence_of_turns(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-sequence-of-turns",
-        judge_sequence_of_turns,
-        right_sequence_of_turns,
-        lambda numbers: _slips_of(sequence_mistakes(numbers)),
-        "q1, q2, q3 = (\n"
-        "    Quaternion.from_axis_angle(axis, angle, degrees=True)\n"
-        '    for axis, angle in zip(numbers["axes"], numbers["degrees"])\n'
-        ")\n"
-        "answer = q3 * q2 * q1\n",
-    )
+add_judge(
+    "ps-sequence-of-turns",
+    judge_sequence_of_turns,
+    right_sequence_of_turns,
+    sequence_mistakes,
+    "q1, q2, q3 = (\n"
+    "    Quaternion.from_axis_angle(axis, angle, degrees=True)\n"
+    '    for axis, angle in zip(numbers["axes"], numbers["degrees"])\n'
+    ")\n"
+    "answer = q3 * q2 * q1\n",
 )
 
 
@@ -516,7 +499,7 @@ def read_mistakes(numbers: Numbers) -> list[Mistake]:
         (Quaternion.from_axis_angle(-smaller_axis, smaller), "the rotation the other way",
          "The axis is v/|v|, with v = (x, y, z) as written in q, and the angle "
          "2·atan2(|v|, w) turns counterclockwise about it (right-hand rule)."),
-        (_turn(axis, degrees / 2), HALF_ANGLE, HALF_ANGLE_ADVICE),
+        (turn_quaternion(axis, degrees / 2), HALF_ANGLE, HALF_ANGLE_ADVICE),
     ]  # fmt: skip
 
 
@@ -601,14 +584,12 @@ def judge_undo_rotation(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-undo-rotation",
-        judge_undo_rotation,
-        right_undo_rotation,
-        lambda numbers: _slips_of(undo_mistakes(numbers)),
-        'q = Quaternion(*numbers["q"])\nanswer = q.conjugate().rotate(numbers["seen"])\n',
-    )
+add_judge(
+    "ps-undo-rotation",
+    judge_undo_rotation,
+    right_undo_rotation,
+    undo_mistakes,
+    'q = Quaternion(*numbers["q"])\nanswer = q.conjugate().rotate(numbers["seen"])\n',
 )
 
 
@@ -657,16 +638,14 @@ def judge_slerp_halfway(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-slerp-halfway",
-        judge_slerp_halfway,
-        lambda numbers: slerp(*orientations(numbers), 0.5),
-        lambda numbers: _slips_of(slerp_mistakes(numbers)),
-        'q0 = Quaternion(*numbers["q0"]).normalized()\n'
-        'q1 = Quaternion(*numbers["q1"]).normalized()\n'
-        "answer = slerp(q0, q1, 0.5)\n",
-    )
+add_judge(
+    "ps-slerp-halfway",
+    judge_slerp_halfway,
+    lambda numbers: slerp(*orientations(numbers), 0.5),
+    slerp_mistakes,
+    'q0 = Quaternion(*numbers["q0"]).normalized()\n'
+    'q1 = Quaternion(*numbers["q1"]).normalized()\n'
+    "answer = slerp(q0, q1, 0.5)\n",
 )
 
 
@@ -744,17 +723,17 @@ register_judge(
 @per_variant
 def small_step_mistakes(numbers: Numbers) -> list[Mistake]:
     axis, degrees, steps = numbers["axis"], numbers["degrees"], numbers["steps"]
-    q = _turn(axis, degrees)
+    q = turn_quaternion(axis, degrees)
     step = degrees / steps
     return [
         (q / steps, f"q divided by {steps}", f"q / {steps} has norm 1/{steps}, so it is not a "
          f"rotation (it shrinks). Divide the angle: q^(1/{steps})."),
         (q ** (-1 / steps), "a step the other way",
          f"q^(-1/{steps}) turns backwards; the step is q^(1/{steps})."),
-        (_turn(axis, 2 * step), f"a {number_text(2 * step)}° step",
+        (turn_quaternion(axis, 2 * step), f"a {number_text(2 * step)}° step",
          "A quaternion holds half the angle of its turn: cos(φ) + sin(φ) (axis) turns by 2φ. "
          "Work out the step's turn in degrees first, then halve it for the quaternion."),
-        (_turn(axis, step / 2), f"a {number_text(step / 2)}° step",
+        (turn_quaternion(axis, step / 2), f"a {number_text(step / 2)}° step",
          "from_axis_angle halves the angle for you: give it the angle of the step's turn "
          f"itself, {degrees}° shared out over {steps} steps."),
     ]  # fmt: skip
@@ -762,7 +741,7 @@ def small_step_mistakes(numbers: Numbers) -> list[Mistake]:
 
 @per_variant
 def right_small_step(numbers: Numbers) -> Quaternion:
-    return _turn(numbers["axis"], numbers["degrees"]) ** (1 / numbers["steps"])
+    return turn_quaternion(numbers["axis"], numbers["degrees"]) ** (1 / numbers["steps"])
 
 
 def judge_small_step(answer: object, numbers: Numbers) -> Feedback:
@@ -789,15 +768,13 @@ def judge_small_step(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-small-step",
-        judge_small_step,
-        right_small_step,
-        lambda numbers: _slips_of(small_step_mistakes(numbers)),
-        'q = Quaternion.from_axis_angle(numbers["axis"], numbers["degrees"], degrees=True)\n'
-        'answer = q ** (1 / numbers["steps"])\n',
-    )
+add_judge(
+    "ps-small-step",
+    judge_small_step,
+    right_small_step,
+    small_step_mistakes,
+    'q = Quaternion.from_axis_angle(numbers["axis"], numbers["degrees"], degrees=True)\n'
+    'answer = q ** (1 / numbers["steps"])\n',
 )
 
 
@@ -810,14 +787,14 @@ _FRACTION_WORDS = {"1/3": "a third", "2/3": "two thirds", "1/4": "a quarter",
 @per_variant
 def closed_form_mistakes(numbers: Numbers) -> list[Mistake]:
     axis, degrees, t = numbers["axis"], numbers["degrees"], numbers["t"]
-    chord = (1 - t) * Quaternion(1.0).to_array() + t * _turn(axis, degrees).to_array()
+    chord = (1 - t) * Quaternion(1.0).to_array() + t * turn_quaternion(axis, degrees).to_array()
     swapped = _FRACTION_WORDS.get(fraction_text(1 - t), fraction_text(1 - t))
     weights = f"{fraction_text(1 - t)} and {fraction_text(t)}"
     return [
         (Quaternion(*(chord / np.linalg.norm(chord))), "nlerp, not slerp",
          f"Weights {weights} are nlerp's: close, but not constant speed. Slerp's weights are "
          "sin((1 − t)Ω)/sin Ω and sin(tΩ)/sin Ω, with cos Ω = q0 · q1."),
-        (_turn(axis, (1 - t) * degrees), f"t and 1 − t swapped ({swapped} of the way)",
+        (turn_quaternion(axis, (1 - t) * degrees), f"t and 1 − t swapped ({swapped} of the way)",
          "The weight of q0 is sin((1 − t)Ω)/sin Ω: at t = 0 it is 1."),
         (Quaternion(*chord), "the weighted sum, not of norm 1",
          f"With slerp's sine weights the sum has norm 1 by itself; with {weights} it does "
@@ -827,7 +804,7 @@ def closed_form_mistakes(numbers: Numbers) -> list[Mistake]:
 
 @per_variant
 def right_slerp_closed_form(numbers: Numbers) -> Quaternion:
-    return _turn(numbers["axis"], numbers["t"] * numbers["degrees"])
+    return turn_quaternion(numbers["axis"], numbers["t"] * numbers["degrees"])
 
 
 def judge_slerp_closed_form(answer: object, numbers: Numbers) -> Feedback:
@@ -854,18 +831,16 @@ def judge_slerp_closed_form(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-slerp-closed-form",
-        judge_slerp_closed_form,
-        right_slerp_closed_form,
-        lambda numbers: _slips_of(closed_form_mistakes(numbers)),
-        "q0 = Quaternion(1.0)\n"
-        'q1 = Quaternion.from_axis_angle(numbers["axis"], numbers["degrees"], degrees=True)\n'
-        "omega = math.acos(q0.to_array() @ q1.to_array())\n"
-        't = numbers["t"]\n'
-        "answer = (math.sin((1 - t) * omega) * q0 + math.sin(t * omega) * q1) / math.sin(omega)\n",
-    )
+add_judge(
+    "ps-slerp-closed-form",
+    judge_slerp_closed_form,
+    right_slerp_closed_form,
+    closed_form_mistakes,
+    "q0 = Quaternion(1.0)\n"
+    'q1 = Quaternion.from_axis_angle(numbers["axis"], numbers["degrees"], degrees=True)\n'
+    "omega = math.acos(q0.to_array() @ q1.to_array())\n"
+    't = numbers["t"]\n'
+    "answer = (math.sin((1 - t) * omega) * q0 + math.sin(t * omega) * q1) / math.sin(omega)\n",
 )
 
 
@@ -925,17 +900,15 @@ def judge_sphere_opposite(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-sphere-opposite",
-        judge_sphere_opposite,
-        right_sphere_opposite,
-        lambda numbers: _slips_of(sphere_mistakes(numbers)),
-        'p = np.array(numbers["p"], dtype=float)\n'
-        "q = Quaternion((1 - p @ p) / (1 + p @ p), *(2 * p / (1 + p @ p)))  # back from p to q\n"
-        "minus = -q\n"
-        "answer = np.array(minus.vector) / (1 + minus.w)\n",
-    )
+add_judge(
+    "ps-sphere-opposite",
+    judge_sphere_opposite,
+    right_sphere_opposite,
+    sphere_mistakes,
+    'p = np.array(numbers["p"], dtype=float)\n'
+    "q = Quaternion((1 - p @ p) / (1 + p @ p), *(2 * p / (1 + p @ p)))  # back from p to q\n"
+    "minus = -q\n"
+    "answer = np.array(minus.vector) / (1 + minus.w)\n",
 )
 
 
@@ -1059,14 +1032,12 @@ def judge_gimbal_axes_angle(answer: object, numbers: Numbers) -> Feedback:
     )
 
 
-register_judge(
-    VariantJudge(
-        "ps-gimbal-axes-angle",
-        judge_gimbal_axes_angle,
-        right_gimbal_axes_angle,
-        lambda numbers: _slips_of(gimbal_axes_mistakes(numbers)),
-        'turned = from_euler(numbers["yaw"], numbers["pitch"], 0, degrees=True)\n'
-        "roll_axis = turned.rotate((1, 0, 0))\n"
-        "answer = math.degrees(math.acos(abs(roll_axis[2])))\n",
-    )
+add_judge(
+    "ps-gimbal-axes-angle",
+    judge_gimbal_axes_angle,
+    right_gimbal_axes_angle,
+    gimbal_axes_mistakes,
+    'turned = from_euler(numbers["yaw"], numbers["pitch"], 0, degrees=True)\n'
+    "roll_axis = turned.rotate((1, 0, 0))\n"
+    "answer = math.degrees(math.acos(abs(roll_axis[2])))\n",
 )
