@@ -7,11 +7,9 @@ is expected. A judge then stays short::
 
     @exercise("my-id", task="...", accepts="...", mistakes="...")
     def judge_my_id(answer):
-        q = read_quaternion(answer)
-        if isinstance(q, Feedback):
-            return q  # the answer was not a quaternion: the message says why
-        return verdict(q, EXPECTED, "praise, may show the answer", MISTAKES,
-                       "a hint that does not give the answer", same_up_to_sign)
+        # An answer that is not a quaternion: verdict gives back the reader's Feedback.
+        return verdict(read_quaternion(answer), EXPECTED, "praise, may show the answer",
+                       MISTAKES, "a hint that does not give the answer", same_up_to_sign)
 
     MISTAKES = [(WRONG_VALUE, mistake("the full angle", "q uses half the angle: ...")), ...]
 
@@ -20,7 +18,8 @@ What is here:
 * readers: :func:`read_quaternion` (Quaternion, 4 numbers, text ``'1 + 2i'``, a real),
   :func:`read_vector3` (3 numbers or a pure quaternion), :func:`read_point2d` (complex or
   2 numbers), :func:`read_angle` (a number, ``'90°'``, ``'pi/2'``: an :class:`Angle`),
-  :func:`read_axis_angle` (``(axis, angle)``), :func:`read_numbers`, :func:`read_number`;
+  :func:`read_axis_angle` (``(axis, angle)``), :func:`read_numbers`, :func:`read_number`,
+  :func:`read_turned_point` (the point ``q p q*``, naming ``q p`` without ``q*``);
 * comparing: :func:`close`, :func:`same_up_to_sign` (a rotation and its ``-q``),
   :func:`is_unit`, :func:`looks_like_quaternion`;
 * messages: :func:`expected` (wrong kind of answer), :func:`mistake` (a named mistake),
@@ -289,7 +288,9 @@ def verdict(
     Parameters
     ----------
     value : object
-        The student's answer, already read.
+        The student's answer, already read; or the ``Feedback`` of a reader that could not
+        read it, which is given back as it is (so ``verdict(read_point2d(answer), ...)``
+        needs no check of its own).
     right : object
         The expected value.
     praise : str
@@ -307,7 +308,11 @@ def verdict(
     ✓ Correct. 2 + 2 = 4.
     >>> print(verdict(5, 4, "2 + 2 = 4.", [], "Add again."))
     ✗ Not yet. Add again.
+    >>> print(verdict(read_number("four"), 4, "2 + 2 = 4.", [], "Add again."))
+    ✗ Not yet. Expected a number, e.g. 1.5; got the text 'four'.
     """
+    if isinstance(value, Feedback):
+        return value
     same = close if same is None else same
     if same(value, right):
         return Feedback(True, praise)
@@ -832,6 +837,37 @@ def pure_quaternion_note(answer: object) -> str:
     return (
         f" (You gave the pure quaternion {answer}: the point is its vector part, ({x}, {y}, {z}).)"
     )
+
+
+def read_turned_point(
+    answer: object, one_sided: list[Quaternion], one_sided_mistake: Feedback
+) -> tuple[object, np.ndarray | Feedback]:
+    """Read the point ``q p q*`` an answer gives: 3 numbers, or a pure quaternion.
+
+    An answer that looks like a quaternion (or text that is not 3 numbers) is read as a
+    quaternion first, so that ``q p`` or ``p q*`` alone, one of ``one_sided`` and not even
+    a point, is named as ``one_sided_mistake``. Returns the answer as read (the
+    ``Quaternion`` when one was given, for :func:`pure_quaternion_note`) and the point, or
+    a ``Feedback`` to give back as it is.
+
+    Examples
+    --------
+    >>> from quatlesson import j, k
+    >>> one_side = mistake("q p alone", "Use q p q*.")
+    >>> read_turned_point(j + 2 * k, [], one_side)
+    (Quaternion(0.0, 0.0, 1.0, 2.0), array([0., 1., 2.]))
+    >>> print(read_turned_point((0.5, 0, 1, 2), [Quaternion(0.5, 0, 1, 2)], one_side)[1])
+    ✗ Not yet. This looks like q p alone. Use q p q*.
+    """
+    as_point = read_vector3(answer) if isinstance(answer, str) else None
+    if looks_like_quaternion(answer) or isinstance(as_point, Feedback):
+        q = read_quaternion(answer, "the rotated point, as (x, y, z) or a pure quaternion")
+        if isinstance(q, Feedback):
+            return answer, q
+        if any(close(q, wrong) for wrong in one_sided):
+            return answer, one_sided_mistake
+        answer = q
+    return answer, read_vector3(answer, "the rotated point (x, y, z)", "(1, 0, 2) or i + 2k")
 
 
 def _tidy(value: float) -> str:

@@ -33,7 +33,7 @@ from quatlesson.exercises.answers import (
     read_axis_angle,
     read_point2d,
     read_quaternion,
-    read_vector3,
+    read_turned_point,
     rotation_verdict,
     verdict,
 )
@@ -89,11 +89,8 @@ MISTAKES_2D = [
 )
 def judge_rotate_2d(answer: object) -> Feedback:
     """Judge the rotated point of the plane."""
-    z = read_point2d(answer)
-    if isinstance(z, Feedback):
-        return z
     return verdict(
-        z,
+        read_point2d(answer),
         ROTATED_2D,
         "(1 + 2i)·e^(iπ/2) = (1 + 2i)·i = -2 + i: the point (-2, 1), a quarter turn "
         "counterclockwise.",
@@ -136,11 +133,8 @@ MISTAKES_SUM = [
 )
 def judge_q1_plus_q2(answer: object) -> Feedback:
     """Judge the sum q1 + q2."""
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
     return verdict(
-        q,
+        read_quaternion(answer),
         Q1 + Q2,
         "Part by part: (1 + 3) + (2 + 0)i + (0 + 4)j + (0 + 0)k = 4 + 2i + 4j. "
         "(The lecture page prints (4, 0, 4, 0): a slip.)",
@@ -366,22 +360,12 @@ MISTAKES_ROTATE_POINT = [
 )
 def judge_rotate_point(answer: object) -> Feedback:
     """Judge the rotated 3D point."""
-    as_point = read_vector3(answer) if isinstance(answer, str) else None
-    if looks_like_quaternion(answer) or isinstance(as_point, Feedback):
-        q = read_quaternion(answer, "the rotated point, as (x, y, z) or a pure quaternion")
-        if isinstance(q, Feedback):
-            return q
-        if any(close(q, wrong) for wrong in ONE_SIDED):
-            return _ONE_SIDED
-        answer = q
-    point = read_vector3(answer, "the rotated point (x, y, z)", "(1, 0, 2) or i + 2k")
-    if isinstance(point, Feedback):
-        return point
+    given, point = read_turned_point(answer, ONE_SIDED, _ONE_SIDED)
     return verdict(
         point,
         ROTATED_POINT,
         "The point turns a quarter turn about z: x goes to y, and z stays."
-        + pure_quaternion_note(answer),
+        + pure_quaternion_note(given),
         MISTAKES_ROTATE_POINT,
         "Not the rotated point. Build q for 90° about z (half angle, unit axis), write the point "
         "as the pure quaternion p = p_x i + p_y j + p_z k, and compute q p q*.",

@@ -301,11 +301,8 @@ def judge_log(answer: object) -> Feedback:
     >>> judge_log(Quaternion(0, 0, math.pi / 3, 0)).mistake
     'the whole angle (the rotation vector θ a)'
     """
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
     return verdict(
-        q,
+        read_quaternion(answer),
         LOG_ANSWER,
         "log q = (θ/2) a = (π/6) j ≈ 0.5236j: a pure quaternion, half the rotation vector.",
         LOG_MISTAKES,
@@ -367,11 +364,8 @@ def judge_vertex_cost(answer: object) -> Feedback:
     >>> judge_vertex_cost(9000).mistake
     'the vertices without making the matrix'
     """
-    number = read_whole_number(answer, "a whole number", "1234")
-    if isinstance(number, Feedback):
-        return number
     return verdict(
-        number,
+        read_whole_number(answer, "a whole number", "1234"),
         VERTEX_COST,
         f"{MATRIX_MULTIPLICATIONS} once, then 9 per vertex: {VERTEX_COST}. Two Hamilton "
         f"products a vertex would cost {VERTICES * POINT_MULTIPLICATIONS['products']}.",

@@ -74,11 +74,8 @@ def judge_dot_product(answer: object) -> Feedback:
         if known is not None:
             return known
         return expected("a number", "12", answer, "a vector: the dot product is one number")
-    value = read_whole_number(answer, "a whole number (u and v have whole parts)", "12")
-    if isinstance(value, Feedback):
-        return value
     return verdict(
-        value,
+        read_whole_number(answer, "a whole number (u and v have whole parts)", "12"),
         float(np.dot(U, V)),
         "u · v = 1·4 + 2·5 + 3·6 = 32.",
         [],
@@ -129,11 +126,8 @@ def judge_cross_product(answer: object) -> Feedback:
             "a single number, such as the dot product",
             "The cross product is a vector of three numbers, perpendicular to u and v.",
         )
-    vector = read_vector3(answer, "a vector (x, y, z)", "(1, 0, 2)")
-    if isinstance(vector, Feedback):
-        return vector
     return verdict(
-        vector,
+        read_vector3(answer, "a vector (x, y, z)", "(1, 0, 2)"),
         np.cross(U, V),
         "u × v = (2·6 - 3·5, 3·4 - 1·6, 1·5 - 2·4) = (-3, 6, -3), perpendicular to both.",
         MISTAKES_CROSS,

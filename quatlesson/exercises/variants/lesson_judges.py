@@ -15,14 +15,12 @@ import math
 import numpy as np
 
 from quatlesson.exercises.answers import (
-    close,
     close_point,
-    looks_like_quaternion,
     mistake,
     pure_quaternion_note,
     read_point2d,
     read_quaternion,
-    read_vector3,
+    read_turned_point,
     same_up_to_sign,
 )
 from quatlesson.exercises.basics import DEGREES_AS_RADIANS
@@ -531,20 +529,13 @@ def judge_rotate_point(answer: object, numbers: Numbers) -> Feedback:
     ...                                "degrees": 90}).correct
     True
     """
-    as_point = read_vector3(answer) if isinstance(answer, str) else None
-    if looks_like_quaternion(answer) or isinstance(as_point, Feedback):
-        q = read_quaternion(answer, "the rotated point, as (x, y, z) or a pure quaternion")
-        if isinstance(q, Feedback):
-            return q
-        if any(close(q, wrong) for wrong in _one_sided(numbers)):
-            return mistake(*_ONE_SIDED)
-        answer = q
+    given, point = read_turned_point(answer, _one_sided(numbers), mistake(*_ONE_SIDED))
     return verdict_on(
-        read_vector3(answer, "the rotated point (x, y, z)", "(1, 0, 2) or i + 2k"),
+        point,
         right_rotate_point(numbers),
         f"q p q* turns {point_text(numbers['point'])} by {numbers['degrees']}° about "
         f"{axis_name(numbers['axis'])}: the coordinate along the axis stays."
-        + pure_quaternion_note(answer),
+        + pure_quaternion_note(given),
         rotate_point_mistakes(numbers),
         "Not the rotated point. Build q (half angle, unit axis), write the point as the "
         "pure quaternion p = p_x i + p_y j + p_z k, and compute q p q*.",
