@@ -4,19 +4,13 @@ quaternion, the constant speed of slerp, and repairing a drifted quaternion.
 
 from __future__ import annotations
 
-import math
-
 from quatlesson.alternatives import from_euler
-from quatlesson.exercises.answers import (
-    ANGLE_RULE,
-    Angle,
-    find_mistake,
-    read_angle,
-)
+from quatlesson.exercises.animating import judge_angle
+from quatlesson.exercises.answers import ANGLE_RULE
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.problem_set import QUATERNION_ACCEPTS
 from quatlesson.exercises.registry import exercise
-from quatlesson.exercises.rotating import Mistake, judge_quaternion, named_mistakes
+from quatlesson.exercises.rotating import Mistake, judge_quaternion
 from quatlesson.quaternion import Quaternion
 
 QUARTER_X = Quaternion.from_axis_angle((1, 0, 0), 90, degrees=True)
@@ -116,26 +110,15 @@ def judge_constant_speed(answer: object) -> Feedback:
     >>> judge_constant_speed(120 / 31).correct
     False
     """
-    angle = read_angle(answer)
-    if isinstance(angle, Feedback):
-        return angle
-    note = angle.match(lambda radians: _same_angle(radians, SPEED_ANSWER_DEGREES))
-    if note is not None:
-        return Feedback(
-            True,
-            "Slerp turns at constant angular speed: 120° over 30 equal steps of t is 4° per "
-            "frame, every frame (notebook 06 prints the angles to check)." + note,
-        )
-    otherwise = Feedback(False, "Not that. The total is 120°; how many steps are there?")
-    return find_mistake(angle, named_mistakes(SPEED_MISTAKES), _means_degrees, otherwise)
-
-
-def _means_degrees(angle: Angle, degrees: float) -> bool:
-    return angle.match(lambda radians: _same_angle(radians, degrees)) is not None
-
-
-def _same_angle(radians: float, degrees: float) -> bool:
-    return abs(radians - math.radians(degrees)) <= 1e-4
+    return judge_angle(
+        answer,
+        SPEED_ANSWER_DEGREES,
+        "Slerp turns at constant angular speed: 120° over 30 equal steps of t is 4° per "
+        "frame, every frame (notebook 06 prints the angles to check).",
+        SPEED_MISTAKES,
+        "Not that. The total is 120°; how many steps are there?",
+        tolerance=1e-4,
+    )
 
 
 # ----- repairing a drifted quaternion -----------------------------------------------------

@@ -12,9 +12,9 @@ from quatlesson.exercises.answers import (
     Angle,
     close_point,
     find_mistake,
-    mistake,
     read_angle,
     read_vector3,
+    verdict,
 )
 from quatlesson.exercises.feedback import Feedback
 from quatlesson.exercises.registry import exercise
@@ -27,14 +27,31 @@ ANGLE_ACCEPTS = "an angle: a number of degrees, or text such as '30°' or 'pi/6'
 POINT_ACCEPTS = "a point of space: 3 numbers (x, y, z)"
 
 
-def _means_degrees(angle: Angle, degrees: float) -> bool:
-    return angle.match(lambda radians: abs(radians - math.radians(degrees)) <= 1e-3) is not None
+def means_degrees(angle: Angle, degrees: float, tolerance: float = 1e-3) -> str | None:
+    """The note of :meth:`Angle.match` when ``angle`` is ``degrees`` to within ``tolerance``
+    radians, read the way the student most likely meant it; ``None`` when it is not.
+
+    Examples
+    --------
+    >>> from quatlesson.exercises.answers import read_angle
+    >>> means_degrees(read_angle("pi/6"), 30)
+    ''
+    >>> means_degrees(read_angle(31), 30) is None
+    True
+    """
+    return angle.match(lambda radians: abs(radians - math.radians(degrees)) <= tolerance)
 
 
 def judge_angle(
-    answer: object, degrees: float, praise: str, mistakes: Sequence[Mistake], otherwise: str
+    answer: object,
+    degrees: float,
+    praise: str,
+    mistakes: Sequence[Mistake],
+    otherwise: str,
+    tolerance: float = 1e-3,
 ) -> Feedback:
-    """Judge an angle answer against ``degrees`` (within 0.06°) and named wrong angles.
+    """Judge an angle answer against ``degrees`` and named wrong angles, each to within
+    ``tolerance`` radians (by default 1e-3, about 0.06°).
 
     Examples
     --------
@@ -42,14 +59,20 @@ def judge_angle(
     True
     >>> judge_angle(60, 30, "Yes.", [(60, "double", "Halve it.")], "No.").mistake
     'double'
+    >>> judge_angle(30.01, 30, "Yes.", [], "No.", tolerance=1e-4).correct
+    False
     """
     angle = read_angle(answer)
     if isinstance(angle, Feedback):
         return angle
-    note = angle.match(lambda radians: abs(radians - math.radians(degrees)) <= 1e-3)
+    note = means_degrees(angle, degrees, tolerance)
     if note is not None:
         return Feedback(True, praise + note)
-    return find_mistake(angle, named_mistakes(mistakes), _means_degrees, Feedback(False, otherwise))
+
+    def means(given: Angle, wrong_degrees: float) -> bool:
+        return means_degrees(given, wrong_degrees, tolerance) is not None
+
+    return find_mistake(angle, named_mistakes(mistakes), means, Feedback(False, otherwise))
 
 
 def judge_projected_point(
@@ -62,15 +85,14 @@ def judge_projected_point(
     >>> judge_projected_point((0, 0, 1), (0, 0, 1), "Yes.", [], "No.").correct
     True
     """
-    point = read_vector3(answer, "a point (x, y, z)", "(0, 0, 0.5)")
-    if isinstance(point, Feedback):
-        return point
-    if close_point(point, right):
-        return Feedback(True, praise)
-    for value, looks_like, how_to_think in mistakes:
-        if close_point(point, value):
-            return mistake(looks_like, how_to_think)
-    return Feedback(False, otherwise)
+    return verdict(
+        read_vector3(answer, "a point (x, y, z)", "(0, 0, 0.5)"),
+        right,
+        praise,
+        named_mistakes(mistakes),
+        otherwise,
+        close_point,
+    )
 
 
 # ----- 06: where a rotation lands on the projected 3-sphere -------------------------------
