@@ -152,17 +152,7 @@ def as_points_2d(points: object) -> np.ndarray:
     if np.iscomplexobj(array):
         array = array.reshape(-1)
         return np.column_stack([array.real, array.imag]).astype(float)
-    try:
-        array = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
-        raise TypeError(f"points must be complex numbers or (x, y) pairs, got {points!r}") from None
-    if array.shape == (2,):
-        array = array.reshape(1, 2)
-    if array.ndim != 2 or array.shape[1] != 2:
-        raise ValueError(
-            f"points must be complex numbers or (x, y) pairs, got an array of shape {array.shape}"
-        )
-    return array
+    return _point_rows(points, 2, "complex numbers or (x, y) pairs")
 
 
 def as_points_3d(points: object) -> np.ndarray:
@@ -173,14 +163,30 @@ def as_points_3d(points: object) -> np.ndarray:
     >>> as_points_3d((1, 0, 2)).tolist()
     [[1.0, 0.0, 2.0]]
     """
+    return _point_rows(points, 3, "(x, y, z) triples")
+
+
+def _point_rows(points: object, size: int, what: str) -> np.ndarray:
+    """``points`` as an (N, ``size``) float array, from one point of ``size`` numbers or
+    many; a TypeError or ValueError saying they must be ``what`` when they are not.
+
+    Examples
+    --------
+    >>> _point_rows((1, 0, 2), 3, "(x, y, z) triples").tolist()
+    [[1.0, 0.0, 2.0]]
+    >>> _point_rows([(1, 2)], 3, "(x, y, z) triples")
+    Traceback (most recent call last):
+    ...
+    ValueError: points must be (x, y, z) triples, got an array of shape (1, 2)
+    """
     try:
         array = np.asarray(points, dtype=float)
     except (TypeError, ValueError):
-        raise TypeError(f"points must be (x, y, z) triples, got {points!r}") from None
-    if array.shape == (3,):
-        array = array.reshape(1, 3)
-    if array.ndim != 2 or array.shape[1] != 3:
-        raise ValueError(f"points must be (x, y, z) triples, got an array of shape {array.shape}")
+        raise TypeError(f"points must be {what}, got {points!r}") from None
+    if array.shape == (size,):
+        array = array.reshape(1, size)
+    if array.ndim != 2 or array.shape[1] != size:
+        raise ValueError(f"points must be {what}, got an array of shape {array.shape}")
     return array
 
 
