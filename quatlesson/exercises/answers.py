@@ -409,14 +409,19 @@ def _norm_one_advice(q: Quaternion) -> str:
 
 
 def rotation_verdict(
-    q: Quaternion,
+    q: Quaternion | Feedback,
     right: Quaternion,
     praise: str,
     known_mistakes: list[tuple[object, Feedback]],
     hint: str,
+    minus_note: str = "",
 ) -> Feedback:
     """:func:`verdict` for an answer that is a rotation: ``right`` or ``-right`` is correct,
     and a quaternion not of norm 1 is judged by its direction ``q / |q|`` too.
+
+    As for :func:`verdict`, ``q`` may be the ``Feedback`` of a reader that could not read
+    the answer: it is given back as it is. ``minus_note`` is added to the praise of an
+    answer that is ``-right``, to tell the student that ``-q`` is the same rotation.
 
     The order: correct (``-q`` counts; a rounded answer's praise says it was rounded);
     a named mistake; the right answer rounded to 2 decimals (:func:`rounded_too_far`);
@@ -433,9 +438,14 @@ def rotation_verdict(
     'the right rotation, but not of norm 1'
     >>> print(rotation_verdict(Quaternion(1), quarter_z, "Yes.", [], "No."))  # doctest: +ELLIPSIS
     ✗ Not yet. This looks like the identity (no turn at all). ...
+    >>> print(rotation_verdict(-quarter_z, quarter_z, "Yes.", [], "No.", " (-q is q.)"))
+    ✓ Correct. Yes. (-q is q.)
     """
+    if isinstance(q, Feedback):
+        return q
     if same_up_to_sign(q, right):
-        return Feedback(True, praise + rounded_note(q))
+        note = minus_note if close(q, -right) else ""
+        return Feedback(True, praise + note + rounded_note(q))
     known = find_mistake(q, known_mistakes, same_up_to_sign)
     if known is not None:  # a Feedback of a mistake is falsy: compare with None
         return known

@@ -299,18 +299,14 @@ MISTAKES_AXIS_ANGLE = [
 )
 def judge_axis_angle_quaternion(answer: object) -> Feedback:
     """Judge the unit quaternion of 90° about z."""
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
-    sign_note = " (You gave -q: the same rotation, q and -q turn every point the same way.)"
     return rotation_verdict(
-        q,
+        read_quaternion(answer),
         Q_Z90,
-        "cos 45° + sin 45° k: the half angle, about the unit axis z."
-        + (sign_note if close(q, -Q_Z90) else ""),
+        "cos 45° + sin 45° k: the half angle, about the unit axis z.",
         MISTAKES_AXIS_ANGLE,
         "Not this rotation. Normalise the axis, halve the angle, and use "
         "q = cos(θ/2) + sin(θ/2)(a_x i + a_y j + a_z k).",
+        minus_note=" (You gave -q: the same rotation, q and -q turn every point the same way.)",
     )
 
 
@@ -408,17 +404,14 @@ MISTAKES_COMPOSE = [
 )
 def judge_compose(answer: object) -> Feedback:
     """Judge the single quaternion of two rotations in a row."""
-    q = read_quaternion(answer)
-    if isinstance(q, Feedback):
-        return q
-    sign_note = " (You gave -q: the same rotation.)" if close(q, -(Q_Y90 * Q_X90)) else ""
     return rotation_verdict(
-        q,
+        read_quaternion(answer),
         Q_Y90 * Q_X90,
-        "First q_x, then q_y: the product q_y q_x, applied as q p q*." + sign_note,
+        "First q_x, then q_y: the product q_y q_x, applied as q p q*.",
         MISTAKES_COMPOSE,
         "Not this rotation. Build the two quaternions (90° about x, 90° about y, half angles) "
         "and multiply them, in the order that makes the x rotation act first in q p q*.",
+        minus_note=" (You gave -q: the same rotation.)",
     )
 
 

@@ -83,8 +83,6 @@ def verdict_on(
     >>> verdict_on(-i, i, "Half a turn about x.", [], "Not that.", rotation=True).correct
     True
     """
-    if isinstance(given, Feedback):
-        return given
     if rotation:
         return rotation_verdict(given, right, praise, named_mistakes(mistakes), hint)
     return verdict(given, right, praise, named_mistakes(mistakes), hint, same)
