@@ -66,6 +66,23 @@ def wait_for_address(log: Path, server: subprocess.Popen) -> tuple[int, str] | N
     raise AssertionError("make printed no address in time:\n" + log.read_text()[-3000:])
 
 
+def answers(server: subprocess.Popen, port: int, token: str) -> bool:
+    """Whether the server that printed its address answers; False if it stopped first.
+
+    A server stopped by a signal no test sent (seen once in CI: SIGTERM 5 ms after it
+    printed its address, from some process signalling the process group it once had: on a
+    machine with 32,768 process ids, they come round again within minutes) is started
+    again, not taken for a fault of `make`."""
+    deadline = time.monotonic() + ANSWER_SECONDS
+    while time.monotonic() < deadline and server.poll() is None:
+        try:
+            get_json(f"http://127.0.0.1:{port}/api/status?token={token}")
+            return True
+        except (urllib.error.URLError, ConnectionError):
+            time.sleep(0.2)
+    return False
+
+
 def get_json(url: str) -> dict:
     with urllib.request.urlopen(url, timeout=ANSWER_SECONDS) as response:
         return json.loads(response.read())
@@ -114,7 +131,8 @@ def start(target: str, folder: Path, log: Path) -> tuple[subprocess.Popen, int, 
 
     The port is chosen here and given in LAB_ARGS, as a teacher would; if another process
     took it before Jupyter could, Jupyter stops (no other port is tried, so the test knows
-    which port to expect) and `make` runs again on a new one."""
+    which port to expect) and `make` runs again on a new one; so it does if the server stops
+    before it answers (see :func:`answers`)."""
     environment = make_environment(JUPYTER_RUNTIME_DIR=str(log.parent / "runtime"))
     for _ in range(STARTS):
         port = free_port()
@@ -135,12 +153,15 @@ def start(target: str, folder: Path, log: Path) -> tuple[subprocess.Popen, int, 
         except BaseException:
             stop(server)
             raise
-        if address is not None:
+        if address is not None and answers(server, port, address[1]):
             served_port, token = address
             assert served_port == port
             return server, port, token
         stop(server)
-    raise AssertionError(f"make {target}: {STARTS} ports in a row were taken:\n{log.read_text()}")
+    raise AssertionError(
+        f"make {target}: {STARTS} starts in a row found the port taken or the server stopped:"
+        f"\n{log.read_text()}"
+    )
 
 
 def stop(server: subprocess.Popen) -> None:
