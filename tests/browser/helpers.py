@@ -313,31 +313,41 @@ def make_command_lab(command: str, folder: Path) -> Iterator[str]:
     ``folder / "lab.log"``. The server is stopped afterwards.
     """
     sys.path.insert(0, str(REPOSITORY / "tests"))
-    from test_make_lab import fresh_copy, make_environment, stop, wait_for_address
+    from test_make_lab import answers, fresh_copy, make_environment, stop, wait_for_address
 
     copy = fresh_copy(folder / "repository")
-    port = free_port()
     fresh = {name: str(folder / name.lower()) for name in JUPYTER_FOLDERS}
     log = folder / "lab.log"
-    with log.open("w") as output:
-        server = subprocess.Popen(
-            # STAMP= : the copy's .venv is the tests' own, linked: never set up again here.
-            [
-                "make",
-                "--no-print-directory",
-                command,
-                f"LAB_ARGS=--port={port} --no-browser",
-                "STAMP=",
-            ],  # fmt: skip
-            cwd=copy,
-            env=make_environment(**fresh),
-            stdout=output,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-        )
+    for _ in range(3):  # again if the port was taken, or the server stopped before it answered
+        port = free_port()
+        with log.open("w") as output:
+            server = subprocess.Popen(
+                # STAMP= : the copy's .venv is the tests' own, linked: never set up again here.
+                [
+                    "make",
+                    "--no-print-directory",
+                    command,
+                    f"LAB_ARGS=--port={port} --no-browser",
+                    "STAMP=",
+                ],  # fmt: skip
+                cwd=copy,
+                env=make_environment(**fresh),
+                stdout=output,
+                stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
+        try:
+            address = wait_for_address(log, server)
+            if address is not None and answers(server, *address):
+                port = address[0]  # Jupyter takes the next port when the one given is taken
+                break
+        except BaseException:
+            stop(server)
+            raise
+        stop(server)
+    else:
+        raise AssertionError(f"make {command} did not serve, three times:\n{log.read_text()}")
     try:
-        address = wait_for_address(log, server)
-        assert address is not None, f"make {command}: port {port} was taken"
         yield f"http://127.0.0.1:{port}/lab/tree/00_start_here.ipynb?reset&token={address[1]}"
     finally:
         stop(server)  # make, the server and its kernels, also when make stopped early
